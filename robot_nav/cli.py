@@ -1,0 +1,196 @@
+"""The ``robot-nav`` command: the only place that prints or chooses exit codes.
+
+Exit codes: 0 success, 1 a run or benchmark that did not meet its expectation, 2 a bad
+argument or a bad input file (one line on stderr, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
+
+from robot_nav.errors import RobotNavError
+
+EXIT_OK = 0
+EXIT_FAILED = 1
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad argument in one line."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _add_plan(subparsers: argparse._SubParsersAction) -> None:
+    plan = subparsers.add_parser(
+        "plan", help="plan one path on a map",
+        description="Plan on a map. Start and goal are metres for ROS maps (.yaml) and "
+        "cells (column, row as the file counts them) for MovingAI maps, arrays and images.",
+    )
+    plan.add_argument("map", type=Path, help="a .map, .yaml, .npy, .png or .pgm file")
+    plan.add_argument("--start", nargs=2, type=float, required=True, metavar=("X", "Y"))
+    plan.add_argument("--goal", nargs=2, type=float, required=True, metavar=("X", "Y"))
+    plan.add_argument("--method", default="improved_astar", help="dijkstra, astar, bidirectional_astar, improved_astar")
+    plan.add_argument("--heuristic", default=None, help="manhattan, euclidean, octile, chebyshev, line_euclidean")
+    plan.add_argument("--weight", type=float, default=1.0, help="heuristic weight (default 1)")
+    plan.add_argument("--increment-limit", type=float, default=0.5, help="improved_astar's f-increment limit")
+    plan.add_argument("--neighbours", type=int, default=8, choices=(4, 8))
+    plan.add_argument("--inflate", type=float, default=0.0, metavar="R", help="inflation radius in metres")
+    plan.add_argument("--resolution", type=float, default=None, help="metres per cell for maps that carry none")
+    plan.add_argument("--no-smooth", action="store_true", help="skip node optimisation")
+    plan.add_argument("--json", type=Path, default=None, metavar="OUT")
+    plan.add_argument("--png", type=Path, default=None, metavar="OUT")
+    plan.set_defaults(handler=_cmd_plan)
+
+
+def _add_bench(subparsers: argparse._SubParsersAction) -> None:
+    bench = subparsers.add_parser("bench", help="run methods over a MovingAI .scen")
+    bench.add_argument("map", type=Path, help="a MovingAI .map file")
+    bench.add_argument("--scen", type=Path, default=None, help="its .scen (default: MAP.scen)")
+    bench.add_argument(
+        "--methods", default="dijkstra,astar,bidirectional_astar,improved_astar",
+        help="comma-separated method[:heuristic] labels",
+    )
+    bench.add_argument("--limit", type=int, default=None, metavar="N", help="first N problems only")
+    bench.add_argument("--sample", type=int, default=None, metavar="N", help="N problems drawn at random")
+    bench.add_argument("--seed", type=int, default=0, metavar="S", help="seed of --sample (default 0)")
+    bench.add_argument("--inflate", type=float, default=0.0, metavar="R", help="inflation radius in cells' metres")
+    bench.add_argument("--json", type=Path, default=None, metavar="OUT")
+    bench.set_defaults(handler=_cmd_bench)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand."""
+    parser = _Parser(prog="robot-nav", description="Indoor robot navigation testbed.")
+    subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_plan(subparsers)
+    _add_bench(subparsers)
+    from robot_nav.cli_run import add_run_command
+
+    add_run_command(subparsers)
+    return parser
+
+
+def _write_json(path: Path, payload: object) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(payload, indent=2) + "\n")
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from robot_nav.grid import inflate
+    from robot_nav.grid.loaders import load_map
+    from robot_nav.planning import PlannerConfig
+    from robot_nav.planning.pipeline import plan_route
+    from robot_nav.render.plan_image import plan_image, write_png
+
+    loaded = load_map(args.map, args.resolution)
+    grid = inflate(loaded.grid, args.inflate)
+    start = loaded.point_to_cell(*args.start)
+    goal = loaded.point_to_cell(*args.goal)
+    config = PlannerConfig(args.method, args.heuristic, args.weight, args.increment_limit,
+                           neighbours=args.neighbours)
+    route = plan_route(grid, start, goal, config, smooth=not args.no_smooth)
+    plan = route.plan
+    print(f"{config.label}: {plan.nodes_expanded} nodes expanded in {plan.time_s * 1e3:.2f} ms")
+    print(f"grid path: {len(plan.cells)} cells, {plan.length_cells:.3f} cells = {plan.length_m:.3f} m, "
+          f"{route.grid_metrics.turns} turns")
+    print(f"optimised path: {len(route.path.points_m)} waypoints, {route.path.length_m:.3f} m, "
+          f"{route.path_metrics.turns} turns, min clearance {route.path_metrics.min_clearance_m:.3f} m")
+    if args.json is not None:
+        _write_json(args.json, {
+            "map": str(args.map), "method": plan.method, "heuristic": plan.heuristic,
+            "start_cell": list(start), "goal_cell": list(goal),
+            "nodes": plan.nodes_expanded, "time_s": plan.time_s,
+            "length_cells": plan.length_cells, "length_m": plan.length_m,
+            "turns": route.grid_metrics.turns, "cells": plan.cells.tolist(),
+            "waypoints_m": route.path.points_m.tolist(),
+            "smoothed_length_m": route.path.length_m, "smoothed_turns": route.path_metrics.turns,
+            "heading_change_rad": route.path_metrics.heading_change_rad,
+            "min_clearance_m": route.path_metrics.min_clearance_m,
+        })
+    if args.png is not None:
+        image = plan_image(grid, plan.expansions, plan.cells, plan.cells[route.key_indices],
+                           route.path.points_m)
+        write_png(args.png, image)
+    return EXIT_OK
+
+
+def _select_problems(problems: list, args: argparse.Namespace) -> list:
+    if args.limit is not None:
+        if args.limit <= 0:
+            raise RobotNavError(f"--limit must be a positive number of problems, got {args.limit}")
+        problems = problems[: args.limit]
+    if args.sample is not None:
+        if not 0 < args.sample:
+            raise RobotNavError(f"--sample must be a positive number of problems, got {args.sample}")
+        chosen = sorted(random.Random(args.seed).sample(range(len(problems)), min(args.sample, len(problems))))
+        problems = [problems[i] for i in chosen]
+    return problems
+
+
+def _progress(done: int, total: int) -> None:
+    if done == total or done % max(1, total // 20) == 0:
+        print(f"\r  {done}/{total} problems", end="\n" if done == total else "", file=sys.stderr, flush=True)
+
+
+def format_summary_table(summaries: Sequence) -> str:
+    """The paper's Table 2 layout plus suboptimality against the .scen optimum."""
+    header = (f"{'method':<28}{'solved':>9}{'nodes':>11}{'length':>10}{'time ms':>10}{'turns':>8}"
+              f"{'smooth len':>12}{'s.turns':>9}{'subopt %':>10}{'max %':>8}{'Mnodes/s':>10}")
+    lines = [header, "-" * len(header)]
+    for s in summaries:
+        lines.append(
+            f"{s.method:<28}{s.solved:>5}/{s.problems:<3}{s.mean_nodes:>11.0f}{s.mean_length:>10.2f}"
+            f"{s.mean_time_s * 1e3:>10.3f}{s.mean_turns:>8.1f}{s.mean_smoothed_length:>12.2f}"
+            f"{s.mean_smoothed_turns:>9.1f}{100 * s.mean_suboptimality:>10.3f}"
+            f"{100 * s.max_suboptimality:>8.2f}{s.nodes_per_s / 1e6:>10.2f}"
+        )
+    return "\n".join(lines)
+
+
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from robot_nav.grid import inflate, load_movingai_map, load_movingai_scen
+    from robot_nav.planning import make_planner, parse_method_label
+    from robot_nav.planning.benchmark import run_benchmark, summarise
+
+    if args.map.suffix.lower() != ".map":
+        raise RobotNavError(f"{args.map}: bench needs a MovingAI .map file with a .scen beside it")
+    scen = args.scen or args.map.with_name(args.map.name + ".scen")
+    configs = [parse_method_label(label) for label in args.methods.split(",") if label.strip()]
+    if not configs:
+        raise RobotNavError("--methods is empty; give e.g. --methods astar,improved_astar")
+    for config in configs:
+        make_planner(config)
+    grid = load_movingai_map(args.map)
+    problems = _select_problems(load_movingai_scen(scen, grid), args)
+    inflated = inflate(grid, args.inflate)
+    records = run_benchmark(inflated, problems, configs, progress=_progress)
+    summaries = summarise(records)
+    print(f"{args.map.name}: {len(problems)} problems")
+    print(format_summary_table(summaries))
+    if args.json is not None:
+        _write_json(args.json, [r.to_dict() for r in records])
+    return EXIT_OK
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``robot-nav``; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args))
+    except RobotNavError as exc:
+        print(f"robot-nav {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("robot-nav: interrupted", file=sys.stderr)
+        return 130
+
+

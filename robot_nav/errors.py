@@ -1,0 +1,56 @@
+"""The typed errors of robot_nav.
+
+Library code raises these and never prints or exits; the CLI turns them into one line
+on stderr and exit code 2.
+"""
+
+from __future__ import annotations
+
+
+class RobotNavError(Exception):
+    """Base class of every error robot_nav raises on purpose."""
+
+
+class MapFormatError(RobotNavError):
+    """A map, scenario-problem or scene file could not be read; the message names the
+    file and the line or key."""
+
+
+class PlanningError(RobotNavError):
+    """A planning request cannot be answered."""
+
+
+class OutOfBounds(PlanningError):
+    """A start or goal lies outside the grid."""
+
+
+class StartOccupied(PlanningError):
+    """The start cell is occupied, inflated or unknown."""
+
+
+class GoalOccupied(PlanningError):
+    """The goal cell is occupied, inflated or unknown."""
+
+
+class NoPathFound(PlanningError):
+    """Start and goal are both free but no path joins them."""
+
+
+class UnknownName(RobotNavError):
+    """A method, heuristic, controller or camera name is not registered."""
+
+
+class ScenarioError(RobotNavError):
+    """A scenario file is invalid; the message names the file and the key."""
+
+
+class SceneError(RobotNavError):
+    """An MJCF scene or robot cannot be loaded or composed."""
+
+
+class RenderError(RobotNavError):
+    """Off-screen rendering cannot start or a video cannot be written."""
+
+
+class ParameterError(RobotNavError, ValueError):
+    """A parameter has a value outside its allowed range."""

@@ -1,0 +1,97 @@
+"""ROS map_server maps: a YAML file naming an image, with map_server's semantics."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from robot_nav.errors import MapFormatError
+from robot_nav.grid.images import ThresholdParams, grid_from_shades, read_grey_image
+from robot_nav.grid.occupancy import GridSpec, OccupancyGrid
+
+_KNOWN_KEYS = frozenset(
+    {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}
+)
+
+
+def _number(path: Path, doc: dict[str, Any], key: str, default: float | None = None) -> float:
+    if key not in doc:
+        if default is None:
+            raise MapFormatError(f"{path}: missing key '{key}'")
+        return default
+    value = doc[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise MapFormatError(f"{path}: key '{key}' must be a number, got {value!r}")
+    return float(value)
+
+
+def _origin(path: Path, doc: dict[str, Any]) -> tuple[float, float]:
+    origin = doc.get("origin")
+    if (
+        not isinstance(origin, list)
+        or len(origin) != 3
+        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in origin)
+    ):
+        raise MapFormatError(f"{path}: key 'origin' must be [x, y, yaw] in metres and radians, got {origin!r}")
+    if abs(float(origin[2])) > 1e-12:
+        raise MapFormatError(
+            f"{path}: key 'origin': yaw {origin[2]} is not supported; rotate the image and set yaw to 0"
+        )
+    return (float(origin[0]), float(origin[1]))
+
+
+def _threshold_params(path: Path, doc: dict[str, Any]) -> ThresholdParams:
+    negate = doc.get("negate", 0)
+    if negate not in (0, 1, True, False):
+        raise MapFormatError(f"{path}: key 'negate' must be 0 or 1, got {negate!r}")
+    occupied = _number(path, doc, "occupied_thresh", 0.65)
+    free = _number(path, doc, "free_thresh", 0.196)
+    if not 0.0 <= free <= occupied <= 1.0:
+        raise MapFormatError(
+            f"{path}: keys 'free_thresh' ({free}) and 'occupied_thresh' ({occupied}) "
+            "must satisfy 0 <= free_thresh <= occupied_thresh <= 1"
+        )
+    mode = doc.get("mode", "trinary")
+    if mode != "trinary":
+        raise MapFormatError(
+            f"{path}: key 'mode': {mode!r} is not supported; robot_nav reads 'trinary' maps "
+            "(free / occupied / unknown)"
+        )
+    return ThresholdParams(negate=bool(negate), occupied_thresh=occupied, free_thresh=free)
+
+
+def load_ros_map(yaml_path: str | Path) -> OccupancyGrid:
+    """Read a map_server YAML file and the image it names.
+
+    ``origin`` is the world pose of the lower-left pixel; image row 0 is the top of the
+    map. Raises MapFormatError naming the file and key for anything invalid.
+    """
+    path = Path(yaml_path)
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise MapFormatError(f"{path}: file not found") from None
+    except yaml.YAMLError as exc:
+        raise MapFormatError(f"{path}: not valid YAML: {exc}".splitlines()[0]) from None
+    if not isinstance(doc, dict):
+        raise MapFormatError(f"{path}: expected a YAML mapping with keys image, resolution, origin")
+    unknown = sorted(set(doc) - _KNOWN_KEYS)
+    if unknown:
+        raise MapFormatError(f"{path}: unknown key '{unknown[0]}'; known keys are {sorted(_KNOWN_KEYS)}")
+    image = doc.get("image")
+    if not isinstance(image, str) or not image:
+        raise MapFormatError(f"{path}: key 'image' must name the map image file")
+    resolution_m = _number(path, doc, "resolution")
+    if resolution_m <= 0.0:
+        raise MapFormatError(f"{path}: key 'resolution' must be positive metres per pixel")
+    origin_xy = _origin(path, doc)
+    params = _threshold_params(path, doc)
+    image_path = (path.parent / image).resolve()
+    if not image_path.is_file():
+        raise MapFormatError(f"{path}: key 'image': file {image_path} not found")
+    shades = read_grey_image(image_path)
+    spec = GridSpec(shades.shape[0], shades.shape[1], resolution_m, *origin_xy)
+    return grid_from_shades(shades, spec, params)

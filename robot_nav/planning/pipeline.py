@@ -1,0 +1,64 @@
+"""Plan, post-process and measure in one call: what the CLI, the benchmark and the
+simulated runs share."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.planning.metrics import PathMetrics, path_metrics
+from robot_nav.planning.postprocess import Path, optimise_nodes, turning_points
+from robot_nav.planning.registry import PlannerConfig, make_planner
+from robot_nav.planning.result import PlanResult
+
+Cell = tuple[int, int]
+
+
+@dataclass(frozen=True, eq=False)
+class PlannedRoute:
+    """A plan with its key points, its optimised polyline and the metrics of both.
+
+    ``path`` is the optimised polyline when smoothing was asked for, else the polyline
+    through the grid path's cell centres.
+    """
+
+    plan: PlanResult
+    key_indices: object
+    path: Path
+    grid_metrics: PathMetrics
+    path_metrics: PathMetrics
+
+    @property
+    def grid_turns(self) -> int:
+        """Turning points of the grid path (direction changes)."""
+        return self.grid_metrics.turns
+
+
+def plan_route(
+    grid: InflatedGrid,
+    start_cell: Cell,
+    goal_cell: Cell,
+    config: PlannerConfig | str = "improved_astar",
+    smooth: bool = True,
+) -> PlannedRoute:
+    """Plan with the configured method, then run turning-point evaluation and (if
+    ``smooth``) node optimisation.
+
+    Raises the planner's errors (OutOfBounds, StartOccupied, GoalOccupied, NoPathFound)
+    and UnknownName for a bad method or heuristic.
+    """
+    plan = make_planner(config).plan(grid, start_cell, goal_cell)
+    keys = turning_points(plan.cells)
+    grid_path = Path.from_cells(grid.spec, plan.cells)
+    if smooth:
+        kept = optimise_nodes(grid, plan.cells, keys)
+        path = Path.from_cells(grid.spec, plan.cells[kept])
+    else:
+        path = grid_path
+    return PlannedRoute(
+        plan=plan,
+        key_indices=keys,
+        path=path,
+        grid_metrics=path_metrics(grid, grid_path.points_m),
+        path_metrics=path_metrics(grid, path.points_m),
+    )

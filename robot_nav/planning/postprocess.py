@@ -1,0 +1,125 @@
+"""Path post-processing of the paper's section 3: turning-point evaluation and node
+optimisation, turning a grid path into a shorter waypoint polyline."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.occupancy import GridSpec
+from robot_nav.planning.result import PlanResult
+
+
+@dataclass(frozen=True, eq=False)
+class Path:
+    """A waypoint polyline in world coordinates: ``points_m`` is (N, 2) of (x, y)."""
+
+    points_m: np.ndarray
+
+    @property
+    def length_m(self) -> float:
+        """Total length in metres."""
+        if len(self.points_m) < 2:
+            return 0.0
+        return float(np.linalg.norm(np.diff(self.points_m, axis=0), axis=1).sum())
+
+    @classmethod
+    def from_cells(cls, spec: GridSpec, cells_rc: np.ndarray) -> Path:
+        """The polyline through the centres of the given (row, col) cells."""
+        return cls(spec.cells_to_world(cells_rc))
+
+
+def turning_points(cells: np.ndarray) -> np.ndarray:
+    """Indices of the key points of a cell path: the start, every cell where the step
+    direction changes, and the goal (equation 3 of the paper)."""
+    cells = np.asarray(cells, dtype=np.int64)
+    if len(cells) <= 2:
+        return np.arange(len(cells))
+    steps = np.diff(cells, axis=0)
+    changes = np.flatnonzero(np.any(steps[1:] != steps[:-1], axis=1)) + 1
+    return np.concatenate([[0], changes, [len(cells) - 1]])
+
+
+@numba.njit(cache=True)
+def segment_is_free(free: np.ndarray, row0: int, col0: int, row1: int, col1: int) -> bool:
+    """True if the straight segment between the centres of two cells touches only free
+    cells. Exact grid traversal; where the segment passes through a cell corner, both
+    cells beside the corner must be free too (the no-corner-cutting rule)."""
+    dcol = abs(col1 - col0)
+    drow = abs(row1 - row0)
+    step_col = 1 if col1 > col0 else -1
+    step_row = 1 if row1 > row0 else -1
+    row, col = row0, col0
+    if not free[row, col]:
+        return False
+    crossed_cols = 0
+    crossed_rows = 0
+    while crossed_cols < dcol or crossed_rows < drow:
+        # compare when the segment next crosses a vertical and a horizontal cell edge
+        decision = (1 + 2 * crossed_cols) * drow - (1 + 2 * crossed_rows) * dcol
+        if decision == 0:
+            if not free[row, col + step_col] or not free[row + step_row, col]:
+                return False
+            col += step_col
+            row += step_row
+            crossed_cols += 1
+            crossed_rows += 1
+        elif decision < 0:
+            col += step_col
+            crossed_cols += 1
+        else:
+            row += step_row
+            crossed_rows += 1
+        if not free[row, col]:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def _farthest_visible(free: np.ndarray, key_cells: np.ndarray) -> np.ndarray:
+    kept = np.empty(key_cells.shape[0], dtype=np.int64)
+    count = 0
+    current = 0
+    kept[count] = 0
+    count += 1
+    last = key_cells.shape[0] - 1
+    while current < last:
+        chosen = current + 1
+        for candidate in range(last, current + 1, -1):
+            if segment_is_free(
+                free, key_cells[current, 0], key_cells[current, 1],
+                key_cells[candidate, 0], key_cells[candidate, 1],
+            ):
+                chosen = candidate
+                break
+        kept[count] = chosen
+        count += 1
+        current = chosen
+    return kept[:count]
+
+
+def optimise_nodes(grid: InflatedGrid, cells: np.ndarray, key_indices: np.ndarray) -> np.ndarray:
+    """Node optimisation: from each kept key point, jump to the farthest later key
+    point that a straight, free segment reaches. Returns the kept indices into
+    ``cells`` (start and goal always kept).
+
+    Consecutive key points are joined by a straight run of the grid path, so a jump of
+    one is always free; a straight segment is never longer than the grid path between
+    its ends, so the result is never longer than the path.
+    """
+    cells = np.asarray(cells, dtype=np.int64)
+    key_indices = np.asarray(key_indices, dtype=np.int64)
+    if len(key_indices) <= 2:
+        return key_indices
+    kept = _farthest_visible(grid.traversable, np.ascontiguousarray(cells[key_indices]))
+    return key_indices[kept]
+
+
+def smooth_path(grid: InflatedGrid, plan: PlanResult) -> Path:
+    """The optimised waypoint polyline of a plan, in world coordinates."""
+    keys = turning_points(plan.cells)
+    kept = optimise_nodes(grid, plan.cells, keys)
+    return Path.from_cells(grid.spec, plan.cells[kept])

@@ -1,0 +1,44 @@
+"""What every planner returns."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot_nav.grid.occupancy import GridSpec
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """A grid path and how it was found.
+
+    ``cells`` is an (N, 2) array of (row, col), start first and goal last, each a
+    neighbour of the one before. ``nodes_expanded`` counts nodes taken off an open list
+    and expanded (re-expansions included); ``expansions[row, col]`` counts them per cell.
+    ``time_s`` is the wall time of the search itself.
+    """
+
+    method: str
+    heuristic: str
+    cells: np.ndarray
+    length_cells: float
+    length_m: float
+    nodes_expanded: int
+    expansions: np.ndarray
+    time_s: float
+
+    def world_points(self, spec: GridSpec) -> np.ndarray:
+        """The path's cell centres as an (N, 2) array of world (x, y) in metres."""
+        return spec.cells_to_world(self.cells)
+
+
+def cell_path_length(cells: np.ndarray) -> float:
+    """Length in cells of a path of neighbouring cells: 1 per straight step and
+    sqrt(2) per diagonal one."""
+    if len(cells) < 2:
+        return 0.0
+    steps = np.abs(np.diff(np.asarray(cells, dtype=np.int64), axis=0))
+    diagonal = int(np.count_nonzero((steps[:, 0] == 1) & (steps[:, 1] == 1)))
+    return (len(steps) - diagonal) + diagonal * math.sqrt(2.0)
