@@ -4,8 +4,8 @@ Cells are flat indices ``row * cols + col``. Open lists are binary heaps keyed o
 ``(f, -g)`` (lowest f first, deeper node first on ties) with lazy deletion: an entry is
 stale when its g no longer equals the node's best g or the node is closed, and stale
 entries are dropped without counting as expansions. A closed node is reopened when a
-cheaper way to it is found, so an admissible but inconsistent heuristic still yields an
-optimal path; the per-cell expansion count records re-expansions.
+cheaper way to it (by more than COST_EPSILON) is found, so an admissible but
+inconsistent heuristic still yields an optimal path; the per-cell expansion count records re-expansions.
 """
 
 from __future__ import annotations
@@ -23,6 +23,9 @@ HEURISTIC_CHEBYSHEV = 4
 HEURISTIC_LINE_EUCLIDEAN = 5
 
 SQRT2 = math.sqrt(2.0)
+COST_EPSILON = 1e-9
+"""A new g must beat the old one by more than this: sums of 1 and sqrt(2) taken in
+different orders differ in the last bits, and such a tie is not a cheaper path."""
 _DROWS = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
 _DCOLS = np.array([1, 0, -1, 0, 1, -1, 1, -1], dtype=np.int64)
 
@@ -281,7 +284,7 @@ def best_first_search(
                 g_new = g_node + SQRT2
             else:
                 g_new = g_node + 1.0
-            if g_new >= best_g[neighbour]:
+            if g_new >= best_g[neighbour] - COST_EPSILON:
                 continue
             best_g[neighbour] = g_new
             parent_step[neighbour] = direction
@@ -387,7 +390,7 @@ def bidirectional_search(
             neighbour = (row + drow) * cols + col + dcol
             step = SQRT2 if direction >= 4 else 1.0
             g_new = g_node + step
-            if g_new >= best_g[side, neighbour]:
+            if g_new >= best_g[side, neighbour] - COST_EPSILON:
                 continue
             best_g[side, neighbour] = g_new
             parent[side, neighbour] = node

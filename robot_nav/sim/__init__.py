@@ -1,0 +1,1 @@
+"""Simulation: composing scene and robot, headless runs, monitors and results."""

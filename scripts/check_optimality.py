@@ -1,0 +1,52 @@
+"""Check that Dijkstra, A* (octile) and bidirectional A* (octile) match the MovingAI
+optimum on every problem of every map in ../shared/data/movingai/, and record the counts
+in docs/results.md.
+
+    python scripts/check_optimality.py [--methods ...]
+
+A length matches when it is within 1e-6 (relative) of the .scen optimum, or within the
+precision the .scen prints it with (arena.map.scen prints five decimals).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from _results import SHARED_DATA, machine_line, replace_section
+
+from robot_nav.grid import inflate, load_movingai_map, load_movingai_scen
+from robot_nav.planning import parse_method_label
+from robot_nav.planning.benchmark import run_benchmark, summarise
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--methods", default="dijkstra,astar:octile,bidirectional_astar:octile")
+    args = parser.parse_args()
+    configs = [parse_method_label(label) for label in args.methods.split(",")]
+    lines = [
+        f"`python scripts/check_optimality.py`; {machine_line()}.", "",
+        "| map | problems | " + " | ".join(c.label for c in configs) + " | wall s |",
+        "|---|---:|" + "---:|" * len(configs) + "---:|",
+    ]
+    all_ok = True
+    for map_path in sorted((SHARED_DATA / "movingai").glob("*/*.map")):
+        grid = load_movingai_map(map_path)
+        problems = load_movingai_scen(map_path.with_name(map_path.name + ".scen"), grid)
+        begin = time.perf_counter()
+        summaries = summarise(run_benchmark(inflate(grid, 0.0), problems, configs))
+        cells = []
+        for summary in summaries:
+            all_ok &= summary.optimal_count == len(problems)
+            cells.append(f"{summary.optimal_count}/{len(problems)} optimal")
+        lines.append(f"| {map_path.parent.name}/{map_path.name} | {len(problems)} | " + " | ".join(cells)
+                     + f" | {time.perf_counter() - begin:.0f} |")
+        print(lines[-1], flush=True)
+    replace_section("optimality", "\n".join(lines))
+    return 0 if all_ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
