@@ -27,12 +27,17 @@
     <geom name="wall_south_offices" class="wall" size="0.05 2.0 1.4" pos="4 2.0 1.4"/>
     <geom name="wall_south_open" class="wall" size="0.05 2.0 1.4" pos="8 2.0 1.4"/>
     <geom name="wall_north_offices" class="wall" size="0.05 2.0 1.4" pos="6 8.0 1.4"/>
-    <!-- meeting room x 12-16 north of the corridor, glass wall with a 0.9 m door at y 6 -->
+    <!-- meeting room x 12-16 north of the corridor, glass wall with a 0.9 m door at x 13.0-13.9 -->
     <geom name="wall_meeting_west" class="wall" size="0.05 2.0 1.4" pos="12 8.0 1.4"/>
     <geom name="wall_meeting_south_a" type="box" size="0.5 0.05 1.4" pos="12.5 6 1.4" material="glass"/>
-    <geom name="wall_meeting_south_b" type="box" size="1.55 0.05 1.4" pos="14.45 6 1.4" material="glass"/>
+    <geom name="wall_meeting_south_b" type="box" size="1.05 0.05 1.4" pos="14.95 6 1.4" material="glass"/>
+    <!-- a locked server closet in the south-east corner: walls all round, no door -->
+    <geom name="closet_west" class="wall" size="0.05 0.85 1.4" pos="14.4 3.2 1.4" material="wall_accent"/>
+    <geom name="closet_south" class="wall" size="0.75 0.05 1.4" pos="15.2 2.4 1.4" material="wall_accent"/>
+    <geom name="closet_north" class="wall" size="0.75 0.05 1.4" pos="15.2 4.0 1.4" material="wall_accent"/>
     <!-- kitchenette x 12-16 south of the corridor, open to it -->
     <geom name="kitchenette_counter" type="box" size="1.8 0.3 0.45" pos="14 0.35 0.45" material="white"/>
+    <geom name="server_rack" type="box" size="0.3 0.3 1.0" pos="15.6 3.55 1.0" rgba="0.1 0.1 0.12 1"/>
 
     <!-- round columns along the corridor -->
     <geom name="column_1" type="cylinder" size="0.2 1.4" pos="4 5 1.4" material="white"/>

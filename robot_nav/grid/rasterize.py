@@ -36,10 +36,19 @@ class HeightBand:
 
 @dataclass(frozen=True)
 class RasterParams:
-    """Grid resolution and the free border added around the scene's extent."""
+    """Grid resolution, the free border added around the scene's extent, and
+    supersampling: each cell is tested at ``supersample`` x ``supersample`` evenly spaced
+    points (its sub-cell centres) and is occupied if any point is, so obstacles thinner
+    than a cell (chair legs) are not lost between cell centres. ``supersample = 1``
+    tests the cell centre only."""
 
     resolution_m: float = 0.05
     border_m: float = 0.5
+    supersample: int = 3
+
+    def __post_init__(self) -> None:
+        if self.supersample < 1:
+            raise SceneError(f"supersample must be >= 1, got {self.supersample}")
 
 
 def geom_shape(model: mujoco.MjModel, data: mujoco.MjData, geom_id: int) -> Shape:
@@ -103,8 +112,16 @@ def grid_spec_for(extent: tuple[float, float, float, float], params: RasterParam
     return GridSpec(rows, cols, res, x0, y0)
 
 
-def rasterize_shapes(shapes: Sequence[Shape], spec: GridSpec, band: HeightBand) -> OccupancyGrid:
-    """Mark every cell whose centre's vertical line meets a shape inside the band."""
+def rasterize_shapes(shapes: Sequence[Shape], spec: GridSpec, band: HeightBand, supersample: int = 1) -> OccupancyGrid:
+    """Mark every cell with a test point whose vertical line meets a shape inside the
+    band; the test points are the centres of the cell's ``supersample`` squared
+    sub-cells (the cell centre alone when 1)."""
+    if supersample > 1:
+        fine_spec = GridSpec(spec.rows * supersample, spec.cols * supersample,
+                             spec.resolution_m / supersample, spec.origin_x_m, spec.origin_y_m)
+        fine = rasterize_shapes(shapes, fine_spec, band).occupied
+        coarse = fine.reshape(spec.rows, supersample, spec.cols, supersample).any(axis=(1, 3))
+        return OccupancyGrid.from_masks(spec, coarse)
     occupied = np.zeros(spec.shape, dtype=bool)
     res = spec.resolution_m
     for shape in shapes:
@@ -144,4 +161,4 @@ def rasterize_model(
     all_shapes = [geom_shape(model, data, g) for g in obstacle_geoms(model, excluded, include_unmapped=True)]
     spec = grid_spec_for(scene_extent(all_shapes), params)
     mapped = [geom_shape(model, data, g) for g in obstacle_geoms(model, excluded)]
-    return rasterize_shapes(mapped, spec, band)
+    return rasterize_shapes(mapped, spec, band, params.supersample)

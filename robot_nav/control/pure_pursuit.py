@@ -1,0 +1,222 @@
+"""Pure pursuit with Nav2-style regulation.
+
+The geometry lives in pure functions (projection onto the path, the lookahead point,
+curvature, speed regulation, rate limits); :class:`PurePursuitController` strings them
+together and keeps the little state a controller needs (progress along the path and
+the last command, for acceleration limits).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot_nav.control.base import VelocityCommand
+from robot_nav.errors import ParameterError
+from robot_nav.geometry import Pose2D, wrap_angle
+
+
+@dataclass(frozen=True)
+class PurePursuitParams:
+    """Parameters of the pure-pursuit controller.
+
+    Lookahead: fixed ``lookahead_m``, or, if ``lookahead_time_s`` is set, the current
+    speed times that time clamped to [``min_lookahead_m``, ``max_lookahead_m``].
+    Speed: at most ``max_speed_mps``; scaled by ``turn_radius / min_turn_radius_m`` on
+    curves tighter than ``min_turn_radius_m``; scaled by ``distance / approach_distance_m``
+    near the goal (never below ``min_approach_speed_mps``). The robot turns in place
+    while the heading error to the lookahead point exceeds ``rotate_threshold_rad``.
+    Corners: where the path turns by more than ``corner_angle_rad`` at the next vertex,
+    the lookahead shrinks to the distance to that vertex (not below
+    ``min_corner_lookahead_m``), so the robot drives to the corner instead of cutting it.
+    """
+
+    lookahead_m: float = 0.5
+    lookahead_time_s: float | None = None
+    min_lookahead_m: float = 0.3
+    max_lookahead_m: float = 0.9
+    max_speed_mps: float = 0.5
+    max_angular_speed_radps: float = 1.5
+    max_linear_accel_mps2: float = 0.8
+    max_angular_accel_radps2: float = 4.0
+    min_turn_radius_m: float = 0.8
+    approach_distance_m: float = 0.6
+    min_approach_speed_mps: float = 0.05
+    rotate_threshold_rad: float = 0.9
+    rotate_gain: float = 2.0
+    corner_angle_rad: float = 0.35
+    min_corner_lookahead_m: float = 0.12
+
+    def __post_init__(self) -> None:
+        positive = ("lookahead_m", "min_lookahead_m", "max_lookahead_m", "max_speed_mps", "min_corner_lookahead_m",
+                    "max_angular_speed_radps", "max_linear_accel_mps2", "max_angular_accel_radps2",
+                    "approach_distance_m", "rotate_gain")
+        for name in positive:
+            value = getattr(self, name)
+            if not (value > 0.0 and math.isfinite(value)):
+                raise ParameterError(f"controller {name} must be a positive number, got {value}")
+        if self.min_lookahead_m > self.max_lookahead_m:
+            raise ParameterError("controller min_lookahead_m must not exceed max_lookahead_m")
+        if self.lookahead_time_s is not None and not self.lookahead_time_s > 0.0:
+            raise ParameterError(f"controller lookahead_time_s must be positive, got {self.lookahead_time_s}")
+
+
+def project_onto_path(points: np.ndarray, x_m: float, y_m: float, first_segment: int = 0) -> tuple[int, float]:
+    """The segment index and fraction (0..1) of the point of ``points[first_segment:]``
+    nearest to (x, y)."""
+    begin = points[first_segment:-1]
+    end = points[first_segment + 1 :]
+    delta = end - begin
+    length_sq = np.einsum("ij,ij->i", delta, delta)
+    offset = np.array([x_m, y_m]) - begin
+    fraction = np.clip(np.einsum("ij,ij->i", offset, delta) / np.maximum(length_sq, 1e-18), 0.0, 1.0)
+    nearest = begin + fraction[:, None] * delta
+    distance_sq = np.einsum("ij,ij->i", nearest - [x_m, y_m], nearest - [x_m, y_m])
+    best = int(np.argmin(distance_sq))
+    return first_segment + best, float(fraction[best])
+
+
+def lookahead_point(points: np.ndarray, segment: int, fraction: float, x_m: float, y_m: float,
+                    lookahead_m: float) -> np.ndarray:
+    """The first point on the path after the projection (segment, fraction) that lies
+    ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
+    centre = np.array([x_m, y_m])
+    start = points[segment] + fraction * (points[segment + 1] - points[segment])
+    for index in range(segment, len(points) - 1):
+        begin = start if index == segment else points[index]
+        end = points[index + 1]
+        delta = end - begin
+        offset = begin - centre
+        a = float(delta @ delta)
+        if a < 1e-18:
+            continue
+        b = 2.0 * float(offset @ delta)
+        c = float(offset @ offset) - lookahead_m * lookahead_m
+        disc = b * b - 4.0 * a * c
+        if disc < 0.0:
+            continue
+        t = (-b + math.sqrt(disc)) / (2.0 * a)  # the exit of the circle along the segment
+        if 0.0 <= t <= 1.0:
+            return begin + t * delta
+    return points[-1].copy()
+
+
+def turn_angles(points: np.ndarray) -> np.ndarray:
+    """Absolute turn (rad) at every vertex of a polyline; 0 at both ends."""
+    angles = np.zeros(len(points))
+    if len(points) < 3:
+        return angles
+    segments = np.diff(points, axis=0)
+    headings = np.arctan2(segments[:, 1], segments[:, 0])
+    angles[1:-1] = np.abs((np.diff(headings) + np.pi) % (2.0 * np.pi) - np.pi)
+    return angles
+
+
+def corner_limited_lookahead(points: np.ndarray, angles: np.ndarray, segment: int, x_m: float, y_m: float,
+                             lookahead_m: float, params: PurePursuitParams) -> float:
+    """``lookahead_m``, shortened to the distance to the next vertex when that vertex is a
+    corner sharper than ``params.corner_angle_rad``."""
+    vertex = segment + 1
+    if vertex >= len(points) - 1 or angles[vertex] <= params.corner_angle_rad:
+        return lookahead_m
+    to_vertex = math.hypot(points[vertex, 0] - x_m, points[vertex, 1] - y_m)
+    return max(params.min_corner_lookahead_m, min(lookahead_m, to_vertex))
+
+
+def to_robot_frame(pose: Pose2D, point: np.ndarray) -> tuple[float, float]:
+    """World point expressed in the robot frame (x forward, y left)."""
+    dx, dy = point[0] - pose.x_m, point[1] - pose.y_m
+    cos_yaw, sin_yaw = math.cos(pose.yaw_rad), math.sin(pose.yaw_rad)
+    return (cos_yaw * dx + sin_yaw * dy, -sin_yaw * dx + cos_yaw * dy)
+
+
+def curvature(x_m: float, y_m: float) -> float:
+    """Pure-pursuit curvature ``2 y / L^2`` towards a robot-frame point (x, y)."""
+    distance_sq = x_m * x_m + y_m * y_m
+    return 0.0 if distance_sq < 1e-18 else 2.0 * y_m / distance_sq
+
+
+def regulated_speed(kappa: float, distance_to_goal_m: float, params: PurePursuitParams) -> float:
+    """Linear speed after the curvature and approach regulations."""
+    speed = params.max_speed_mps
+    radius = math.inf if abs(kappa) < 1e-9 else 1.0 / abs(kappa)
+    if radius < params.min_turn_radius_m:
+        speed *= radius / params.min_turn_radius_m
+    if distance_to_goal_m < params.approach_distance_m:
+        speed *= distance_to_goal_m / params.approach_distance_m
+    return max(speed, params.min_approach_speed_mps)
+
+
+def rate_limited(target: float, current: float, max_rate: float, dt_s: float) -> float:
+    """``target`` moved towards from ``current`` by at most ``max_rate * dt_s``."""
+    step = max_rate * dt_s
+    return current + min(max(target - current, -step), step)
+
+
+def lookahead_distance(params: PurePursuitParams, speed_mps: float) -> float:
+    """Fixed or velocity-scaled lookahead distance."""
+    if params.lookahead_time_s is None:
+        return params.lookahead_m
+    return min(max(abs(speed_mps) * params.lookahead_time_s, params.min_lookahead_m), params.max_lookahead_m)
+
+
+class PurePursuitController:
+    """Follows a polyline with regulated pure pursuit. See :class:`PurePursuitParams`."""
+
+    def __init__(self, params: PurePursuitParams | None = None) -> None:
+        self.params = params or PurePursuitParams()
+        self._points = np.zeros((0, 2))
+        self._angles = np.zeros(0)
+        self._segment = 0
+        self._last = VelocityCommand(0.0, 0.0)
+
+    def reset(self, path_points_m: np.ndarray) -> None:
+        """Start following ``path_points_m`` ((N, 2), N >= 1) from its beginning."""
+        points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
+        if len(points) == 1:
+            points = np.vstack([points, points])
+        self._points = points
+        self._angles = turn_angles(points)
+        self._segment = 0
+        self._last = VelocityCommand(0.0, 0.0)
+
+    def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
+        window_end = min(len(self._points), self._segment + 8)
+        segment, fraction = project_onto_path(self._points[: window_end + 1], pose.x_m, pose.y_m, self._segment)
+        self._segment = min(segment, len(self._points) - 2)
+        lookahead = corner_limited_lookahead(
+            self._points, self._angles, self._segment, pose.x_m, pose.y_m,
+            lookahead_distance(self.params, self._last.linear_mps), self.params,
+        )
+        target = lookahead_point(self._points, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
+        goal = self._points[-1]
+        return target, math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
+
+    def command(self, pose: Pose2D, dt_s: float) -> VelocityCommand:
+        """The rate-limited command for the next ``dt_s`` seconds."""
+        params = self.params
+        target, distance_to_goal = self._target(pose)
+        local_x, local_y = to_robot_frame(pose, target)
+        heading_error = math.atan2(local_y, local_x)
+        if abs(heading_error) > params.rotate_threshold_rad:
+            linear = 0.0
+            angular = math.copysign(min(params.max_angular_speed_radps, params.rotate_gain * abs(heading_error)),
+                                    heading_error)
+        else:
+            kappa = curvature(local_x, local_y)
+            linear = regulated_speed(kappa, distance_to_goal, params)
+            angular = linear * kappa
+            if abs(angular) > params.max_angular_speed_radps:
+                scale = params.max_angular_speed_radps / abs(angular)
+                linear, angular = linear * scale, angular * scale
+        linear = rate_limited(linear, self._last.linear_mps, params.max_linear_accel_mps2, dt_s)
+        angular = rate_limited(angular, self._last.angular_radps, params.max_angular_accel_radps2, dt_s)
+        self._last = VelocityCommand(linear, angular)
+        return self._last
+
+
+def heading_error_to(pose: Pose2D, point: np.ndarray) -> float:
+    """Signed angle (rad) from the robot's heading to ``point``."""
+    return wrap_angle(math.atan2(point[1] - pose.y_m, point[0] - pose.x_m) - pose.yaw_rad)

@@ -1,0 +1,149 @@
+"""Monitors that watch every physics step: collisions, arrival and numerical health."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from robot_nav.grid.shapes import ShapeType
+from robot_nav.sim.scene import ComposedScene
+
+
+@dataclass(frozen=True)
+class CollisionEvent:
+    """The start of a contact between a robot geom and a non-floor geom."""
+
+    time_s: float
+    x_m: float
+    y_m: float
+    robot_geom: str
+    other_geom: str
+    other_body: str
+    penetration_m: float
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return {
+            "time_s": self.time_s, "position": [self.x_m, self.y_m], "robot_geom": self.robot_geom,
+            "other_geom": self.other_geom, "other_body": self.other_body, "penetration_m": self.penetration_m,
+        }
+
+
+class CollisionMonitor:
+    """Logs a :class:`CollisionEvent` when a robot/obstacle geom pair starts touching.
+
+    A pair that stays in contact is logged once; it is logged again only after it
+    separated. Contact sets repeat from step to step (the wheels on the floor), so the
+    classification of a set of contacts is memoised on its raw bytes.
+    """
+
+    _CACHE_LIMIT = 4096
+
+    def __init__(self, scene: ComposedScene) -> None:
+        model = scene.model
+        robot = np.zeros(model.ngeom, dtype=bool)
+        robot[scene.robot_geom_ids()] = True
+        floor = model.geom_type == ShapeType.PLANE
+        obstacle = ~robot & ~floor
+        self._collides = (robot[:, None] & obstacle[None, :]) | (obstacle[:, None] & robot[None, :])
+        self._robot = robot
+        self._model = model
+        self._base = scene.base_body_id
+        self._active: set[tuple[int, int]] = set()
+        self._cache: dict[bytes, bool] = {}
+
+    def _touching(self, data: mujoco.MjData) -> dict[tuple[int, int], float]:
+        count = data.ncon
+        if count == 0:
+            return {}
+        geoms = data.contact.geom[:count]
+        key = geoms.tobytes()
+        any_hit = self._cache.get(key)
+        if any_hit is None:
+            any_hit = bool(self._collides[geoms[:, 0], geoms[:, 1]].any())
+            if len(self._cache) > self._CACHE_LIMIT:
+                self._cache.clear()
+            self._cache[key] = any_hit
+        if not any_hit:
+            return {}
+        pairs: dict[tuple[int, int], float] = {}
+        dists = data.contact.dist[:count]
+        for (first, second), dist in zip(geoms.tolist(), dists.tolist(), strict=True):
+            if self._collides[first, second]:
+                pair = (first, second) if self._robot[first] else (second, first)
+                pairs[pair] = max(pairs.get(pair, 0.0), -dist)
+        return pairs
+
+    def check(self, data: mujoco.MjData) -> list[CollisionEvent]:
+        """New collision events at the current step (usually none)."""
+        touching = self._touching(data)
+        if not touching and not self._active:
+            return []
+        new = [pair for pair in touching if pair not in self._active]
+        self._active = set(touching)
+        events = []
+        model = self._model
+        for robot_geom, other_geom in sorted(new):
+            other_body = int(model.geom_bodyid[other_geom])
+            events.append(CollisionEvent(
+                time_s=float(data.time),
+                x_m=float(data.xpos[self._base, 0]),
+                y_m=float(data.xpos[self._base, 1]),
+                robot_geom=model.geom(robot_geom).name,
+                other_geom=model.geom(other_geom).name or f"geom {other_geom}",
+                other_body=model.body(other_body).name or ("world" if other_body == 0 else f"body {other_body}"),
+                penetration_m=float(touching[(robot_geom, other_geom)]),
+            ))
+        return events
+
+
+class GoalMonitor:
+    """True from the first step at which the base is within the goal tolerance."""
+
+    def __init__(self, scene: ComposedScene, goal_xy_m: tuple[float, float], tolerance_m: float) -> None:
+        self._base = scene.base_body_id
+        self._goal_x, self._goal_y = goal_xy_m
+        self._tolerance_sq = tolerance_m * tolerance_m
+
+    def reached(self, data: mujoco.MjData) -> bool:
+        """Whether the base is within tolerance now."""
+        position = data.xpos[self._base]
+        dx = position[0] - self._goal_x
+        dy = position[1] - self._goal_y
+        return dx * dx + dy * dy <= self._tolerance_sq
+
+
+_WARNINGS = {
+    mujoco.mjtWarning.mjWARN_BADQACC: "bad acceleration (NaN or huge) in the physics",
+    mujoco.mjtWarning.mjWARN_BADQVEL: "bad velocity (NaN or huge) in the physics",
+    mujoco.mjtWarning.mjWARN_BADQPOS: "bad position (NaN or huge) in the physics",
+    mujoco.mjtWarning.mjWARN_CONTACTFULL: "contact buffer full",
+    mujoco.mjtWarning.mjWARN_CNSTRFULL: "constraint buffer full",
+}
+
+
+class StabilityMonitor:
+    """Reports the first MuJoCo warning or non-finite state as an error message."""
+
+    def __init__(self) -> None:
+        self._seen = {warning: 0 for warning in _WARNINGS}
+
+    def problem(self, data: mujoco.MjData) -> str | None:
+        """A message if the simulation became unstable since the last call, else None."""
+        for warning, meaning in _WARNINGS.items():
+            count = int(data.warning[warning].number)
+            if count > self._seen[warning]:
+                self._seen[warning] = count
+                return f"MuJoCo warning {warning.name}: {meaning} at t = {data.time:.3f} s"
+        if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+            return f"non-finite state at t = {data.time:.3f} s"
+        return None
+
+
+def yaw_of(quat_wxyz: np.ndarray) -> float:
+    """Heading (rad) of a body from its world quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in quat_wxyz)
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))

@@ -1,0 +1,116 @@
+"""The result of a run, its JSON and its trajectory CSV."""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from robot_nav.geometry import Pose2D
+from robot_nav.sim.monitors import CollisionEvent
+
+TRAJECTORY_COLUMNS = ("time_s", "x_m", "y_m", "yaw_rad", "v_mps", "omega_radps")
+WALL_CLOCK_FIELDS = ("wall_time_s", "plan.time_s", "rasterize_time_s")
+"""Fields that measure wall time; everything else in a result is deterministic."""
+
+
+@dataclass(frozen=True)
+class PlanSummary:
+    """What the run's planner did (lengths in metres)."""
+
+    method: str
+    heuristic: str
+    nodes: int
+    time_s: float
+    length_m: float
+    turns: int
+    smoothed_length_m: float
+    smoothed_turns: int
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return dict(self.__dict__)
+
+
+@dataclass(frozen=True, eq=False)
+class RunResult:
+    """Everything a run produced. ``trajectory`` is (N, 6) with TRAJECTORY_COLUMNS."""
+
+    scenario: str
+    outcome: str
+    expected: str
+    arrival_time_s: float | None
+    sim_time_s: float
+    wall_time_s: float
+    collisions: tuple[CollisionEvent, ...]
+    plan: PlanSummary | None
+    distance_travelled_m: float
+    min_clearance_m: float | None
+    final_pose: Pose2D
+    error: str | None
+    scene: str
+    start: Pose2D
+    goal_xy_m: tuple[float, float]
+    footprint_radius_m: float
+    inflation_radius_m: float
+    rasterize_time_s: float
+    planned_cells_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    path_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    trajectory: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+
+    @property
+    def passed(self) -> bool:
+        """True when the outcome is the one the scenario expects."""
+        return self.outcome == self.expected
+
+    def to_dict(self) -> dict[str, object]:
+        """The result file's content."""
+        return {
+            "scenario": self.scenario,
+            "outcome": self.outcome,
+            "expected": self.expected,
+            "passed": self.passed,
+            "arrival_time_s": self.arrival_time_s,
+            "sim_time_s": self.sim_time_s,
+            "wall_time_s": self.wall_time_s,
+            "collisions": [c.to_dict() for c in self.collisions],
+            "plan": self.plan.to_dict() if self.plan is not None else None,
+            "distance_travelled_m": self.distance_travelled_m,
+            "min_clearance_m": self.min_clearance_m,
+            "final_pose": {"x_m": self.final_pose.x_m, "y_m": self.final_pose.y_m,
+                           "yaw_rad": self.final_pose.yaw_rad},
+            "error": self.error,
+            "scene": self.scene,
+            "start": [self.start.x_m, self.start.y_m, self.start.yaw_rad],
+            "goal": list(self.goal_xy_m),
+            "footprint_radius_m": self.footprint_radius_m,
+            "inflation_radius_m": self.inflation_radius_m,
+            "rasterize_time_s": self.rasterize_time_s,
+            "path_m": self.path_m.tolist(),
+        }
+
+    def write(self, folder: str | Path) -> tuple[Path, Path]:
+        """Write ``<scenario>.json`` and ``<scenario>.trajectory.csv`` into ``folder``."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        json_path = folder / f"{self.scenario}.json"
+        json_path.write_text(json.dumps(self.to_dict(), indent=2) + "\n")
+        csv_path = folder / f"{self.scenario}.trajectory.csv"
+        with csv_path.open("w", newline="") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(TRAJECTORY_COLUMNS)
+            writer.writerows([[f"{value:.6f}" for value in row] for row in self.trajectory])
+        return json_path, csv_path
+
+
+def without_wall_clock(result: dict[str, object]) -> dict[str, object]:
+    """A result dict with the wall-clock fields removed, for comparing runs."""
+    copy = json.loads(json.dumps(result))
+    copy.pop("wall_time_s", None)
+    copy.pop("rasterize_time_s", None)
+    if isinstance(copy.get("plan"), dict):
+        copy["plan"].pop("time_s", None)
+    return copy

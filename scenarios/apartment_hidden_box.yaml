@@ -1,0 +1,8 @@
+# The map is wrong: a box hidden from the planner (geom group 3) stands in the doorway
+# the plan goes through. The robot must hit it and the run must log the collision.
+scene: ../assets/scenes/apartment_hidden_box.xml
+start: [5.3, 3.6, -0.6]
+goal: [8.0, 1.6]
+controller: {lookahead: 0.4, max_speed: 0.4, goal_tolerance: 0.15}
+limits: {time: 60}
+expect: collision

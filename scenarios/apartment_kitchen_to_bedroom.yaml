@@ -1,0 +1,7 @@
+# From the kitchen counter to the bedside, through two doorways.
+scene: ../assets/scenes/apartment.xml
+start: [10.8, 1.4, 1.5708]
+goal: [1.4, 6.3]
+controller: {lookahead: 0.4, max_speed: 0.5, goal_tolerance: 0.15}
+limits: {time: 120}
+expect: reached
