@@ -1,9 +1,73 @@
-"""The ``robot-nav run`` subcommand (simulated runs)."""
+"""The ``robot-nav run`` subcommand: headless batches of scenarios."""
 
 from __future__ import annotations
 
 import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
 
 def add_run_command(subparsers: argparse._SubParsersAction) -> None:
-    """Register ``run``; filled in with the simulator."""
+    """Register ``run`` on the CLI's subparsers."""
+    run = subparsers.add_parser(
+        "run", help="run scenarios headless",
+        description="Run scenario files (or every *.yaml in folders) headless; exit 0 only if every "
+        "scenario met its 'expect'.",
+    )
+    run.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
+    run.add_argument("--out", type=Path, default=Path("results"), help="output folder (default ./results)")
+    run.add_argument("--video", action="store_true", help="also write an MP4 and a PNG per scenario")
+    run.add_argument("--camera", default="overview", help="video camera: overview, follow or both")
+    run.add_argument("--width", type=int, default=640)
+    run.add_argument("--height", type=int, default=480)
+    run.add_argument("--fps", type=float, default=20.0)
+    run.set_defaults(handler=cmd_run)
+
+
+def _progress(index: int, total: int, entry) -> None:
+    name = entry.result.scenario if entry.result is not None else entry.file.stem
+    outcome = entry.result.outcome if entry.result is not None else "invalid"
+    mark = "ok  " if entry.passed else "FAIL"
+    print(f"[{index}/{total}] {mark} {name}: {outcome}", file=sys.stderr, flush=True)
+    if entry.invalid is not None:
+        print(f"robot-nav run: error: {entry.invalid}", file=sys.stderr, flush=True)
+
+
+def format_run_table(entries: Sequence) -> str:
+    """The summary table printed after a batch."""
+    header = f"{'scenario':<34}{'expect':<11}{'outcome':<11}{'pass':<6}{'arrival s':>10}{'sim s':>8}{'wall s':>8}{'RTF':>7}{'hits':>5}"
+    lines = [header, "-" * len(header)]
+    for entry in entries:
+        r = entry.result
+        if r is None:
+            lines.append(f"{entry.file.stem:<34}{'-':<11}{'invalid':<11}{'no':<6}")
+            continue
+        arrival = f"{r.arrival_time_s:.2f}" if r.arrival_time_s is not None else "-"
+        rtf = f"{r.sim_time_s / r.wall_time_s:.0f}x" if r.wall_time_s > 0 else "-"
+        lines.append(f"{r.scenario:<34}{r.expected:<11}{r.outcome:<11}{'yes' if r.passed else 'NO':<6}"
+                     f"{arrival:>10}{r.sim_time_s:>8.2f}{r.wall_time_s:>8.2f}{rtf:>7}{len(r.collisions):>5}")
+    passed = sum(e.passed for e in entries)
+    lines.append(f"{passed}/{len(entries)} scenarios met their expectation")
+    return "\n".join(lines)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    """Run the batch and choose the exit code."""
+    from robot_nav.sim.batch import run_batch
+
+    observers = None
+    if args.video:
+        from robot_nav.render.video import VideoParams, video_observer_factory
+
+        observers = video_observer_factory(VideoParams(camera=args.camera, width=args.width,
+                                                       height=args.height, fps=args.fps))
+    entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
+    print(format_run_table(entries))
+    print(f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
+          + (", .mp4 and .png" if args.video else "") + ")")
+    if any(e.invalid is not None for e in entries):
+        return EXIT_USAGE
+    return EXIT_OK if all(e.passed for e in entries) else EXIT_FAILED

@@ -213,8 +213,8 @@ def execute(prepared: PreparedRun, observers: Sequence[StepObserver] = (), wall_
         driver._log()
     else:
         outcome = driver.drive()
-        if outcome != "error" and driver.state.collisions and outcome == "reached":
-            outcome = "collision"
+        if driver.state.collisions and outcome in ("reached", "timeout"):
+            outcome = "collision"  # with stop_on_collision off, a collision still decides the outcome
     driver.state.outcome = outcome
     for observer in observers:
         observer.on_end(prepared, driver.state)

@@ -1,0 +1,76 @@
+"""Running many scenarios: one result file each, a summary, and no scenario stopping
+the others."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from robot_nav.errors import RobotNavError
+from robot_nav.scenario import find_scenarios, load_scenario
+from robot_nav.sim.result import RunResult
+from robot_nav.sim.runner import StepObserver, execute, prepare_run
+
+
+@dataclass(frozen=True)
+class BatchEntry:
+    """One scenario of a batch: its result, or the error that kept it from running."""
+
+    file: Path
+    result: RunResult | None
+    invalid: str | None
+
+    @property
+    def passed(self) -> bool:
+        """Ran and met its expectation."""
+        return self.result is not None and self.result.passed
+
+    def to_dict(self) -> dict[str, object]:
+        """The summary.json row."""
+        if self.result is None:
+            return {"file": str(self.file), "scenario": self.file.stem, "outcome": "invalid",
+                    "passed": False, "error": self.invalid}
+        r = self.result
+        return {"file": str(self.file), "scenario": r.scenario, "outcome": r.outcome, "expected": r.expected,
+                "passed": r.passed, "arrival_time_s": r.arrival_time_s, "sim_time_s": r.sim_time_s,
+                "wall_time_s": r.wall_time_s, "collisions": len(r.collisions), "error": r.error}
+
+
+ObserverFactory = Callable[[Path], Sequence[StepObserver]]
+"""Builds the observers for one scenario (given its output folder), e.g. a video recorder."""
+
+
+def run_batch(
+    paths: Sequence[str | Path],
+    out_dir: str | Path,
+    progress: Callable[[int, int, BatchEntry], None] | None = None,
+    observers: ObserverFactory | None = None,
+) -> list[BatchEntry]:
+    """Run every scenario found in ``paths``; write ``<name>.json``,
+    ``<name>.trajectory.csv`` and ``summary.json`` into ``out_dir``.
+
+    Raises ScenarioError only when ``paths`` name nothing runnable; a scenario that is
+    invalid or fails is recorded and the batch goes on.
+    """
+    files = find_scenarios(list(paths))
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    entries: list[BatchEntry] = []
+    for index, file in enumerate(files, start=1):
+        try:
+            scenario = load_scenario(file)
+            prepared = prepare_run(scenario)
+            result = execute(prepared, observers(out) if observers is not None else ())
+            result.write(out)
+            entry = BatchEntry(file, result, None)
+        except RobotNavError as exc:
+            entry = BatchEntry(file, None, str(exc))
+        entries.append(entry)
+        if progress is not None:
+            progress(index, len(files), entry)
+    summary = {"scenarios": len(entries), "passed": sum(e.passed for e in entries),
+               "results": [e.to_dict() for e in entries]}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return entries

@@ -1,0 +1,92 @@
+"""Headless runs: every bundled scenario meets its expectation (the CI gate), runs are
+deterministic, collisions are logged once per contact, and bad inputs are typed errors."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from robot_nav.errors import ScenarioError, SceneError
+from robot_nav.geometry import Pose2D
+from robot_nav.scenario import find_scenarios, load_scenario, scenario_from_dict
+from robot_nav.sim.result import without_wall_clock
+from robot_nav.sim.runner import run_scenario
+from robot_nav.sim.scene import compose_scene, robot_geometry
+from tests.conftest import REPO_ROOT
+
+SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> None:
+    result = run_scenario(load_scenario(path))
+    assert result.passed, f"{result.scenario}: expected {result.expected}, got {result.outcome} ({result.error})"
+    if result.outcome == "reached":
+        assert result.arrival_time_s is not None and not result.collisions
+        final = result.final_pose
+        goal = result.goal_xy_m
+        assert np.hypot(final.x_m - goal[0], final.y_m - goal[1]) <= load_scenario(path).goal_tolerance_m + 1e-9
+        assert result.plan is not None and result.plan.smoothed_length_m <= result.plan.length_m + 1e-9
+    if result.outcome == "collision":
+        assert result.collisions and result.arrival_time_s is None
+    json_path, csv_path = result.write(tmp_path)
+    saved = json.loads(json_path.read_text())
+    for key in ("scenario", "outcome", "expected", "passed", "arrival_time_s", "sim_time_s", "wall_time_s",
+                "collisions", "plan", "distance_travelled_m", "min_clearance_m", "final_pose", "error"):
+        assert key in saved
+    assert csv_path.read_text().splitlines()[0] == "time_s,x_m,y_m,yaw_rad,v_mps,omega_radps"
+
+
+def test_runs_are_deterministic() -> None:
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_kitchen_to_bedroom.yaml")
+    first = without_wall_clock(run_scenario(scenario).to_dict())
+    second = without_wall_clock(run_scenario(scenario).to_dict())
+    assert first == second
+
+
+def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml")
+    stopped = run_scenario(scenario)
+    assert [c.other_geom for c in stopped.collisions] == ["hidden_moving_box"]
+    event = stopped.collisions[0]
+    assert event.time_s == pytest.approx(stopped.sim_time_s)
+    assert event.robot_geom.startswith("robot/") and event.penetration_m >= 0.0
+    continuing = run_scenario(scenario.__class__(**{**scenario.__dict__, "stop_on_collision": False,
+                                                  "time_limit_s": 12.0}))
+    assert continuing.outcome == "collision"
+    assert continuing.sim_time_s > stopped.sim_time_s
+    pairs = [(c.robot_geom, c.other_geom) for c in continuing.collisions]
+    times = [c.time_s for c in continuing.collisions]
+    assert times == sorted(times)
+    # a pair pressed against the box for seconds is not re-logged at every step
+    assert len(pairs) < 20
+
+
+def test_start_in_obstacle_is_a_scenario_error(tmp_path: Path) -> None:
+    doc = {"scene": str(REPO_ROOT / "assets" / "scenes" / "apartment.xml"), "start": [2.6, 0.6, 0.0],
+           "goal": [3.0, 7.0]}
+    with pytest.raises(ScenarioError, match="'start'.*obstacle"):
+        run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
+    doc["start"], doc["goal"] = [1.5, 2.0, 0.0], [40.0, 7.0]
+    with pytest.raises(ScenarioError, match="'goal'.*outside"):
+        run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
+
+
+def test_bad_mjcf_is_a_scene_error(tmp_path: Path) -> None:
+    scene = tmp_path / "broken.xml"
+    scene.write_text("<mujoco><worldbody><geom type='box'/></worldbody>")
+    with pytest.raises(SceneError, match="broken.xml"):
+        compose_scene(scene, None, Pose2D(0, 0, 0))
+
+
+def test_robot_dimensions_come_from_the_model() -> None:
+    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "apartment.xml", None, Pose2D(1.5, 2.0, 0.7))
+    data = scene.new_data()
+    geometry = robot_geometry(scene, data)
+    assert geometry.wheel_radius_m == pytest.approx(0.035)
+    assert geometry.track_width_m == pytest.approx(0.23)
+    assert 0.15 <= geometry.footprint_radius_m <= 0.2
+    assert geometry.top_z_m == pytest.approx(0.19) and abs(geometry.bottom_z_m) < 1e-6
+    base = data.xpos[scene.base_body_id]
+    assert base[:2] == pytest.approx([1.5, 2.0])  # the scenario's start pose placed the robot

@@ -1,0 +1,76 @@
+"""Scenario validation: every bad input is one ScenarioError naming the file and key."""
+
+from pathlib import Path
+
+import pytest
+
+from robot_nav.errors import ScenarioError
+from robot_nav.scenario import find_scenarios, load_scenario
+from tests.conftest import REPO_ROOT
+
+SCENE = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
+
+
+def write(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "case.yaml"
+    path.write_text(f"scene: {SCENE}\n" + body)
+    return path
+
+
+def test_defaults_and_relative_paths(tmp_path: Path) -> None:
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "scenes" / "s.xml").write_text(SCENE.read_text())
+    path = tmp_path / "mine.yaml"
+    path.write_text("scene: scenes/s.xml\nstart: [1, 2, 0.5]\ngoal: [3, 4]\n")
+    scenario = load_scenario(path)
+    assert scenario.name == "mine" and scenario.scene == (tmp_path / "scenes" / "s.xml").resolve()
+    assert scenario.robot is None and scenario.expect == "reached" and scenario.stop_on_collision
+    assert scenario.planner.method == "improved_astar" and scenario.smooth
+    assert scenario.grid.resolution_m == 0.05 and scenario.time_limit_s == 120.0
+    assert scenario.start.yaw_rad == 0.5 and scenario.goal_xy_m == (3.0, 4.0)
+
+
+@pytest.mark.parametrize(
+    ("body", "key"),
+    [
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncolour: red\n", "colour"),
+        ("goal: [3, 4]\n", "start"),
+        ("start: [1, 2]\ngoal: [3, 4]\n", "start"),
+        ("start: [1, 2, 0]\ngoal: [3, 'x']\n", "goal"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {method: rrt}\n", "planner.method"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {heuristic: taxicab}\n", "planner.heuristic"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {smooth: 1}\n", "planner.smooth"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {max_speed: -1}\n", "controller.max_speed"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {speed: 1}\n", "controller.speed"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ngrid: {resolution: 0}\n", "grid.resolution"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nlimits: {time: forever}\n", "limits.time"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nexpect: success\n", "expect"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nstop_on_collision: yes please\n", "stop_on_collision"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nrobot: nowhere.xml\n", "robot"),
+    ],
+)
+def test_bad_scenarios_name_file_and_key(tmp_path: Path, body: str, key: str) -> None:
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(write(tmp_path, body))
+    message = str(info.value)
+    assert "case.yaml" in message and f"'{key}'" in message and "\n" not in message
+
+
+def test_missing_scene_file_and_bad_yaml(tmp_path: Path) -> None:
+    path = tmp_path / "s.yaml"
+    path.write_text("scene: missing.xml\nstart: [0, 0, 0]\ngoal: [1, 1]\n")
+    with pytest.raises(ScenarioError, match="'scene'.*not found"):
+        load_scenario(path)
+    path.write_text("scene: [unclosed\n")
+    with pytest.raises(ScenarioError, match="not valid YAML"):
+        load_scenario(path)
+    with pytest.raises(ScenarioError, match="no such"):
+        find_scenarios([tmp_path / "nope"])
+
+
+def test_bundled_scenarios_are_valid_and_cover_three_scenes() -> None:
+    files = find_scenarios([REPO_ROOT / "scenarios"])
+    scenarios = [load_scenario(f) for f in files]
+    assert len(scenarios) >= 6
+    assert {s.scene.stem.split("_")[0] for s in scenarios} >= {"apartment", "office", "warehouse"}
+    assert any(s.expect == "collision" for s in scenarios)
