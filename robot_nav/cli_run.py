@@ -60,10 +60,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     observers = None
     if args.video:
-        from robot_nav.render.video import VideoParams, video_observer_factory
+        from robot_nav.render.video import VideoParams, check_rendering, video_observer_factory
 
-        observers = video_observer_factory(VideoParams(camera=args.camera, width=args.width,
-                                                       height=args.height, fps=args.fps))
+        params = VideoParams(camera=args.camera, width=args.width, height=args.height, fps=args.fps)
+        check_rendering()
+        observers = video_observer_factory(params)
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
     print(f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
