@@ -79,32 +79,31 @@ def segment_is_free(free: np.ndarray, row0: int, col0: int, row1: int, col1: int
 
 
 @numba.njit(cache=True)
-def _farthest_visible(free: np.ndarray, key_cells: np.ndarray) -> np.ndarray:
+def _visible_run(free: np.ndarray, key_cells: np.ndarray) -> np.ndarray:
     kept = np.empty(key_cells.shape[0], dtype=np.int64)
-    count = 0
+    kept[0] = 0
+    count = 1
     current = 0
-    kept[count] = 0
-    count += 1
     last = key_cells.shape[0] - 1
     while current < last:
-        chosen = current + 1
-        for candidate in range(last, current + 1, -1):
-            if segment_is_free(
-                free, key_cells[current, 0], key_cells[current, 1],
-                key_cells[candidate, 0], key_cells[candidate, 1],
-            ):
-                chosen = candidate
-                break
-        kept[count] = chosen
+        reach = current + 1
+        while reach < last and segment_is_free(
+            free, key_cells[current, 0], key_cells[current, 1],
+            key_cells[reach + 1, 0], key_cells[reach + 1, 1],
+        ):
+            reach += 1
+        kept[count] = reach
         count += 1
-        current = chosen
+        current = reach
     return kept[:count]
 
 
 def optimise_nodes(grid: InflatedGrid, cells: np.ndarray, key_indices: np.ndarray) -> np.ndarray:
-    """Node optimisation: from each kept key point, jump to the farthest later key
-    point that a straight, free segment reaches. Returns the kept indices into
-    ``cells`` (start and goal always kept).
+    """Node optimisation: from each kept key point, skip ahead over the following key
+    points for as long as the straight segment to the next one stays free, and keep the
+    last one reached. Returns the kept indices into ``cells`` (start and goal always
+    kept). Each key point is tried once from each kept point, so long paths with
+    thousands of key points stay fast.
 
     Consecutive key points are joined by a straight run of the grid path, so a jump of
     one is always free; a straight segment is never longer than the grid path between
@@ -114,7 +113,7 @@ def optimise_nodes(grid: InflatedGrid, cells: np.ndarray, key_indices: np.ndarra
     key_indices = np.asarray(key_indices, dtype=np.int64)
     if len(key_indices) <= 2:
         return key_indices
-    kept = _farthest_visible(grid.traversable, np.ascontiguousarray(cells[key_indices]))
+    kept = _visible_run(grid.traversable, np.ascontiguousarray(cells[key_indices]))
     return key_indices[kept]
 
 

@@ -23,13 +23,14 @@ from robot_nav.grid.rasterize import UNMAPPED_GROUP
 
 CAMERAS = ("overview", "follow", "both")
 _RGBA_GRID_PATH = (0.1, 0.35, 1.0, 0.9)
-_RGBA_SMOOTH_PATH = (0.1, 0.85, 0.2, 1.0)
+_RGBA_SMOOTH_PATH = (0.0, 1.0, 1.0, 1.0)
 _RGBA_TRAIL = (1.0, 0.5, 0.0, 1.0)
 _RGBA_GOAL = (0.0, 1.0, 0.3, 0.6)
 _RGBA_COLLISION = (1.0, 0.0, 0.0, 0.9)
 _RGBA_HIDDEN = (1.0, 0.0, 1.0, 0.3)
-PATH_OVERLAY_RGB = (25, 217, 51)
-"""The optimised path's colour in frames (before lighting): tests look for it."""
+OVERLAY_EMISSION = 0.7
+"""Overlays glow so their colours read the same under any lighting (cyan optimised path,
+blue grid path, orange trail, green goal, red collisions, magenta hidden obstacles)."""
 
 
 @dataclass(frozen=True)
@@ -80,6 +81,7 @@ def _add_geom(scene: mujoco.MjvScene, geom_type: int, size, pos, rgba, mat=None)
     mujoco.mjv_initGeom(geom, geom_type, np.asarray(size, float), np.asarray(pos, float),
                         np.eye(3).ravel() if mat is None else np.asarray(mat, float).ravel(),
                         np.asarray(rgba, np.float32))
+    geom.emission = OVERLAY_EMISSION
     scene.ngeom += 1
 
 
@@ -99,6 +101,7 @@ def _add_polyline(scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, wid
                             np.asarray(rgba, np.float32))
         mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width_m,
                              np.array([begin[0], begin[1], z_m]), np.array([end[0], end[1], z_m]))
+        geom.emission = OVERLAY_EMISSION
         scene.ngeom += 1
 
 

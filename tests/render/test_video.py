@@ -1,0 +1,139 @@
+"""Videos are rendered here, on the CPU, through EGL (Mesa)."""
+
+import ctypes.util
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import imageio.v2 as imageio
+import mujoco
+import numpy as np
+import pytest
+
+from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera
+from robot_nav.scenario import load_scenario
+from robot_nav.sim.result import without_wall_clock
+from robot_nav.sim.runner import execute, prepare_run
+from tests.conftest import REPO_ROOT
+
+SCENARIO = REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml"
+WIDTH, HEIGHT, FPS = 320, 240, 10.0
+
+
+class RobotMasks:
+    """Test observer: the robot's pixels (segmentation render, overview camera) at the
+    first and the last step."""
+
+    def __init__(self) -> None:
+        self.masks: list[np.ndarray] = []
+        self._renderer = None
+
+    def _mask(self, prepared) -> np.ndarray:
+        model = prepared.scene.model
+        if self._renderer is None:
+            self._renderer = make_renderer(model, WIDTH, HEIGHT)
+            self._renderer.enable_segmentation_rendering()
+            spec = prepared.grid.spec
+            self._camera = overview_camera((spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m,
+                                            spec.origin_y_m + spec.height_m), WIDTH / HEIGHT)
+        self._renderer.update_scene(prepared.data, self._camera)
+        segmentation = self._renderer.render()
+        robot_geoms = prepared.scene.robot_geom_ids()
+        return (segmentation[:, :, 1] == mujoco.mjtObj.mjOBJ_GEOM) & np.isin(segmentation[:, :, 0], robot_geoms)
+
+    def on_step(self, prepared, state) -> None:
+        if not self.masks:
+            self.masks.append(self._mask(prepared))
+
+    def on_end(self, prepared, state) -> None:
+        self.masks.append(self._mask(prepared))
+        self._renderer.close()
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    out = tmp_path_factory.mktemp("video")
+    scenario = load_scenario(SCENARIO)
+    recorder = VideoRecorder(VideoParams(width=WIDTH, height=HEIGHT, fps=FPS), out)
+    masks = RobotMasks()
+    result = execute(prepare_run(scenario), [recorder, masks])
+    return out, recorder, masks, result
+
+
+def test_clip_decodes_with_expected_frames_and_size(recorded) -> None:
+    out, recorder, _, result = recorded
+    reader = imageio.get_reader(out / "apartment_hidden_box.mp4")
+    frames = [frame for frame in reader]
+    meta = reader.get_meta_data()
+    assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p")
+    assert len(frames) == int(np.floor(result.sim_time_s * FPS + 1e-9)) + 1 == recorder.frames_written
+    assert abs(len(frames) / FPS - result.sim_time_s) <= 1.0 / FPS
+    assert frames[0].shape == (HEIGHT, WIDTH, 3)
+    assert (out / "apartment_hidden_box.png").is_file()
+
+
+def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
+    out, _, masks, _ = recorded
+    frames = [frame for frame in imageio.get_reader(out / "apartment_hidden_box.mp4")]
+    first, last = frames[0].astype(int), frames[-1].astype(int)
+    start_mask, end_mask = masks.masks
+    assert start_mask.sum() > 5 and end_mask.sum() > 5
+    assert not np.array_equal(start_mask, end_mask), "the robot's pixels must move"
+    moved = start_mask ^ end_mask
+    assert np.abs(first - last).sum(axis=2)[moved].mean() > 30
+    cyan = (last[:, :, 0] < 90) & (last[:, :, 1] > 170) & (last[:, :, 2] > 170)
+    assert cyan.sum() > 20, "the optimised path (cyan) must be visible"
+    magenta = (last[:, :, 0] > 170) & (last[:, :, 1] < 120) & (last[:, :, 2] > 170)
+    assert magenta.sum() > 20, "the hidden obstacle must be marked"
+
+
+def test_recording_does_not_change_the_result(recorded) -> None:
+    _, _, _, with_video = recorded
+    plain = execute(prepare_run(load_scenario(SCENARIO)))
+    assert without_wall_clock(with_video.to_dict()) == without_wall_clock(plain.to_dict())
+
+
+def test_both_cameras_side_by_side(tmp_path: Path) -> None:
+    scenario = load_scenario(SCENARIO)
+    scenario = scenario.__class__(**{**scenario.__dict__, "time_limit_s": 0.5})
+    recorder = VideoRecorder(VideoParams(camera="both", width=320, height=120, fps=4.0), tmp_path)
+    execute(prepare_run(scenario), [recorder])
+    frames = [frame for frame in imageio.get_reader(tmp_path / f"{scenario.name}.mp4")]
+    assert frames[0].shape == (120, 320, 3) and len(frames) == 3
+
+
+def _cli(env_overrides: dict[str, str], out: Path) -> subprocess.CompletedProcess:
+    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
+    env.update(env_overrides)
+    return subprocess.run(
+        [sys.executable, "-m", "robot_nav", "run", str(SCENARIO), "--video", "--out", str(out),
+         "--width", "320", "--height", "240", "--fps", "8"],
+        capture_output=True, text=True, env=env, timeout=300,
+    )
+
+
+def test_egl_is_selected_unless_the_user_chose(tmp_path: Path) -> None:
+    code = "import robot_nav, os; print(os.environ['MUJOCO_GL'])"
+    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
+    assert subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip() == "egl"
+    env["MUJOCO_GL"] = "osmesa"
+    assert subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip() == "osmesa"
+
+
+@pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")
+def test_unavailable_backend_is_one_line_and_exit_2(tmp_path: Path) -> None:
+    completed = _cli({"MUJOCO_GL": "osmesa"}, tmp_path)
+    assert completed.returncode == 2
+    lines = completed.stderr.strip().splitlines()
+    assert len(lines) == 1 and "MUJOCO_GL" in lines[0] and "Traceback" not in completed.stderr
+    assert not list(tmp_path.glob("*.json")), "nothing runs when rendering cannot start"
+
+
+def test_cli_video_writes_mp4_beside_the_result(tmp_path: Path) -> None:
+    completed = _cli({}, tmp_path)
+    assert completed.returncode == 0, completed.stderr
+    assert (tmp_path / "apartment_hidden_box.mp4").stat().st_size > 1000
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["passed"] == 1
