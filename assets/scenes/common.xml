@@ -5,7 +5,7 @@
   <option timestep="0.002" integrator="implicitfast"/>
   <visual>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.45 0.45 0.45" specular="0.05 0.05 0.05"/>
-    <quality shadowsize="4096"/>
+    <quality shadowsize="2048"/>
     <map znear="0.01" zfar="200"/>
   </visual>
   <asset>

@@ -65,17 +65,19 @@ class PurePursuitParams:
 
 def project_onto_path(points: np.ndarray, x_m: float, y_m: float, first_segment: int = 0) -> tuple[int, float]:
     """The segment index and fraction (0..1) of the point of ``points[first_segment:]``
-    nearest to (x, y)."""
-    begin = points[first_segment:-1]
-    end = points[first_segment + 1 :]
-    delta = end - begin
-    length_sq = np.einsum("ij,ij->i", delta, delta)
-    offset = np.array([x_m, y_m]) - begin
-    fraction = np.clip(np.einsum("ij,ij->i", offset, delta) / np.maximum(length_sq, 1e-18), 0.0, 1.0)
-    nearest = begin + fraction[:, None] * delta
-    distance_sq = np.einsum("ij,ij->i", nearest - [x_m, y_m], nearest - [x_m, y_m])
-    best = int(np.argmin(distance_sq))
-    return first_segment + best, float(fraction[best])
+    nearest to (x, y). Ties go to the earliest segment."""
+    best_segment, best_fraction, best_distance_sq = first_segment, 0.0, math.inf
+    coords = points.tolist()
+    for index in range(first_segment, len(coords) - 1):
+        (x0, y0), (x1, y1) = coords[index], coords[index + 1]
+        dx, dy = x1 - x0, y1 - y0
+        length_sq = dx * dx + dy * dy
+        fraction = 0.0 if length_sq < 1e-18 else min(1.0, max(0.0, ((x_m - x0) * dx + (y_m - y0) * dy) / length_sq))
+        near_x, near_y = x0 + fraction * dx - x_m, y0 + fraction * dy - y_m
+        distance_sq = near_x * near_x + near_y * near_y
+        if distance_sq < best_distance_sq:
+            best_segment, best_fraction, best_distance_sq = index, fraction, distance_sq
+    return best_segment, best_fraction
 
 
 def lookahead_point(points: np.ndarray, segment: int, fraction: float, x_m: float, y_m: float,

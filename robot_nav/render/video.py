@@ -85,8 +85,10 @@ def _add_geom(scene: mujoco.MjvScene, geom_type: int, size, pos, rgba, mat=None)
     scene.ngeom += 1
 
 
-def _add_polyline(scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_m: float, rgba,
-                  max_segments: int = 400) -> None:
+def _add_polyline(scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_px: float, rgba,
+                  max_segments: int = 200) -> None:
+    """Draw a polyline as GL lines ``width_px`` pixels wide (cheap even on a software
+    renderer), decimated to at most ``max_segments`` segments."""
     if len(points_xy) < 2:
         return
     step = max(1, math.ceil((len(points_xy) - 1) / max_segments))
@@ -97,9 +99,9 @@ def _add_polyline(scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, wid
         if np.allclose(begin, end):
             continue
         geom = scene.geoms[scene.ngeom]
-        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
+        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_LINE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
                             np.asarray(rgba, np.float32))
-        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, width_m,
+        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, width_px,
                              np.array([begin[0], begin[1], z_m]), np.array([end[0], end[1], z_m]))
         geom.emission = OVERLAY_EMISSION
         scene.ngeom += 1
@@ -119,9 +121,9 @@ class Overlay:
 def draw_overlay(scene: mujoco.MjvScene, model: mujoco.MjModel, data: mujoco.MjData, overlay: Overlay,
                  trail_m: np.ndarray, collisions_xy: list[tuple[float, float]]) -> None:
     """Add the plan, trail, goal, collision markers and hidden-obstacle halos to ``scene``."""
-    _add_polyline(scene, overlay.grid_path_m, 0.012, 0.02, _RGBA_GRID_PATH)
-    _add_polyline(scene, overlay.smooth_path_m, 0.02, 0.04, _RGBA_SMOOTH_PATH)
-    _add_polyline(scene, trail_m, 0.03, 0.03, _RGBA_TRAIL)
+    _add_polyline(scene, overlay.grid_path_m, 0.012, 2.0, _RGBA_GRID_PATH)
+    _add_polyline(scene, overlay.smooth_path_m, 0.02, 4.0, _RGBA_SMOOTH_PATH)
+    _add_polyline(scene, trail_m, 0.03, 3.0, _RGBA_TRAIL)
     _add_geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, [overlay.goal_tolerance_m, 0.01, 0],
               [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.01], _RGBA_GOAL)
     _add_geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, [0.02, 0.4, 0],

@@ -77,8 +77,19 @@ class CollisionMonitor:
                 pairs[pair] = max(pairs.get(pair, 0.0), -dist)
         return pairs
 
+    def quiet(self, data: mujoco.MjData) -> bool:
+        """True when nothing can have changed: no pair was active and the current contacts
+        are a set already known to hold no collision (the wheels on the floor). Cheap
+        enough to call after every physics step; call :meth:`check` when it is False."""
+        if self._active:
+            return False
+        count = data.ncon
+        return count == 0 or self._cache.get(data.contact.geom[:count].tobytes()) is False
+
     def check(self, data: mujoco.MjData) -> list[CollisionEvent]:
         """New collision events at the current step (usually none)."""
+        if self.quiet(data):
+            return []
         touching = self._touching(data)
         if not touching and not self._active:
             return []
@@ -129,16 +140,18 @@ class StabilityMonitor:
     """Reports the first MuJoCo warning or non-finite state as an error message."""
 
     def __init__(self) -> None:
-        self._seen = {warning: 0 for warning in _WARNINGS}
+        self._codes = np.array([int(w) for w in _WARNINGS])
+        self._seen = np.zeros(len(_WARNINGS), dtype=np.int64)
 
     def problem(self, data: mujoco.MjData) -> str | None:
         """A message if the simulation became unstable since the last call, else None."""
-        for warning, meaning in _WARNINGS.items():
-            count = int(data.warning[warning].number)
-            if count > self._seen[warning]:
-                self._seen[warning] = count
-                return f"MuJoCo warning {warning.name}: {meaning} at t = {data.time:.3f} s"
-        if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+        counts = data.warning.number[self._codes]
+        if (counts > self._seen).any():
+            index = int(np.argmax(counts > self._seen))
+            self._seen = counts.astype(np.int64)
+            warning = list(_WARNINGS)[index]
+            return f"MuJoCo warning {warning.name}: {_WARNINGS[warning]} at t = {data.time:.3f} s"
+        if not math.isfinite(float(data.qpos.sum()) + float(data.qvel.sum())):
             return f"non-finite state at t = {data.time:.3f} s"
         return None
 

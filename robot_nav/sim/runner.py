@@ -115,6 +115,9 @@ def _plan_summary(route: PlannedRoute) -> PlanSummary:
     )
 
 
+GOAL_WATCH_M = 0.5
+
+
 class _Driver:
     """The control loop of one run."""
 
@@ -154,21 +157,42 @@ class _Driver:
         for observer in self.observers:
             observer.on_step(self.prepared, self.state)
 
-    def _physics_step(self) -> str | None:
+    def _goal_possible_this_tick(self) -> bool:
+        """Whether the base could reach the goal within the next control tick: false while
+        it is farther than the tolerance plus GOAL_WATCH_M, which no robot covers in one
+        tick (10 m/s at 20 Hz), so the per-step goal test can be skipped."""
+        pose = _pose(self.prepared)
+        goal = self.prepared.scenario.goal_xy_m
+        reach = self.prepared.scenario.goal_tolerance_m + GOAL_WATCH_M
+        return math.hypot(pose.x_m - goal[0], pose.y_m - goal[1]) <= reach
+
+    def _run_tick(self, steps: int) -> str | None:
+        """``steps`` physics steps with every monitor checked after each; the outcome if
+        the run ends during them."""
         model, data = self.prepared.scene.model, self.prepared.data
-        mujoco.mj_step(model, data)
-        events = self.collisions.check(data)
-        outcome = None
-        if events:
-            self.state.collisions.extend(events)
-            if self.prepared.scenario.stop_on_collision:
-                outcome = "collision"
-        if outcome is None and self.arrival_time_s is None and self.goal.reached(data):
-            self.arrival_time_s = float(data.time)
-            outcome = "reached"
-        if self.observers:
-            self._notify()
-        return outcome
+        quiet = self.collisions.quiet
+        check_collisions = self.collisions.check
+        goal_reached = self.goal.reached if self.arrival_time_s is None and self._goal_possible_this_tick() else None
+        stop_on_collision = self.prepared.scenario.stop_on_collision
+        observers = self.observers
+        step = mujoco.mj_step
+        for _ in range(steps):
+            step(model, data)
+            events = None if quiet(data) else check_collisions(data)
+            if events:
+                self.state.collisions.extend(events)
+                if stop_on_collision:
+                    if observers:
+                        self._notify()
+                    return "collision"
+            if goal_reached is not None and goal_reached(data):
+                self.arrival_time_s = float(data.time)
+                if observers:
+                    self._notify()
+                return "reached"
+            if observers:
+                self._notify()
+        return None
 
     def drive(self) -> str:
         prepared = self.prepared
@@ -183,12 +207,12 @@ class _Driver:
         steps = 0
         while steps < self.max_steps:
             self._apply(self.controller.command(_pose(prepared), self.tick_s))
-            for _ in range(min(self.steps_per_tick, self.max_steps - steps)):
-                steps += 1
-                outcome = self._physics_step()
-                if outcome is not None:
-                    self._log()
-                    return outcome
+            count = min(self.steps_per_tick, self.max_steps - steps)
+            outcome = self._run_tick(count)
+            steps += count
+            if outcome is not None:
+                self._log()
+                return outcome
             self.error = self.stability.problem(prepared.data)
             if self.error is not None:
                 self._log()

@@ -1,0 +1,85 @@
+"""Video recording speed: frames per second of a whole recording (simulation, rendering,
+overlays and H.264 encoding) beside a bare ``Renderer.render()`` loop at the same size on
+the same model, in the same run.
+
+    python scripts/bench_video.py [--width W --height H --fps F --seconds S] [--write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from dataclasses import replace
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco  # noqa: E402
+from _results import REPO_ROOT, machine_line, replace_section  # noqa: E402
+
+from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera  # noqa: E402
+from robot_nav.scenario import load_scenario  # noqa: E402
+from robot_nav.sim.runner import execute, prepare_run  # noqa: E402
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--width", type=int, default=640)
+    parser.add_argument("--height", type=int, default=480)
+    parser.add_argument("--fps", type=float, default=10.0)
+    parser.add_argument("--seconds", type=float, default=8.0, help="sim seconds recorded")
+    parser.add_argument("--write", action="store_true")
+    args = parser.parse_args()
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_living_to_study.yaml")
+    scenario = replace(scenario, time_limit_s=args.seconds, expect="timeout")
+    prepared = prepare_run(scenario)
+    recorder = VideoRecorder(VideoParams(width=args.width, height=args.height, fps=args.fps), tempfile.mkdtemp())
+    begin = time.perf_counter()
+    execute(prepared, [recorder])
+    record_s = time.perf_counter() - begin
+    frames = recorder.frames_written
+    model, data = prepared.scene.model, prepared.data
+    renderer = make_renderer(model, args.width, args.height)
+    spec = prepared.grid.spec
+    camera = overview_camera((spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m,
+                              spec.origin_y_m + spec.height_m), args.width / args.height)
+    begin = time.perf_counter()
+    for _ in range(frames):
+        renderer.update_scene(data, camera)
+        renderer.render()
+    bare_s = time.perf_counter() - begin
+    renderer.close()
+    backend = os.environ.get("MUJOCO_GL")
+    lines = [
+        f"`python scripts/bench_video.py --width {args.width} --height {args.height} --fps {args.fps} "
+        f"--seconds {args.seconds}`; {machine_line()}; MUJOCO_GL={backend}, "
+        f"GL renderer: {_gl_renderer()}.", "",
+        "| what | frames | wall s | frames / s |", "|---|---:|---:|---:|",
+        f"| whole recording (sim + render + overlays + caption + H.264) | {frames} | {record_s:.2f} | {frames / record_s:.2f} |",
+        f"| bare `Renderer.render()` loop, same size and model | {frames} | {bare_s:.2f} | {frames / bare_s:.2f} |",
+        "", f"Recording runs at {(frames / record_s) / (frames / bare_s):.2f} of the bare loop's frame rate.",
+    ]
+    print("\n".join(lines))
+    if args.write:
+        replace_section("video-speed-cpu", "\n".join(lines))
+    return 0
+
+
+def _gl_renderer() -> str:
+    try:
+        from OpenGL import GL
+
+        model = mujoco.MjModel.from_xml_string("<mujoco/>")
+        renderer = make_renderer(model, 16, 16)
+        renderer.render()
+        name = GL.glGetString(GL.GL_RENDERER)
+        renderer.close()
+        return name.decode() if name else "unknown"
+    except Exception:  # the name is informative only
+        return "unknown"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
