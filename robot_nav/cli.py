@@ -30,20 +30,27 @@ class _Parser(argparse.ArgumentParser):
 
 def _add_plan(subparsers: argparse._SubParsersAction) -> None:
     plan = subparsers.add_parser(
-        "plan", help="plan one path on a map",
+        "plan",
+        help="plan one path on a map",
         description="Plan on a map. Start and goal are metres for ROS maps (.yaml) and "
         "cells (column, row as the file counts them) for MovingAI maps, arrays and images.",
     )
     plan.add_argument("map", type=Path, help="a .map, .yaml, .npy, .png or .pgm file")
     plan.add_argument("--start", nargs=2, type=float, required=True, metavar=("X", "Y"))
     plan.add_argument("--goal", nargs=2, type=float, required=True, metavar=("X", "Y"))
-    plan.add_argument("--method", default="improved_astar", help="dijkstra, astar, bidirectional_astar, improved_astar")
-    plan.add_argument("--heuristic", default=None, help="manhattan, euclidean, octile, chebyshev, line_euclidean")
+    plan.add_argument(
+        "--method", default="improved_astar", help="dijkstra, astar, bidirectional_astar, improved_astar"
+    )
+    plan.add_argument(
+        "--heuristic", default=None, help="manhattan, euclidean, octile, chebyshev, line_euclidean"
+    )
     plan.add_argument("--weight", type=float, default=1.0, help="heuristic weight (default 1)")
     plan.add_argument("--increment-limit", type=float, default=0.5, help="improved_astar's f-increment limit")
     plan.add_argument("--neighbours", type=int, default=8, choices=(4, 8))
     plan.add_argument("--inflate", type=float, default=0.0, metavar="R", help="inflation radius in metres")
-    plan.add_argument("--resolution", type=float, default=None, help="metres per cell for maps that carry none")
+    plan.add_argument(
+        "--resolution", type=float, default=None, help="metres per cell for maps that carry none"
+    )
     plan.add_argument("--no-smooth", action="store_true", help="skip node optimisation")
     plan.add_argument("--json", type=Path, default=None, metavar="OUT")
     plan.add_argument("--png", type=Path, default=None, metavar="OUT")
@@ -55,13 +62,16 @@ def _add_bench(subparsers: argparse._SubParsersAction) -> None:
     bench.add_argument("map", type=Path, help="a MovingAI .map file")
     bench.add_argument("--scen", type=Path, default=None, help="its .scen (default: MAP.scen)")
     bench.add_argument(
-        "--methods", default="dijkstra,astar,bidirectional_astar,improved_astar",
+        "--methods",
+        default="dijkstra,astar,bidirectional_astar,improved_astar",
         help="comma-separated method[:heuristic] labels",
     )
     bench.add_argument("--limit", type=int, default=None, metavar="N", help="first N problems only")
     bench.add_argument("--sample", type=int, default=None, metavar="N", help="N problems drawn at random")
     bench.add_argument("--seed", type=int, default=0, metavar="S", help="seed of --sample (default 0)")
-    bench.add_argument("--inflate", type=float, default=0.0, metavar="R", help="inflation radius in cells' metres")
+    bench.add_argument(
+        "--inflate", type=float, default=0.0, metavar="R", help="inflation radius in cells' metres"
+    )
     bench.add_argument("--json", type=Path, default=None, metavar="OUT")
     bench.set_defaults(handler=_cmd_bench)
 
@@ -94,30 +104,46 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     grid = inflate(loaded.grid, args.inflate)
     start = loaded.point_to_cell(*args.start)
     goal = loaded.point_to_cell(*args.goal)
-    config = PlannerConfig(args.method, args.heuristic, args.weight, args.increment_limit,
-                           neighbours=args.neighbours)
+    config = PlannerConfig(
+        args.method, args.heuristic, args.weight, args.increment_limit, neighbours=args.neighbours
+    )
     route = plan_route(grid, start, goal, config, smooth=not args.no_smooth)
     plan = route.plan
     print(f"{config.label}: {plan.nodes_expanded} nodes expanded in {plan.time_s * 1e3:.2f} ms")
-    print(f"grid path: {len(plan.cells)} cells, {plan.length_cells:.3f} cells = {plan.length_m:.3f} m, "
-          f"{route.grid_metrics.turns} turns")
-    print(f"optimised path: {len(route.path.points_m)} waypoints, {route.path.length_m:.3f} m, "
-          f"{route.path_metrics.turns} turns, min clearance {route.path_metrics.min_clearance_m:.3f} m")
+    print(
+        f"grid path: {len(plan.cells)} cells, {plan.length_cells:.3f} cells = {plan.length_m:.3f} m, "
+        f"{route.grid_metrics.turns} turns"
+    )
+    print(
+        f"optimised path: {len(route.path.points_m)} waypoints, {route.path.length_m:.3f} m, "
+        f"{route.path_metrics.turns} turns, min clearance {route.path_metrics.min_clearance_m:.3f} m"
+    )
     if args.json is not None:
-        _write_json(args.json, {
-            "map": str(args.map), "method": plan.method, "heuristic": plan.heuristic,
-            "start_cell": list(start), "goal_cell": list(goal),
-            "nodes": plan.nodes_expanded, "time_s": plan.time_s,
-            "length_cells": plan.length_cells, "length_m": plan.length_m,
-            "turns": route.grid_metrics.turns, "cells": plan.cells.tolist(),
-            "waypoints_m": route.path.points_m.tolist(),
-            "smoothed_length_m": route.path.length_m, "smoothed_turns": route.path_metrics.turns,
-            "heading_change_rad": route.path_metrics.heading_change_rad,
-            "min_clearance_m": route.path_metrics.min_clearance_m,
-        })
+        _write_json(
+            args.json,
+            {
+                "map": str(args.map),
+                "method": plan.method,
+                "heuristic": plan.heuristic,
+                "start_cell": list(start),
+                "goal_cell": list(goal),
+                "nodes": plan.nodes_expanded,
+                "time_s": plan.time_s,
+                "length_cells": plan.length_cells,
+                "length_m": plan.length_m,
+                "turns": route.grid_metrics.turns,
+                "cells": plan.cells.tolist(),
+                "waypoints_m": route.path.points_m.tolist(),
+                "smoothed_length_m": route.path.length_m,
+                "smoothed_turns": route.path_metrics.turns,
+                "heading_change_rad": route.path_metrics.heading_change_rad,
+                "min_clearance_m": route.path_metrics.min_clearance_m,
+            },
+        )
     if args.png is not None:
-        image = plan_image(grid, plan.expansions, plan.cells, plan.cells[route.key_indices],
-                           route.path.points_m)
+        image = plan_image(
+            grid, plan.expansions, plan.cells, plan.cells[route.key_indices], route.path.points_m
+        )
         write_png(args.png, image)
     return EXIT_OK
 
@@ -128,9 +154,11 @@ def _select_problems(problems: list, args: argparse.Namespace) -> list:
             raise RobotNavError(f"--limit must be a positive number of problems, got {args.limit}")
         problems = problems[: args.limit]
     if args.sample is not None:
-        if not 0 < args.sample:
+        if not args.sample > 0:
             raise RobotNavError(f"--sample must be a positive number of problems, got {args.sample}")
-        chosen = sorted(random.Random(args.seed).sample(range(len(problems)), min(args.sample, len(problems))))
+        chosen = sorted(
+            random.Random(args.seed).sample(range(len(problems)), min(args.sample, len(problems)))
+        )
         problems = [problems[i] for i in chosen]
     return problems
 
@@ -142,8 +170,10 @@ def _progress(done: int, total: int) -> None:
 
 def format_summary_table(summaries: Sequence) -> str:
     """The paper's Table 2 layout plus suboptimality against the .scen optimum."""
-    header = (f"{'method':<28}{'solved':>9}{'nodes':>11}{'length':>10}{'time ms':>10}{'turns':>8}"
-              f"{'smooth len':>12}{'s.turns':>9}{'subopt %':>10}{'max %':>8}{'Mnodes/s':>10}")
+    header = (
+        f"{'method':<28}{'solved':>9}{'nodes':>11}{'length':>10}{'time ms':>10}{'turns':>8}"
+        f"{'smooth len':>12}{'s.turns':>9}{'subopt %':>10}{'max %':>8}{'Mnodes/s':>10}"
+    )
     lines = [header, "-" * len(header)]
     for s in summaries:
         lines.append(
@@ -192,5 +222,3 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("robot-nav: interrupted", file=sys.stderr)
         return 130
-
-

@@ -13,7 +13,8 @@ EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 def add_run_command(subparsers: argparse._SubParsersAction) -> None:
     """Register ``run`` on the CLI's subparsers."""
     run = subparsers.add_parser(
-        "run", help="run scenarios headless",
+        "run",
+        help="run scenarios headless",
         description="Run scenario files (or every *.yaml in folders) headless; exit 0 only if every "
         "scenario met its 'expect'.",
     )
@@ -38,7 +39,10 @@ def _progress(index: int, total: int, entry) -> None:
 
 def format_run_table(entries: Sequence) -> str:
     """The summary table printed after a batch."""
-    header = f"{'scenario':<34}{'expect':<11}{'outcome':<11}{'pass':<6}{'arrival s':>10}{'sim s':>8}{'wall s':>8}{'RTF':>7}{'hits':>5}"
+    header = (
+        f"{'scenario':<34}{'expect':<11}{'outcome':<11}{'pass':<6}"
+        f"{'arrival s':>10}{'sim s':>8}{'wall s':>8}{'RTF':>7}{'hits':>5}"
+    )
     lines = [header, "-" * len(header)]
     for entry in entries:
         r = entry.result
@@ -47,8 +51,10 @@ def format_run_table(entries: Sequence) -> str:
             continue
         arrival = f"{r.arrival_time_s:.2f}" if r.arrival_time_s is not None else "-"
         rtf = f"{r.sim_time_s / r.wall_time_s:.0f}x" if r.wall_time_s > 0 else "-"
-        lines.append(f"{r.scenario:<34}{r.expected:<11}{r.outcome:<11}{'yes' if r.passed else 'NO':<6}"
-                     f"{arrival:>10}{r.sim_time_s:>8.2f}{r.wall_time_s:>8.2f}{rtf:>7}{len(r.collisions):>5}")
+        lines.append(
+            f"{r.scenario:<34}{r.expected:<11}{r.outcome:<11}{'yes' if r.passed else 'NO':<6}"
+            f"{arrival:>10}{r.sim_time_s:>8.2f}{r.wall_time_s:>8.2f}{rtf:>7}{len(r.collisions):>5}"
+        )
     passed = sum(e.passed for e in entries)
     lines.append(f"{passed}/{len(entries)} scenarios met their expectation")
     return "\n".join(lines)
@@ -67,8 +73,11 @@ def cmd_run(args: argparse.Namespace) -> int:
         observers = video_observer_factory(params)
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
-    print(f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
-          + (", .mp4 and .png" if args.video else "") + ")")
+    print(
+        f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
+        + (", .mp4 and .png" if args.video else "")
+        + ")"
+    )
     if any(e.invalid is not None for e in entries):
         return EXIT_USAGE
     return EXIT_OK if all(e.passed for e in entries) else EXIT_FAILED

@@ -70,16 +70,33 @@ class Scenario:
     expect: str = "reached"
 
 
-_TOP_KEYS = {"name", "scene", "robot", "start", "goal", "grid", "planner", "controller", "limits",
-             "stop_on_collision", "expect"}
+_TOP_KEYS = {
+    "name",
+    "scene",
+    "robot",
+    "start",
+    "goal",
+    "grid",
+    "planner",
+    "controller",
+    "limits",
+    "stop_on_collision",
+    "expect",
+}
 _GRID_KEYS = {"resolution": "resolution_m", "margin": "margin_m", "border": "border_m"}
 _PLANNER_KEYS = {"method", "heuristic", "increment_limit", "smooth", "weight", "line_weight", "goal_weight"}
 _CONTROLLER_KEYS = {
-    "lookahead": "lookahead_m", "lookahead_time": "lookahead_time_s", "min_lookahead": "min_lookahead_m",
-    "max_lookahead": "max_lookahead_m", "max_speed": "max_speed_mps",
-    "max_angular_speed": "max_angular_speed_radps", "max_linear_accel": "max_linear_accel_mps2",
-    "max_angular_accel": "max_angular_accel_radps2", "min_turn_radius": "min_turn_radius_m",
-    "approach_distance": "approach_distance_m", "rotate_threshold": "rotate_threshold_rad",
+    "lookahead": "lookahead_m",
+    "lookahead_time": "lookahead_time_s",
+    "min_lookahead": "min_lookahead_m",
+    "max_lookahead": "max_lookahead_m",
+    "max_speed": "max_speed_mps",
+    "max_angular_speed": "max_angular_speed_radps",
+    "max_linear_accel": "max_linear_accel_mps2",
+    "max_angular_accel": "max_angular_accel_radps2",
+    "min_turn_radius": "min_turn_radius_m",
+    "approach_distance": "approach_distance_m",
+    "rotate_threshold": "rotate_threshold_rad",
     "corner_angle": "corner_angle_rad",
 }
 _LIMIT_KEYS = {"time", "control_rate"}
@@ -102,8 +119,10 @@ class _Reader:
             raise self.fail(key, f"expected a mapping with keys {sorted(allowed)}, got {value!r}")
         unknown = sorted(set(value) - set(allowed))
         if unknown:
-            raise self.fail(f"{key}.{unknown[0]}" if key else unknown[0],
-                            f"unknown key; allowed keys are {', '.join(sorted(allowed))}")
+            raise self.fail(
+                f"{key}.{unknown[0]}" if key else unknown[0],
+                f"unknown key; allowed keys are {', '.join(sorted(allowed))}",
+            )
         return value
 
     def number(self, value: Any, key: str, positive: bool = True) -> float:
@@ -136,11 +155,15 @@ def _planner(reader: _Reader, raw: Any) -> tuple[PlannerConfig, bool]:
     doc = reader.mapping(raw, "planner", _PLANNER_KEYS)
     method = doc.get("method", "improved_astar")
     if method not in planner_names():
-        raise reader.fail("planner.method", f"unknown method {method!r}; choose one of {', '.join(planner_names())}")
+        raise reader.fail(
+            "planner.method", f"unknown method {method!r}; choose one of {', '.join(planner_names())}"
+        )
     heuristic = doc.get("heuristic")
     if heuristic is not None and heuristic not in HEURISTIC_KINDS:
-        raise reader.fail("planner.heuristic",
-                          f"unknown heuristic {heuristic!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}")
+        raise reader.fail(
+            "planner.heuristic",
+            f"unknown heuristic {heuristic!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}",
+        )
     options: dict[str, Any] = {}
     for key in ("increment_limit", "weight", "line_weight", "goal_weight"):
         if key in doc:
@@ -156,9 +179,14 @@ def _planner(reader: _Reader, raw: Any) -> tuple[PlannerConfig, bool]:
 
 def _controller(reader: _Reader, raw: Any) -> tuple[PurePursuitParams, float]:
     doc = reader.mapping(raw, "controller", {*_CONTROLLER_KEYS, "goal_tolerance"})
-    values = {field_name: reader.number(doc[key], f"controller.{key}")
-              for key, field_name in _CONTROLLER_KEYS.items() if key in doc}
-    tolerance = reader.number(doc["goal_tolerance"], "controller.goal_tolerance") if "goal_tolerance" in doc else 0.15
+    values = {
+        field_name: reader.number(doc[key], f"controller.{key}")
+        for key, field_name in _CONTROLLER_KEYS.items()
+        if key in doc
+    }
+    tolerance = (
+        reader.number(doc["goal_tolerance"], "controller.goal_tolerance") if "goal_tolerance" in doc else 0.15
+    )
     try:
         return PurePursuitParams(**values), tolerance
     except ParameterError as exc:
@@ -181,7 +209,9 @@ def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
     grid_values = {}
     for key, field_name in _GRID_KEYS.items():
         if key in grid_doc:
-            grid_values[field_name] = reader.number(grid_doc[key], f"grid.{key}", positive=key == "resolution")
+            grid_values[field_name] = reader.number(
+                grid_doc[key], f"grid.{key}", positive=key == "resolution"
+            )
             if grid_values[field_name] < 0:
                 raise reader.fail(f"grid.{key}", f"must be >= 0, got {grid_values[field_name]}")
     planner, smooth = _planner(reader, doc.get("planner"))
@@ -203,9 +233,12 @@ def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
         controller=controller,
         goal_tolerance_m=tolerance,
         time_limit_s=reader.number(limits["time"], "limits.time") if "time" in limits else 120.0,
-        control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate") if "control_rate" in limits else 20.0,
+        control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")
+        if "control_rate" in limits
+        else 20.0,
         stop_on_collision=reader.boolean(doc["stop_on_collision"], "stop_on_collision")
-        if "stop_on_collision" in doc else True,
+        if "stop_on_collision" in doc
+        else True,
         expect=expect,
     )
 
@@ -237,5 +270,3 @@ def find_scenarios(paths: list[str | Path]) -> list[Path]:
         else:
             raise ScenarioError(f"{item}: no such scenario file or folder")
     return found
-
-

@@ -72,8 +72,12 @@ def _pathfinding(grid, problems):
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sample", type=int, default=None, help="problems for robot_nav and pyastar2d (default all)")
-    parser.add_argument("--pathfinding-sample", type=int, default=40, help="problems for python-pathfinding (slow)")
+    parser.add_argument(
+        "--sample", type=int, default=None, help="problems for robot_nav and pyastar2d (default all)"
+    )
+    parser.add_argument(
+        "--pathfinding-sample", type=int, default=40, help="problems for python-pathfinding (slow)"
+    )
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
@@ -89,14 +93,24 @@ def main() -> int:
         times, nodes, optimal, _ = _robot_nav(grid, problems, config)
         rows.append((f"robot_nav {config.label}", len(problems), times, nodes, optimal))
     try:
-        rows.append(("pyastar2d 1.1 (corner cutting, diagonal cost 1)", len(problems), _pyastar2d(grid, problems), None, None))
+        rows.append(
+            (
+                "pyastar2d 1.1 (corner cutting, diagonal cost 1)",
+                len(problems),
+                _pyastar2d(grid, problems),
+                None,
+                None,
+            )
+        )
     except ImportError:
         print("pyastar2d not installed: pip install -e '.[bench]'", file=sys.stderr)
     small = sorted(rng.sample(problems, min(args.pathfinding_sample, len(problems))), key=lambda p: p.index)
     try:
         times, nodes, optimal, _ = _robot_nav(grid, small, PlannerConfig("astar", "octile"))
         rows.append(("robot_nav astar (pathfinding's problems)", len(small), times, nodes, optimal))
-        rows.append(("python-pathfinding 1.0 (corner cutting)", len(small), _pathfinding(grid, small), None, None))
+        rows.append(
+            ("python-pathfinding 1.0 (corner cutting)", len(small), _pathfinding(grid, small), None, None)
+        )
     except ImportError:
         print("python-pathfinding not installed: pip install -e '.[bench]'", file=sys.stderr)
     lines = [
@@ -110,7 +124,9 @@ def main() -> int:
         total = sum(times)
         rate = f"{nodes / total / 1e6:.2f} M" if nodes is not None else "n/a (not reported)"
         opt = f"{optimal}/{count}" if optimal is not None else "n/a (other rules)"
-        lines.append(f"| {label} | {count} | {statistics.median(times) * 1e3:.3f} | {total:.2f} | {rate} | {opt} |")
+        lines.append(
+            f"| {label} | {count} | {statistics.median(times) * 1e3:.3f} | {total:.2f} | {rate} | {opt} |"
+        )
     table = "\n".join(lines)
     print(table)
     if args.write:

@@ -38,7 +38,12 @@ def _synthetic_scene(size_m: float = 20.0, objects: int = 400, seed: int = 0) ->
         x, y = rng.uniform(0.5, size_m - 0.5, 2)
         yaw = rng.uniform(0, np.pi)
         kind = ["box", "cylinder", "capsule", "ellipsoid"][index % 4]
-        size = {"box": "0.3 0.15 0.4", "cylinder": "0.2 0.4", "capsule": "0.1 0.3", "ellipsoid": "0.3 0.2 0.4"}[kind]
+        size = {
+            "box": "0.3 0.15 0.4",
+            "cylinder": "0.2 0.4",
+            "capsule": "0.1 0.3",
+            "ellipsoid": "0.3 0.2 0.4",
+        }[kind]
         parts.append(f'<geom type="{kind}" size="{size}" pos="{x:.3f} {y:.3f} 0.4" euler="0 0.3 {yaw:.3f}"/>')
     return "<mujoco><compiler angle='radian'/><worldbody>" + "".join(parts) + "</worldbody></mujoco>"
 
@@ -50,7 +55,8 @@ def main() -> int:
     args = parser.parse_args()
     lines = [
         f"`python scripts/bench_sim.py --repeats {args.repeats}`; {machine_line()}; medians of {args.repeats} runs.",
-        "", "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF | runner / bare | wall s per 60 s episode |",
+        "",
+        "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF | runner / bare | wall s per 60 s episode |",
         "|---|---|---:|---:|---:|---:|---:|---:|",
     ]
     for name in SCENARIOS:
@@ -67,9 +73,11 @@ def main() -> int:
             sim_s = result.sim_time_s
         spec = prepared.grid.spec
         rtf, bare_rtf = statistics.median(runner), statistics.median(bare)
-        lines.append(f"| {scenario.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
-                     f"{statistics.median(raster_ms):.1f} | {sim_s:.1f} | {rtf:.0f}x | {bare_rtf:.0f}x | "
-                     f"{rtf / bare_rtf:.2f} | {60.0 / rtf:.2f} |")
+        lines.append(
+            f"| {scenario.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
+            f"{statistics.median(raster_ms):.1f} | {sim_s:.1f} | {rtf:.0f}x | {bare_rtf:.0f}x | "
+            f"{rtf / bare_rtf:.2f} | {60.0 / rtf:.2f} |"
+        )
         print(lines[-1], flush=True)
     model = mujoco.MjModel.from_xml_string(_synthetic_scene())
     data = mujoco.MjData(model)
@@ -79,9 +87,12 @@ def main() -> int:
         begin = time.perf_counter()
         grid = rasterize_model(model, data, HeightBand(0.01, 0.19), params=RasterParams(0.05))
         times.append(time.perf_counter() - begin)
-    lines += ["", f"Synthetic 20 x 20 m scene with 400 rotated boxes, cylinders, capsules and ellipsoids: "
-              f"{grid.spec.cols} x {grid.spec.rows} cells at 0.05 m (3 x 3 supersampling) rasterise in "
-              f"{statistics.median(times) * 1e3:.0f} ms (median)."]
+    lines += [
+        "",
+        f"Synthetic 20 x 20 m scene with 400 rotated boxes, cylinders, capsules and ellipsoids: "
+        f"{grid.spec.cols} x {grid.spec.rows} cells at 0.05 m (3 x 3 supersampling) rasterise in "
+        f"{statistics.median(times) * 1e3:.0f} ms (median).",
+    ]
     print(lines[-1])
     if args.write:
         replace_section("sim-speed", "\n".join(lines))

@@ -16,12 +16,12 @@ from dataclasses import replace
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-import mujoco  # noqa: E402
-from _results import REPO_ROOT, machine_line, replace_section  # noqa: E402
+import mujoco
+from _results import REPO_ROOT, machine_line, replace_section
 
-from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera  # noqa: E402
-from robot_nav.scenario import load_scenario  # noqa: E402
-from robot_nav.sim.runner import execute, prepare_run  # noqa: E402
+from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera
+from robot_nav.scenario import load_scenario
+from robot_nav.sim.runner import execute, prepare_run
 
 
 def main() -> int:
@@ -35,7 +35,9 @@ def main() -> int:
     scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_living_to_study.yaml")
     scenario = replace(scenario, time_limit_s=args.seconds, expect="timeout")
     prepared = prepare_run(scenario)
-    recorder = VideoRecorder(VideoParams(width=args.width, height=args.height, fps=args.fps), tempfile.mkdtemp())
+    recorder = VideoRecorder(
+        VideoParams(width=args.width, height=args.height, fps=args.fps), tempfile.mkdtemp()
+    )
     begin = time.perf_counter()
     execute(prepared, [recorder])
     record_s = time.perf_counter() - begin
@@ -43,8 +45,10 @@ def main() -> int:
     model, data = prepared.scene.model, prepared.data
     renderer = make_renderer(model, args.width, args.height)
     spec = prepared.grid.spec
-    camera = overview_camera((spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m,
-                              spec.origin_y_m + spec.height_m), args.width / args.height)
+    camera = overview_camera(
+        (spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m, spec.origin_y_m + spec.height_m),
+        args.width / args.height,
+    )
     begin = time.perf_counter()
     for _ in range(frames):
         renderer.update_scene(data, camera)
@@ -55,11 +59,14 @@ def main() -> int:
     lines = [
         f"`python scripts/bench_video.py --width {args.width} --height {args.height} --fps {args.fps} "
         f"--seconds {args.seconds}`; {machine_line()}; MUJOCO_GL={backend}, "
-        f"GL renderer: {_gl_renderer()}.", "",
-        "| what | frames | wall s | frames / s |", "|---|---:|---:|---:|",
+        f"GL renderer: {_gl_renderer()}.",
+        "",
+        "| what | frames | wall s | frames / s |",
+        "|---|---:|---:|---:|",
         f"| whole recording (sim + render + overlays + caption + H.264) | {frames} | {record_s:.2f} | {frames / record_s:.2f} |",
         f"| bare `Renderer.render()` loop, same size and model | {frames} | {bare_s:.2f} | {frames / bare_s:.2f} |",
-        "", f"Recording runs at {(frames / record_s) / (frames / bare_s):.2f} of the bare loop's frame rate.",
+        "",
+        f"Recording runs at {(frames / record_s) / (frames / bare_s):.2f} of the bare loop's frame rate.",
     ]
     print("\n".join(lines))
     if args.write:

@@ -27,7 +27,8 @@ def main() -> int:
     args = parser.parse_args()
     configs = [parse_method_label(label) for label in args.methods.split(",")]
     lines = [
-        f"`python scripts/check_optimality.py`; {machine_line()}.", "",
+        f"`python scripts/check_optimality.py`; {machine_line()}.",
+        "",
         "| map | problems | " + " | ".join(c.label for c in configs) + " | wall s |",
         "|---|---:|" + "---:|" * len(configs) + "---:|",
     ]
@@ -41,8 +42,11 @@ def main() -> int:
         for summary in summaries:
             all_ok &= summary.optimal_count == len(problems)
             cells.append(f"{summary.optimal_count}/{len(problems)} optimal")
-        lines.append(f"| {map_path.parent.name}/{map_path.name} | {len(problems)} | " + " | ".join(cells)
-                     + f" | {time.perf_counter() - begin:.0f} |")
+        lines.append(
+            f"| {map_path.parent.name}/{map_path.name} | {len(problems)} | "
+            + " | ".join(cells)
+            + f" | {time.perf_counter() - begin:.0f} |"
+        )
         print(lines[-1], flush=True)
     replace_section("optimality", "\n".join(lines))
     return 0 if all_ok else 1

@@ -112,10 +112,17 @@ def _table2(maps: list[IndoorMap]) -> tuple[str, dict]:
         "|---|---:|---:|---:|---:|---:|---:|",
     ]
     for label, v in per_method.items():
-        lines.append(f"| {label} | {v['nodes']:.0f} | {v['length']:.1f} | {v['time']:.6f} | "
-                     f"{v['turns']:.1f} | {v['smoothed_length']:.1f} | {v['smoothed_turns']:.1f} |")
-    lines += ["", "The paper's Table 2, as printed:", "",
-              "| row | nodes | length | time (s) | turning |", "|---|---:|---:|---:|---:|"]
+        lines.append(
+            f"| {label} | {v['nodes']:.0f} | {v['length']:.1f} | {v['time']:.6f} | "
+            f"{v['turns']:.1f} | {v['smoothed_length']:.1f} | {v['smoothed_turns']:.1f} |"
+        )
+    lines += [
+        "",
+        "The paper's Table 2, as printed:",
+        "",
+        "| row | nodes | length | time (s) | turning |",
+        "|---|---:|---:|---:|---:|",
+    ]
     lines += [f"| {k} | {a} | {b} | {c} | {d} |" for k, (a, b, c, d) in PAPER_TABLE2.items()]
     return "\n".join(lines), per_method
 
@@ -134,26 +141,41 @@ def _figure3(maps: list[IndoorMap], figures_dir: Path) -> str:
         tiles = []
         for _, config in FIGURE3:
             route = plan_route(indoor.grid, *indoor.pairs[0], config)
-            tiles.append(plan_image(indoor.grid, route.plan.expansions, route.plan.cells,
-                                    route.plan.cells[route.key_indices], route.path.points_m))
+            tiles.append(
+                plan_image(
+                    indoor.grid,
+                    route.plan.expansions,
+                    route.plan.cells,
+                    route.plan.cells[route.key_indices],
+                    route.path.points_m,
+                )
+            )
         height = max(t.shape[0] for t in tiles)
         width = max(t.shape[1] for t in tiles)
-        padded = [np.pad(t, ((0, height - t.shape[0]), (0, width - t.shape[1]), (0, 0)), constant_values=255)
-                  for t in tiles]
-        mosaic = np.concatenate([np.concatenate(padded[:3], axis=1), np.concatenate(padded[3:], axis=1)], axis=0)
+        padded = [
+            np.pad(t, ((0, height - t.shape[0]), (0, width - t.shape[1]), (0, 0)), constant_values=255)
+            for t in tiles
+        ]
+        mosaic = np.concatenate(
+            [np.concatenate(padded[:3], axis=1), np.concatenate(padded[3:], axis=1)], axis=0
+        )
         write_png(figures_dir / f"figure3_{indoor.name}.png", mosaic)
     return "\n".join(lines)
 
 
 def _line_weight_sweep(maps: list[IndoorMap]) -> str:
     lines = ["| d1 (line_weight) | mean nodes | mean length / optimal |", "|---:|---:|---:|"]
-    optimal = {m.name: [r.plan.length_cells for r in _solve(m, PlannerConfig("astar", "octile"))] for m in maps}
+    optimal = {
+        m.name: [r.plan.length_cells for r in _solve(m, PlannerConfig("astar", "octile"))] for m in maps
+    }
     for d1 in LINE_WEIGHTS:
         nodes, ratios = [], []
         for indoor in maps:
             routes = _solve(indoor, PlannerConfig("improved_astar", line_weight=d1))
             nodes.append(np.mean([r.plan.nodes_expanded for r in routes]))
-            ratios.extend(r.plan.length_cells / o for r, o in zip(routes, optimal[indoor.name], strict=True) if o > 0)
+            ratios.extend(
+                r.plan.length_cells / o for r, o in zip(routes, optimal[indoor.name], strict=True) if o > 0
+            )
         lines.append(f"| {d1} | {np.mean(nodes):.0f} | {np.mean(ratios):.4f} |")
     return "\n".join(lines)
 
@@ -168,16 +190,28 @@ def main() -> int:
     table2, _ = _table2(maps)
     figure3 = _figure3(maps, figures_dir)
     sweep = _line_weight_sweep(maps)
-    body = "\n".join([
-        f"`python scripts/reproduce_paper.py --pairs {args.pairs} --seed {args.seed}`; {machine_line()}.",
-        f"Maps inflated by {ROBOT_RADIUS_M} m; {args.pairs} seeded start-goal pairs per map.",
-        "", "### Table 2: algorithms (means over pairs, averaged over the three maps)", "", table2,
-        "", "### Figure 3: expanded nodes per heuristic (mean per map)", "", figure3, "",
-        "Pictures (first pair of each map; top row Euclidean, Manhattan, octile; bottom row Chebyshev, "
-        "combined, combined + priority search): "
-        + ", ".join(f"[{m.name}](figures/figure3_{m.name}.png)" for m in maps),
-        "", "### The combined heuristic's d1 (improved A*, d2 = 1)", "", sweep,
-    ])
+    body = "\n".join(
+        [
+            f"`python scripts/reproduce_paper.py --pairs {args.pairs} --seed {args.seed}`; {machine_line()}.",
+            f"Maps inflated by {ROBOT_RADIUS_M} m; {args.pairs} seeded start-goal pairs per map.",
+            "",
+            "### Table 2: algorithms (means over pairs, averaged over the three maps)",
+            "",
+            table2,
+            "",
+            "### Figure 3: expanded nodes per heuristic (mean per map)",
+            "",
+            figure3,
+            "",
+            "Pictures (first pair of each map; top row Euclidean, Manhattan, octile; bottom row Chebyshev, "
+            "combined, combined + priority search): "
+            + ", ".join(f"[{m.name}](figures/figure3_{m.name}.png)" for m in maps),
+            "",
+            "### The combined heuristic's d1 (improved A*, d2 = 1)",
+            "",
+            sweep,
+        ]
+    )
     print(body)
     replace_section("paper", body)
     return 0

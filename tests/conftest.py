@@ -13,7 +13,9 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 SHARED_DATA = REPO_ROOT.parent / "shared" / "data"
 
 
-def grid_from_rows(rows_top_down: list[str], resolution_m: float = 1.0, radius_m: float = 0.0) -> InflatedGrid:
+def grid_from_rows(
+    rows_top_down: list[str], resolution_m: float = 1.0, radius_m: float = 0.0
+) -> InflatedGrid:
     """A grid drawn as text ('#' occupied, '?' unknown, anything else free), first string
     at the top, inflated by ``radius_m``."""
     occupied = np.array([[ch == "#" for ch in row] for row in rows_top_down])[::-1]

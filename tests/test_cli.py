@@ -18,8 +18,24 @@ def small_map(tmp_path: Path) -> Path:
 
 
 def test_plan_writes_json_and_png(small_map: Path, tmp_path: Path, capsys) -> None:
-    code = main(["plan", str(small_map), "--start", "0", "3", "--goal", "5", "0", "--method", "astar",
-                 "--json", str(tmp_path / "p.json"), "--png", str(tmp_path / "p.png")])
+    code = main(
+        [
+            "plan",
+            str(small_map),
+            "--start",
+            "0",
+            "3",
+            "--goal",
+            "5",
+            "0",
+            "--method",
+            "astar",
+            "--json",
+            str(tmp_path / "p.json"),
+            "--png",
+            str(tmp_path / "p.png"),
+        ]
+    )
     assert code == 0
     result = json.loads((tmp_path / "p.json").read_text())
     assert result["cells"][0] == [0, 0] and result["cells"][-1] == [3, 5]  # rows flipped
@@ -31,13 +47,31 @@ def test_plan_writes_json_and_png(small_map: Path, tmp_path: Path, capsys) -> No
 
 
 def test_bench_writes_records(small_map: Path, tmp_path: Path, capsys) -> None:
-    code = main(["bench", str(small_map), "--methods", "dijkstra,astar:manhattan,improved_astar",
-                 "--json", str(tmp_path / "b.json")])
+    code = main(
+        [
+            "bench",
+            str(small_map),
+            "--methods",
+            "dijkstra,astar:manhattan,improved_astar",
+            "--json",
+            str(tmp_path / "b.json"),
+        ]
+    )
     assert code == 0
     records = json.loads((tmp_path / "b.json").read_text())
     assert len(records) == 6
-    keys = {"problem", "method", "found", "length", "optimal", "nodes", "time_s", "turns",
-            "smoothed_length", "smoothed_turns"}
+    keys = {
+        "problem",
+        "method",
+        "found",
+        "length",
+        "optimal",
+        "nodes",
+        "time_s",
+        "turns",
+        "smoothed_length",
+        "smoothed_turns",
+    }
     assert keys <= set(records[0])
     assert {r["method"] for r in records} == {"dijkstra", "astar:manhattan", "improved_astar"}
     dijkstra = [r for r in records if r["method"] == "dijkstra"]
@@ -51,8 +85,14 @@ def test_bench_writes_records(small_map: Path, tmp_path: Path, capsys) -> None:
     [
         (["plan", "MAP", "--start", "0", "3", "--goal", "9", "9"], "outside"),
         (["plan", "MAP", "--start", "1", "1", "--goal", "5", "0"], "obstacle"),
-        (["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--method", "rrt"], "unknown planning method"),
-        (["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--heuristic", "nope"], "unknown heuristic"),
+        (
+            ["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--method", "rrt"],
+            "unknown planning method",
+        ),
+        (
+            ["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--heuristic", "nope"],
+            "unknown heuristic",
+        ),
         (["plan", "missing.map", "--start", "0", "3", "--goal", "5", "0"], "not found"),
         (["bench", "MAP", "--methods", "astar,foo"], "unknown planning method"),
         (["bench", "MAP", "--limit", "0"], "--limit"),

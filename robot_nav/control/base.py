@@ -32,7 +32,9 @@ class Controller(Protocol):
         ...
 
 
-def wheel_speeds(command: VelocityCommand, wheel_radius_m: float, track_width_m: float) -> tuple[float, float]:
+def wheel_speeds(
+    command: VelocityCommand, wheel_radius_m: float, track_width_m: float
+) -> tuple[float, float]:
     """(left, right) wheel angular speeds in rad/s that realise ``command``."""
     half_track = track_width_m / 2.0
     left = (command.linear_mps - command.angular_radps * half_track) / wheel_radius_m

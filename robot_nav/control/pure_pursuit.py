@@ -50,9 +50,18 @@ class PurePursuitParams:
     min_corner_lookahead_m: float = 0.12
 
     def __post_init__(self) -> None:
-        positive = ("lookahead_m", "min_lookahead_m", "max_lookahead_m", "max_speed_mps", "min_corner_lookahead_m",
-                    "max_angular_speed_radps", "max_linear_accel_mps2", "max_angular_accel_radps2",
-                    "approach_distance_m", "rotate_gain")
+        positive = (
+            "lookahead_m",
+            "min_lookahead_m",
+            "max_lookahead_m",
+            "max_speed_mps",
+            "min_corner_lookahead_m",
+            "max_angular_speed_radps",
+            "max_linear_accel_mps2",
+            "max_angular_accel_radps2",
+            "approach_distance_m",
+            "rotate_gain",
+        )
         for name in positive:
             value = getattr(self, name)
             if not (value > 0.0 and math.isfinite(value)):
@@ -63,7 +72,9 @@ class PurePursuitParams:
             raise ParameterError(f"controller lookahead_time_s must be positive, got {self.lookahead_time_s}")
 
 
-def project_onto_path(points: np.ndarray, x_m: float, y_m: float, first_segment: int = 0) -> tuple[int, float]:
+def project_onto_path(
+    points: np.ndarray, x_m: float, y_m: float, first_segment: int = 0
+) -> tuple[int, float]:
     """The segment index and fraction (0..1) of the point of ``points[first_segment:]``
     nearest to (x, y). Ties go to the earliest segment."""
     best_segment, best_fraction, best_distance_sq = first_segment, 0.0, math.inf
@@ -72,7 +83,9 @@ def project_onto_path(points: np.ndarray, x_m: float, y_m: float, first_segment:
         (x0, y0), (x1, y1) = coords[index], coords[index + 1]
         dx, dy = x1 - x0, y1 - y0
         length_sq = dx * dx + dy * dy
-        fraction = 0.0 if length_sq < 1e-18 else min(1.0, max(0.0, ((x_m - x0) * dx + (y_m - y0) * dy) / length_sq))
+        fraction = (
+            0.0 if length_sq < 1e-18 else min(1.0, max(0.0, ((x_m - x0) * dx + (y_m - y0) * dy) / length_sq))
+        )
         near_x, near_y = x0 + fraction * dx - x_m, y0 + fraction * dy - y_m
         distance_sq = near_x * near_x + near_y * near_y
         if distance_sq < best_distance_sq:
@@ -80,8 +93,9 @@ def project_onto_path(points: np.ndarray, x_m: float, y_m: float, first_segment:
     return best_segment, best_fraction
 
 
-def lookahead_point(points: np.ndarray, segment: int, fraction: float, x_m: float, y_m: float,
-                    lookahead_m: float) -> np.ndarray:
+def lookahead_point(
+    points: np.ndarray, segment: int, fraction: float, x_m: float, y_m: float, lookahead_m: float
+) -> np.ndarray:
     """The first point on the path after the projection (segment, fraction) that lies
     ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
     centre = np.array([x_m, y_m])
@@ -116,8 +130,15 @@ def turn_angles(points: np.ndarray) -> np.ndarray:
     return angles
 
 
-def corner_limited_lookahead(points: np.ndarray, angles: np.ndarray, segment: int, x_m: float, y_m: float,
-                             lookahead_m: float, params: PurePursuitParams) -> float:
+def corner_limited_lookahead(
+    points: np.ndarray,
+    angles: np.ndarray,
+    segment: int,
+    x_m: float,
+    y_m: float,
+    lookahead_m: float,
+    params: PurePursuitParams,
+) -> float:
     """``lookahead_m``, shortened to the distance to the next vertex when that vertex is a
     corner sharper than ``params.corner_angle_rad``."""
     vertex = segment + 1
@@ -186,11 +207,18 @@ class PurePursuitController:
 
     def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
         window_end = min(len(self._points), self._segment + 8)
-        segment, fraction = project_onto_path(self._points[: window_end + 1], pose.x_m, pose.y_m, self._segment)
+        segment, fraction = project_onto_path(
+            self._points[: window_end + 1], pose.x_m, pose.y_m, self._segment
+        )
         self._segment = min(segment, len(self._points) - 2)
         lookahead = corner_limited_lookahead(
-            self._points, self._angles, self._segment, pose.x_m, pose.y_m,
-            lookahead_distance(self.params, self._last.linear_mps), self.params,
+            self._points,
+            self._angles,
+            self._segment,
+            pose.x_m,
+            pose.y_m,
+            lookahead_distance(self.params, self._last.linear_mps),
+            self.params,
         )
         target = lookahead_point(self._points, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
         goal = self._points[-1]
@@ -204,8 +232,9 @@ class PurePursuitController:
         heading_error = math.atan2(local_y, local_x)
         if abs(heading_error) > params.rotate_threshold_rad:
             linear = 0.0
-            angular = math.copysign(min(params.max_angular_speed_radps, params.rotate_gain * abs(heading_error)),
-                                    heading_error)
+            angular = math.copysign(
+                min(params.max_angular_speed_radps, params.rotate_gain * abs(heading_error)), heading_error
+            )
         else:
             kappa = curvature(local_x, local_y)
             linear = regulated_speed(kappa, distance_to_goal, params)

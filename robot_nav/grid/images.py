@@ -101,9 +101,7 @@ def read_grey_image(path: Path) -> np.ndarray:
     return image / scale
 
 
-def grid_from_shades(
-    shades_top_down: np.ndarray, spec: GridSpec, params: ThresholdParams
-) -> OccupancyGrid:
+def grid_from_shades(shades_top_down: np.ndarray, spec: GridSpec, params: ThresholdParams) -> OccupancyGrid:
     """Classify grey levels (rows top to bottom) into a grid (rows bottom to top)."""
     occ = shades_top_down if params.negate else 1.0 - shades_top_down
     cells = np.full(occ.shape, CellClass.UNKNOWN, dtype=np.uint8)

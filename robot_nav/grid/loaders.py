@@ -51,7 +51,7 @@ class LoadedMap:
         spec = self.grid.spec
         if self.units is PointUnits.METRES:
             return spec.world_to_cell(x, y)
-        col, row = int(round(x)), int(round(y))
+        col, row = round(x), round(y)
         if abs(col - x) > 1e-9 or abs(row - y) > 1e-9:
             raise OutOfBounds(f"cell ({x}, {y}) of {self.source.name} must be whole (column, row) numbers")
         if not (0 <= col < spec.cols and 0 <= row < spec.rows):
@@ -126,5 +126,3 @@ def load_map(path: str | Path, resolution_m: float | None = None) -> LoadedMap:
     raise MapFormatError(
         f"{path}: unknown map format {suffix!r}; use .map (MovingAI), .yaml (ROS), .npy or .png/.pgm"
     )
-
-

@@ -48,9 +48,7 @@ def _header_value(path: Path, lines: list[str], index: int, key: str) -> str:
         raise MapFormatError(f"{path}: line {index + 1}: file ends before the '{key}' header")
     words = lines[index].split()
     if not words or words[0] != key:
-        raise MapFormatError(
-            f"{path}: line {index + 1}: expected '{key} ...', got {lines[index]!r}"
-        )
+        raise MapFormatError(f"{path}: line {index + 1}: expected '{key} ...', got {lines[index]!r}")
     return words[1] if len(words) > 1 else ""
 
 
@@ -158,14 +156,15 @@ def load_movingai_scen(path: str | Path, grid: OccupancyGrid | None = None) -> l
             raise MapFormatError(
                 f"{path}: line {line_number}: fields 1 and 3-8 must be integers and field 9 a number"
             ) from None
-        if grid is not None:
-            if (height, width) != grid.spec.shape:
-                raise MapFormatError(
-                    f"{path}: line {line_number}: problem is for a {width} x {height} map, "
-                    f"the map is {grid.spec.cols} x {grid.spec.rows}"
-                )
+        if grid is not None and (height, width) != grid.spec.shape:
+            raise MapFormatError(
+                f"{path}: line {line_number}: problem is for a {width} x {height} map, "
+                f"the map is {grid.spec.cols} x {grid.spec.rows}"
+            )
         if not (0 <= sx < width and 0 <= gx < width and 0 <= sy < height and 0 <= gy < height):
-            raise MapFormatError(f"{path}: line {line_number}: start or goal outside the {width} x {height} map")
+            raise MapFormatError(
+                f"{path}: line {line_number}: start or goal outside the {width} x {height} map"
+            )
         problems.append(
             MapProblem(
                 index=len(problems),

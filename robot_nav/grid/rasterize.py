@@ -97,8 +97,12 @@ def scene_extent(shapes: Sequence[Shape]) -> tuple[float, float, float, float]:
     if not shapes:
         raise SceneError("the scene has no obstacle geoms to map (only floor and robot)")
     points = np.concatenate([surface_points(s)[:, :2] for s in shapes])
-    return (float(points[:, 0].min()), float(points[:, 1].min()),
-            float(points[:, 0].max()), float(points[:, 1].max()))
+    return (
+        float(points[:, 0].min()),
+        float(points[:, 1].min()),
+        float(points[:, 0].max()),
+        float(points[:, 1].max()),
+    )
 
 
 def grid_spec_for(extent: tuple[float, float, float, float], params: RasterParams) -> GridSpec:
@@ -112,13 +116,20 @@ def grid_spec_for(extent: tuple[float, float, float, float], params: RasterParam
     return GridSpec(rows, cols, res, x0, y0)
 
 
-def rasterize_shapes(shapes: Sequence[Shape], spec: GridSpec, band: HeightBand, supersample: int = 1) -> OccupancyGrid:
+def rasterize_shapes(
+    shapes: Sequence[Shape], spec: GridSpec, band: HeightBand, supersample: int = 1
+) -> OccupancyGrid:
     """Mark every cell with a test point whose vertical line meets a shape inside the
     band; the test points are the centres of the cell's ``supersample`` squared
     sub-cells (the cell centre alone when 1)."""
     if supersample > 1:
-        fine_spec = GridSpec(spec.rows * supersample, spec.cols * supersample,
-                             spec.resolution_m / supersample, spec.origin_x_m, spec.origin_y_m)
+        fine_spec = GridSpec(
+            spec.rows * supersample,
+            spec.cols * supersample,
+            spec.resolution_m / supersample,
+            spec.origin_x_m,
+            spec.origin_y_m,
+        )
         fine = rasterize_shapes(shapes, fine_spec, band).occupied
         coarse = fine.reshape(spec.rows, supersample, spec.cols, supersample).any(axis=(1, 3))
         return OccupancyGrid.from_masks(spec, coarse)

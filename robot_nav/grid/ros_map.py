@@ -12,9 +12,7 @@ from robot_nav.errors import MapFormatError
 from robot_nav.grid.images import ThresholdParams, grid_from_shades, read_grey_image
 from robot_nav.grid.occupancy import GridSpec, OccupancyGrid
 
-_KNOWN_KEYS = frozenset(
-    {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}
-)
+_KNOWN_KEYS = frozenset({"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"})
 
 
 def _number(path: Path, doc: dict[str, Any], key: str, default: float | None = None) -> float:
@@ -35,7 +33,9 @@ def _origin(path: Path, doc: dict[str, Any]) -> tuple[float, float]:
         or len(origin) != 3
         or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in origin)
     ):
-        raise MapFormatError(f"{path}: key 'origin' must be [x, y, yaw] in metres and radians, got {origin!r}")
+        raise MapFormatError(
+            f"{path}: key 'origin' must be [x, y, yaw] in metres and radians, got {origin!r}"
+        )
     if abs(float(origin[2])) > 1e-12:
         raise MapFormatError(
             f"{path}: key 'origin': yaw {origin[2]} is not supported; rotate the image and set yaw to 0"

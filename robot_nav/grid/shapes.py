@@ -75,7 +75,9 @@ def _meets_band(low: np.ndarray, high: np.ndarray, z_low: float, z_high: float) 
     return np.maximum(low, z_low) <= np.minimum(high, z_high)
 
 
-def _local_line(shape: Shape, xs: np.ndarray, ys: np.ndarray, centre: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _local_line(
+    shape: Shape, xs: np.ndarray, ys: np.ndarray, centre: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     points = np.column_stack([xs - centre[0], ys - centre[1], np.full(xs.shape, -centre[2])])
     return points @ shape.rotation, shape.rotation[2, :].copy()
 
@@ -120,8 +122,10 @@ def mesh_band_outline(vertices: np.ndarray, z_low: float, z_high: float) -> np.n
     except QhullError:
         count = len(vertices)
         simplices = np.array([[i, j, j] for i in range(count) for j in range(i + 1, count)])
-    edges = np.unique(np.sort(np.concatenate(
-        [simplices[:, [0, 1]], simplices[:, [1, 2]], simplices[:, [0, 2]]]), axis=1), axis=0)
+    edges = np.unique(
+        np.sort(np.concatenate([simplices[:, [0, 1]], simplices[:, [1, 2]], simplices[:, [0, 2]]]), axis=1),
+        axis=0,
+    )
     points = [vertices[(vertices[:, 2] >= z_low) & (vertices[:, 2] <= z_high)]]
     begin, end = vertices[edges[:, 0]], vertices[edges[:, 1]]
     for plane_z in (z_low, z_high):
@@ -190,8 +194,13 @@ def surface_points(shape: Shape, samples: int = 48) -> np.ndarray:
         azimuth = np.linspace(0.0, 2.0 * np.pi, samples, endpoint=False)
         polar = np.linspace(0.0, np.pi, samples // 2 + 1)
         sphere = np.stack(np.meshgrid(azimuth, polar), -1).reshape(-1, 2)
-        unit = np.column_stack([np.sin(sphere[:, 1]) * np.cos(sphere[:, 0]),
-                                np.sin(sphere[:, 1]) * np.sin(sphere[:, 0]), np.cos(sphere[:, 1])])
+        unit = np.column_stack(
+            [
+                np.sin(sphere[:, 1]) * np.cos(sphere[:, 0]),
+                np.sin(sphere[:, 1]) * np.sin(sphere[:, 0]),
+                np.cos(sphere[:, 1]),
+            ]
+        )
         if shape.shape_type is ShapeType.SPHERE:
             local = unit * size[0]
         elif shape.shape_type is ShapeType.ELLIPSOID:

@@ -64,8 +64,9 @@ def solve_problem(grid: InflatedGrid, problem: MapProblem, config: PlannerConfig
     try:
         route = plan_route(grid, problem.start_cell, problem.goal_cell, config, smooth=True)
     except NoPathFound:
-        return BenchRecord(problem.index, config.label, False, None, problem.optimal_length,
-                           False, 0, 0.0, None, None, None)
+        return BenchRecord(
+            problem.index, config.label, False, None, problem.optimal_length, False, 0, 0.0, None, None, None
+        )
     resolution_m = grid.spec.resolution_m
     return BenchRecord(
         problem=problem.index,
@@ -122,19 +123,21 @@ def summarise(records: Sequence[BenchRecord]) -> list[BenchSummary]:
 
         gaps = [r.length / r.optimal - 1.0 for r in solved if r.optimal > 0]  # type: ignore[operator]
         total_time = sum(r.time_s for r in solved)
-        summaries.append(BenchSummary(
-            method=method,
-            problems=len(rows),
-            solved=len(solved),
-            mean_nodes=mean([r.nodes for r in solved]),
-            mean_length=mean([r.length for r in solved]),  # type: ignore[misc]
-            mean_time_s=mean([r.time_s for r in solved]),
-            mean_turns=mean([r.turns for r in solved]),  # type: ignore[misc]
-            mean_smoothed_length=mean([r.smoothed_length for r in solved]),  # type: ignore[misc]
-            mean_smoothed_turns=mean([r.smoothed_turns for r in solved]),  # type: ignore[misc]
-            mean_suboptimality=mean(gaps),
-            max_suboptimality=max(gaps) if gaps else math.nan,
-            nodes_per_s=sum(r.nodes for r in solved) / total_time if total_time > 0 else math.nan,
-            optimal_count=sum(1 for r in solved if r.matches_optimum),
-        ))
+        summaries.append(
+            BenchSummary(
+                method=method,
+                problems=len(rows),
+                solved=len(solved),
+                mean_nodes=mean([r.nodes for r in solved]),
+                mean_length=mean([r.length for r in solved]),  # type: ignore[misc]
+                mean_time_s=mean([r.time_s for r in solved]),
+                mean_turns=mean([r.turns for r in solved]),  # type: ignore[misc]
+                mean_smoothed_length=mean([r.smoothed_length for r in solved]),  # type: ignore[misc]
+                mean_smoothed_turns=mean([r.smoothed_turns for r in solved]),  # type: ignore[misc]
+                mean_suboptimality=mean(gaps),
+                max_suboptimality=max(gaps) if gaps else math.nan,
+                nodes_per_s=sum(r.nodes for r in solved) / total_time if total_time > 0 else math.nan,
+                optimal_count=sum(1 for r in solved if r.matches_optimum),
+            )
+        )
     return summaries

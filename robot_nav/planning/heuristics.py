@@ -54,8 +54,11 @@ class HeuristicParams:
             raise UnknownName(
                 f"unknown heuristic {self.name!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}"
             )
-        for label, value in (("weight", self.weight), ("line_weight", self.line_weight),
-                             ("goal_weight", self.goal_weight)):
+        for label, value in (
+            ("weight", self.weight),
+            ("line_weight", self.line_weight),
+            ("goal_weight", self.goal_weight),
+        ):
             if not (value >= 0.0 and math.isfinite(value)):
                 raise ParameterError(f"heuristic {label} must be a finite number >= 0, got {value}")
 
@@ -84,6 +87,12 @@ def heuristic_cells(
 ) -> float:
     """The heuristic from ``cell`` to ``target`` in cells (weight included)."""
     return params.weight * kernels.heuristic_value(
-        params.kind, cell[0], cell[1], target[0], target[1], line,
-        params.line_weight, params.goal_weight,
+        params.kind,
+        cell[0],
+        cell[1],
+        target[0],
+        target[1],
+        line,
+        params.line_weight,
+        params.goal_weight,
     )

@@ -160,11 +160,10 @@ def _step_allowed(free, rows, cols, row, col, drow, dcol):  # type: ignore[no-un
         return False
     if not free[next_row * cols + next_col]:
         return False
-    if drow != 0 and dcol != 0:
-        # no corner cutting: both cells beside a diagonal move must be free
-        if not free[next_row * cols + col] or not free[row * cols + next_col]:
-            return False
-    return True
+    # no corner cutting: both cells beside a diagonal move must be free
+    return not (
+        drow != 0 and dcol != 0 and (not free[next_row * cols + col] or not free[row * cols + next_col])
+    )
 
 
 @numba.njit(cache=True)
@@ -290,8 +289,14 @@ def best_first_search(
             parent_step[neighbour] = direction
             closed[neighbour] = False
             f_new = g_new + weight * heuristic_value(
-                heuristic_kind, row + _DROWS[direction], col + _DCOLS[direction],
-                goal_row, goal_col, line, d1, d2,
+                heuristic_kind,
+                row + _DROWS[direction],
+                col + _DCOLS[direction],
+                goal_row,
+                goal_col,
+                line,
+                d1,
+                d2,
             )
             if f_new - f_node <= increment_limit:
                 if open_size == open_keys.shape[0]:
@@ -351,8 +356,14 @@ def bidirectional_search(
         origin = start if side == 0 else goal
         best_g[side, origin] = 0.0
         h0 = weight * heuristic_value(
-            heuristic_kind, origin // cols, origin % cols,
-            targets[side] // cols, targets[side] % cols, line, d1, d2,
+            heuristic_kind,
+            origin // cols,
+            origin % cols,
+            targets[side] // cols,
+            targets[side] % cols,
+            line,
+            d1,
+            d2,
         )
         sizes[side] = _heap_push(keys[side], ties[side], nodes[side], sizes[side], h0, 0.0, origin)
     mu = 0.0 if start == goal else np.inf
@@ -405,7 +416,9 @@ def bidirectional_search(
                 keys = _grown_rows(keys)
                 ties = _grown_rows(ties)
                 nodes = _grown_rows(nodes)
-            sizes[side] = _heap_push(keys[side], ties[side], nodes[side], sizes[side], f_new, -g_new, neighbour)
+            sizes[side] = _heap_push(
+                keys[side], ties[side], nodes[side], sizes[side], f_new, -g_new, neighbour
+            )
     if meet < 0:
         return np.empty(0, dtype=np.int64), expanded, expansions.reshape(rows, cols)
     forward = _trace(parent[0], start, meet)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,7 +41,7 @@ def sample_polyline(points_m: np.ndarray, spacing_m: float) -> np.ndarray:
     if len(points) < 2:
         return points.copy()
     pieces = [points[:1]]
-    for begin, end in zip(points[:-1], points[1:], strict=True):
+    for begin, end in itertools.pairwise(points):
         count = max(1, int(np.ceil(np.linalg.norm(end - begin) / spacing_m)))
         fractions = np.arange(1, count + 1)[:, None] / count
         pieces.append(begin + fractions * (end - begin))

@@ -172,8 +172,18 @@ def _best_first(
 
     def search(free: np.ndarray, start: int, goal: int) -> tuple[np.ndarray, int, np.ndarray]:
         return kernels.best_first_search(
-            free, rows, cols, start, goal, neighbours, heuristic.kind, heuristic.weight,
-            line, heuristic.line_weight, heuristic.goal_weight, increment_limit,
+            free,
+            rows,
+            cols,
+            start,
+            goal,
+            neighbours,
+            heuristic.kind,
+            heuristic.weight,
+            line,
+            heuristic.line_weight,
+            heuristic.goal_weight,
+            increment_limit,
         )
 
     return search
@@ -243,8 +253,17 @@ class BidirectionalAStarPlanner:
 
         def search(free: np.ndarray, start: int, goal: int) -> tuple[np.ndarray, int, np.ndarray]:
             return kernels.bidirectional_search(
-                free, rows, cols, start, goal, neighbours, heuristic.kind, heuristic.weight,
-                line, heuristic.line_weight, heuristic.goal_weight,
+                free,
+                rows,
+                cols,
+                start,
+                goal,
+                neighbours,
+                heuristic.kind,
+                heuristic.weight,
+                line,
+                heuristic.line_weight,
+                heuristic.goal_weight,
             )
 
         return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search)

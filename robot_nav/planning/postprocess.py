@@ -88,8 +88,11 @@ def _visible_run(free: np.ndarray, key_cells: np.ndarray) -> np.ndarray:
     while current < last:
         reach = current + 1
         while reach < last and segment_is_free(
-            free, key_cells[current, 0], key_cells[current, 1],
-            key_cells[reach + 1, 0], key_cells[reach + 1, 1],
+            free,
+            key_cells[current, 0],
+            key_cells[current, 1],
+            key_cells[reach + 1, 0],
+            key_cells[reach + 1, 1],
         ):
             reach += 1
         kept[count] = reach

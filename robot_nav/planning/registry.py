@@ -39,9 +39,7 @@ class PlannerConfig:
 
     def heuristic_params(self, default: str) -> HeuristicParams:
         """The heuristic this config names, or ``default``."""
-        return HeuristicParams(
-            self.heuristic or default, self.weight, self.line_weight, self.goal_weight
-        )
+        return HeuristicParams(self.heuristic or default, self.weight, self.line_weight, self.goal_weight)
 
     @property
     def label(self) -> str:
@@ -102,9 +100,7 @@ def make_planner(config: PlannerConfig | str) -> Planner:
         config = PlannerConfig(method=config)
     factory = _FACTORIES.get(config.method)
     if factory is None:
-        raise UnknownName(
-            f"unknown planning method {config.method!r}; choose one of {', '.join(_FACTORIES)}"
-        )
+        raise UnknownName(f"unknown planning method {config.method!r}; choose one of {', '.join(_FACTORIES)}")
     return factory(config)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from pathlib import Path as FilePath
 
@@ -53,14 +54,15 @@ def base_image(grid: InflatedGrid, expansions: np.ndarray | None, style: PlanIma
 
 def _draw_polyline(image: np.ndarray, points_px: np.ndarray, colour: RGB, width_px: int) -> None:
     height, width = image.shape[:2]
-    for begin, end in zip(points_px[:-1], points_px[1:], strict=True):
+    for begin, end in itertools.pairwise(points_px):
         count = int(np.ceil(np.abs(end - begin).max())) + 1
         samples = begin + np.linspace(0.0, 1.0, count)[:, None] * (end - begin)
         _stamp(image, samples, colour, width_px, height, width)
 
 
-def _stamp(image: np.ndarray, points_px: np.ndarray, colour: RGB, size_px: int,
-           height: int, width: int) -> None:
+def _stamp(
+    image: np.ndarray, points_px: np.ndarray, colour: RGB, size_px: int, height: int, width: int
+) -> None:
     half = size_px // 2
     offsets = np.arange(-half, size_px - half)
     cols = (np.round(points_px[:, 0])[:, None, None] + offsets[None, None, :]).astype(np.int64)
@@ -95,10 +97,12 @@ def plan_image(
     if smoothed_points_m is not None and len(smoothed_points_m):
         spec = grid.spec
         points = np.asarray(smoothed_points_m, dtype=np.float64)
-        cells = np.column_stack([
-            (points[:, 1] - spec.origin_y_m) / spec.resolution_m - 0.5,
-            (points[:, 0] - spec.origin_x_m) / spec.resolution_m - 0.5,
-        ])
+        cells = np.column_stack(
+            [
+                (points[:, 1] - spec.origin_y_m) / spec.resolution_m - 0.5,
+                (points[:, 0] - spec.origin_x_m) / spec.resolution_m - 0.5,
+            ]
+        )
         _draw_polyline(image, cells_to_px(cells), style.smoothed_path, line_px)
     if key_cells is not None and len(key_cells):
         _stamp(image, cells_to_px(key_cells), style.key_points, max(3, scale + 1), *image.shape[:2])

@@ -8,6 +8,7 @@ unrecorded one. Frames are encoded on a separate thread.
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import queue
@@ -47,7 +48,9 @@ class VideoParams:
         if self.camera not in CAMERAS:
             raise RenderError(f"unknown camera {self.camera!r}; choose one of {', '.join(CAMERAS)}")
         if self.width < 16 or self.height < 16 or self.width % 2 or self.height % 2:
-            raise RenderError(f"video size must be even and at least 16 x 16, got {self.width} x {self.height}")
+            raise RenderError(
+                f"video size must be even and at least 16 x 16, got {self.width} x {self.height}"
+            )
         if not self.fps > 0:
             raise RenderError(f"fps must be positive, got {self.fps}")
 
@@ -61,8 +64,9 @@ def make_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Rend
         return mujoco.Renderer(model, height, width)
     except Exception as exc:
         backend = os.environ.get("MUJOCO_GL", "")
+        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise RenderError(
-            f"cannot start off-screen rendering with MUJOCO_GL={backend!r} ({str(exc).strip().splitlines()[0]}); "
+            f"cannot start off-screen rendering with MUJOCO_GL={backend!r} ({reason}); "
             "install the EGL/Mesa libraries (apt-get install libegl1 libgl1-mesa-dri) "
             "or choose another backend, e.g. MUJOCO_GL=osmesa"
         ) from None
@@ -70,7 +74,9 @@ def make_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Rend
 
 def check_rendering() -> None:
     """Start and stop a tiny renderer. Raises RenderError if rendering is impossible."""
-    model = mujoco.MjModel.from_xml_string("<mujoco><worldbody><geom size='1' type='sphere'/></worldbody></mujoco>")
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><geom size='1' type='sphere'/></worldbody></mujoco>"
+    )
     make_renderer(model, 32, 32).close()
 
 
@@ -78,31 +84,52 @@ def _add_geom(scene: mujoco.MjvScene, geom_type: int, size, pos, rgba, mat=None)
     if scene.ngeom >= scene.maxgeom:
         return
     geom = scene.geoms[scene.ngeom]
-    mujoco.mjv_initGeom(geom, geom_type, np.asarray(size, float), np.asarray(pos, float),
-                        np.eye(3).ravel() if mat is None else np.asarray(mat, float).ravel(),
-                        np.asarray(rgba, np.float32))
+    mujoco.mjv_initGeom(
+        geom,
+        geom_type,
+        np.asarray(size, float),
+        np.asarray(pos, float),
+        np.eye(3).ravel() if mat is None else np.asarray(mat, float).ravel(),
+        np.asarray(rgba, np.float32),
+    )
     geom.emission = OVERLAY_EMISSION
     scene.ngeom += 1
 
 
-def _add_polyline(scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_px: float, rgba,
-                  max_segments: int = 200) -> None:
+def _add_polyline(
+    scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_px: float, rgba, max_segments: int = 200
+) -> None:
     """Draw a polyline as GL lines ``width_px`` pixels wide (cheap even on a software
     renderer), decimated to at most ``max_segments`` segments."""
     if len(points_xy) < 2:
         return
     step = max(1, math.ceil((len(points_xy) - 1) / max_segments))
-    points = points_xy[::step] if (len(points_xy) - 1) % step == 0 else np.vstack([points_xy[::step], points_xy[-1:]])
-    for begin, end in zip(points[:-1], points[1:], strict=True):
+    points = (
+        points_xy[::step]
+        if (len(points_xy) - 1) % step == 0
+        else np.vstack([points_xy[::step], points_xy[-1:]])
+    )
+    for begin, end in itertools.pairwise(points):
         if scene.ngeom >= scene.maxgeom:
             return
         if np.allclose(begin, end):
             continue
         geom = scene.geoms[scene.ngeom]
-        mujoco.mjv_initGeom(geom, mujoco.mjtGeom.mjGEOM_LINE, np.zeros(3), np.zeros(3), np.eye(3).ravel(),
-                            np.asarray(rgba, np.float32))
-        mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_LINE, width_px,
-                             np.array([begin[0], begin[1], z_m]), np.array([end[0], end[1], z_m]))
+        mujoco.mjv_initGeom(
+            geom,
+            mujoco.mjtGeom.mjGEOM_LINE,
+            np.zeros(3),
+            np.zeros(3),
+            np.eye(3).ravel(),
+            np.asarray(rgba, np.float32),
+        )
+        mujoco.mjv_connector(
+            geom,
+            mujoco.mjtGeom.mjGEOM_LINE,
+            width_px,
+            np.array([begin[0], begin[1], z_m]),
+            np.array([end[0], end[1], z_m]),
+        )
         geom.emission = OVERLAY_EMISSION
         scene.ngeom += 1
 
@@ -118,22 +145,44 @@ class Overlay:
     hidden_geoms: tuple[int, ...]
 
 
-def draw_overlay(scene: mujoco.MjvScene, model: mujoco.MjModel, data: mujoco.MjData, overlay: Overlay,
-                 trail_m: np.ndarray, collisions_xy: list[tuple[float, float]]) -> None:
+def draw_overlay(
+    scene: mujoco.MjvScene,
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    overlay: Overlay,
+    trail_m: np.ndarray,
+    collisions_xy: list[tuple[float, float]],
+) -> None:
     """Add the plan, trail, goal, collision markers and hidden-obstacle halos to ``scene``."""
     _add_polyline(scene, overlay.grid_path_m, 0.012, 2.0, _RGBA_GRID_PATH)
     _add_polyline(scene, overlay.smooth_path_m, 0.02, 4.0, _RGBA_SMOOTH_PATH)
     _add_polyline(scene, trail_m, 0.03, 3.0, _RGBA_TRAIL)
-    _add_geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, [overlay.goal_tolerance_m, 0.01, 0],
-              [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.01], _RGBA_GOAL)
-    _add_geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, [0.02, 0.4, 0],
-              [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.4], _RGBA_GOAL)
+    _add_geom(
+        scene,
+        mujoco.mjtGeom.mjGEOM_CYLINDER,
+        [overlay.goal_tolerance_m, 0.01, 0],
+        [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.01],
+        _RGBA_GOAL,
+    )
+    _add_geom(
+        scene,
+        mujoco.mjtGeom.mjGEOM_CYLINDER,
+        [0.02, 0.4, 0],
+        [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.4],
+        _RGBA_GOAL,
+    )
     for x_m, y_m in collisions_xy:
         _add_geom(scene, mujoco.mjtGeom.mjGEOM_SPHERE, [0.12, 0, 0], [x_m, y_m, 0.35], _RGBA_COLLISION)
     for geom_id in overlay.hidden_geoms:
         half = np.asarray(model.geom_rbound[geom_id]) * np.ones(3) * 0.8 + 0.05
-        _add_geom(scene, mujoco.mjtGeom.mjGEOM_BOX, half, data.geom_xpos[geom_id], _RGBA_HIDDEN,
-                  data.geom_xmat[geom_id])
+        _add_geom(
+            scene,
+            mujoco.mjtGeom.mjGEOM_BOX,
+            half,
+            data.geom_xpos[geom_id],
+            _RGBA_HIDDEN,
+            data.geom_xmat[geom_id],
+        )
 
 
 def overview_camera(extent: tuple[float, float, float, float], aspect: float) -> mujoco.MjvCamera:
@@ -183,8 +232,15 @@ class _Encoder:
         import imageio.v2 as imageio
 
         path.parent.mkdir(parents=True, exist_ok=True)
-        self._writer = imageio.get_writer(str(path), fps=fps, codec="libx264", pixelformat="yuv420p",
-                                          quality=quality, macro_block_size=2, format="FFMPEG")
+        self._writer = imageio.get_writer(
+            str(path),
+            fps=fps,
+            codec="libx264",
+            pixelformat="yuv420p",
+            quality=quality,
+            macro_block_size=2,
+            format="FFMPEG",
+        )
         self._queue: queue.Queue[np.ndarray | None] = queue.Queue(maxsize=16)
         self._error: Exception | None = None
         self._thread = threading.Thread(target=self._work, daemon=True)
@@ -243,11 +299,19 @@ class VideoRecorder:
         self._option = mujoco.MjvOption()
         self._option.geomgroup[UNMAPPED_GROUP] = 1
         spec = prepared.grid.spec
-        self._extent = (spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m,
-                        spec.origin_y_m + spec.height_m)
+        self._extent = (
+            spec.origin_x_m,
+            spec.origin_y_m,
+            spec.origin_x_m + spec.width_m,
+            spec.origin_y_m + spec.height_m,
+        )
         route = prepared.route
-        hidden = tuple(g for g in range(model.ngeom) if int(model.geom_group[g]) == UNMAPPED_GROUP
-                       and int(model.geom_bodyid[g]) not in prepared.scene.robot_body_ids)
+        hidden = tuple(
+            g
+            for g in range(model.ngeom)
+            if int(model.geom_group[g]) == UNMAPPED_GROUP
+            and int(model.geom_bodyid[g]) not in prepared.scene.robot_body_ids
+        )
         self._overlay = Overlay(
             grid_path_m=route.plan.world_points(spec) if route is not None else np.zeros((0, 2)),
             smooth_path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
@@ -263,22 +327,35 @@ class VideoRecorder:
     def _view(self, prepared, camera: mujoco.MjvCamera, collisions) -> np.ndarray:  # type: ignore[no-untyped-def]
         assert self._renderer is not None
         self._renderer.update_scene(prepared.data, camera, self._option)
-        draw_overlay(self._renderer.scene, prepared.scene.model, prepared.data, self._overlay,
-                     np.array(self._trail).reshape(-1, 2), [(c.x_m, c.y_m) for c in collisions])
+        draw_overlay(
+            self._renderer.scene,
+            prepared.scene.model,
+            prepared.data,
+            self._overlay,
+            np.array(self._trail).reshape(-1, 2),
+            [(c.x_m, c.y_m) for c in collisions],
+        )
         return self._renderer.render().copy()
 
     def _frame(self, prepared, state, outcome: str | None) -> np.ndarray:  # type: ignore[no-untyped-def]
         data, base = prepared.data, prepared.scene.base_body_id
         x_m, y_m = float(data.xpos[base, 0]), float(data.xpos[base, 1])
         quat = data.xquat[base]
-        yaw = math.atan2(2.0 * (quat[0] * quat[3] + quat[1] * quat[2]), 1.0 - 2.0 * (quat[2] ** 2 + quat[3] ** 2))
+        yaw = math.atan2(
+            2.0 * (quat[0] * quat[3] + quat[1] * quat[2]), 1.0 - 2.0 * (quat[2] ** 2 + quat[3] ** 2)
+        )
         aspect = self._view_width / self.params.height
-        cameras = {"overview": [overview_camera(self._extent, aspect)],
-                   "follow": [follow_camera(x_m, y_m, yaw)],
-                   "both": [overview_camera(self._extent, aspect), follow_camera(x_m, y_m, yaw)]}
+        cameras = {
+            "overview": [overview_camera(self._extent, aspect)],
+            "follow": [follow_camera(x_m, y_m, yaw)],
+            "both": [overview_camera(self._extent, aspect), follow_camera(x_m, y_m, yaw)],
+        }
         views = [self._view(prepared, camera, state.collisions) for camera in cameras[self.params.camera]]
         frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
-        lines = [f"{prepared.scenario.name}", f"t = {data.time:6.2f} s   v = {state.command.linear_mps:4.2f} m/s"]
+        lines = [
+            f"{prepared.scenario.name}",
+            f"t = {data.time:6.2f} s   v = {state.command.linear_mps:4.2f} m/s",
+        ]
         if state.collisions:
             lines.append(f"collisions: {len(state.collisions)}")
         if outcome is not None:

@@ -30,12 +30,26 @@ class BatchEntry:
     def to_dict(self) -> dict[str, object]:
         """The summary.json row."""
         if self.result is None:
-            return {"file": str(self.file), "scenario": self.file.stem, "outcome": "invalid",
-                    "passed": False, "error": self.invalid}
+            return {
+                "file": str(self.file),
+                "scenario": self.file.stem,
+                "outcome": "invalid",
+                "passed": False,
+                "error": self.invalid,
+            }
         r = self.result
-        return {"file": str(self.file), "scenario": r.scenario, "outcome": r.outcome, "expected": r.expected,
-                "passed": r.passed, "arrival_time_s": r.arrival_time_s, "sim_time_s": r.sim_time_s,
-                "wall_time_s": r.wall_time_s, "collisions": len(r.collisions), "error": r.error}
+        return {
+            "file": str(self.file),
+            "scenario": r.scenario,
+            "outcome": r.outcome,
+            "expected": r.expected,
+            "passed": r.passed,
+            "arrival_time_s": r.arrival_time_s,
+            "sim_time_s": r.sim_time_s,
+            "wall_time_s": r.wall_time_s,
+            "collisions": len(r.collisions),
+            "error": r.error,
+        }
 
 
 ObserverFactory = Callable[[Path], Sequence[StepObserver]]
@@ -70,7 +84,10 @@ def run_batch(
         entries.append(entry)
         if progress is not None:
             progress(index, len(files), entry)
-    summary = {"scenarios": len(entries), "passed": sum(e.passed for e in entries),
-               "results": [e.to_dict() for e in entries]}
+    summary = {
+        "scenarios": len(entries),
+        "passed": sum(e.passed for e in entries),
+        "results": [e.to_dict() for e in entries],
+    }
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     return entries

@@ -27,8 +27,12 @@ class CollisionEvent:
     def to_dict(self) -> dict[str, object]:
         """A JSON-ready dict."""
         return {
-            "time_s": self.time_s, "position": [self.x_m, self.y_m], "robot_geom": self.robot_geom,
-            "other_geom": self.other_geom, "other_body": self.other_body, "penetration_m": self.penetration_m,
+            "time_s": self.time_s,
+            "position": [self.x_m, self.y_m],
+            "robot_geom": self.robot_geom,
+            "other_geom": self.other_geom,
+            "other_body": self.other_body,
+            "penetration_m": self.penetration_m,
         }
 
 
@@ -99,15 +103,18 @@ class CollisionMonitor:
         model = self._model
         for robot_geom, other_geom in sorted(new):
             other_body = int(model.geom_bodyid[other_geom])
-            events.append(CollisionEvent(
-                time_s=float(data.time),
-                x_m=float(data.xpos[self._base, 0]),
-                y_m=float(data.xpos[self._base, 1]),
-                robot_geom=model.geom(robot_geom).name,
-                other_geom=model.geom(other_geom).name or f"geom {other_geom}",
-                other_body=model.body(other_body).name or ("world" if other_body == 0 else f"body {other_body}"),
-                penetration_m=float(touching[(robot_geom, other_geom)]),
-            ))
+            events.append(
+                CollisionEvent(
+                    time_s=float(data.time),
+                    x_m=float(data.xpos[self._base, 0]),
+                    y_m=float(data.xpos[self._base, 1]),
+                    robot_geom=model.geom(robot_geom).name,
+                    other_geom=model.geom(other_geom).name or f"geom {other_geom}",
+                    other_body=model.body(other_body).name
+                    or ("world" if other_body == 0 else f"body {other_body}"),
+                    penetration_m=float(touching[(robot_geom, other_geom)]),
+                )
+            )
         return events
 
 

@@ -80,8 +80,11 @@ class RunResult:
             "plan": self.plan.to_dict() if self.plan is not None else None,
             "distance_travelled_m": self.distance_travelled_m,
             "min_clearance_m": self.min_clearance_m,
-            "final_pose": {"x_m": self.final_pose.x_m, "y_m": self.final_pose.y_m,
-                           "yaw_rad": self.final_pose.yaw_rad},
+            "final_pose": {
+                "x_m": self.final_pose.x_m,
+                "y_m": self.final_pose.y_m,
+                "yaw_rad": self.final_pose.yaw_rad,
+            },
             "error": self.error,
             "scene": self.scene,
             "start": [self.start.x_m, self.start.y_m, self.start.yaw_rad],

@@ -65,7 +65,9 @@ class StepObserver(Protocol):
         ...
 
 
-def _check_endpoint(scenario: Scenario, grid: InflatedGrid, x_m: float, y_m: float, role: str) -> tuple[int, int]:
+def _check_endpoint(
+    scenario: Scenario, grid: InflatedGrid, x_m: float, y_m: float, role: str
+) -> tuple[int, int]:
     key = "start" if role == "start" else "goal"
     try:
         cell = grid.spec.world_to_cell(x_m, y_m)
@@ -85,8 +87,13 @@ def prepare_run(scenario: Scenario) -> PreparedRun:
     data = scene.new_data()
     robot = robot_geometry(scene, data)
     begin = time.perf_counter()
-    occupancy = rasterize_model(scene.model, data, robot.height_band, scene.robot_body_ids,
-                                RasterParams(scenario.grid.resolution_m, scenario.grid.border_m))
+    occupancy = rasterize_model(
+        scene.model,
+        data,
+        robot.height_band,
+        scene.robot_body_ids,
+        RasterParams(scenario.grid.resolution_m, scenario.grid.border_m),
+    )
     rasterize_time_s = time.perf_counter() - begin
     grid = inflate(occupancy, robot.footprint_radius_m + scenario.grid.margin_m)
     obstacles = inflate(occupancy, 0.0)
@@ -109,9 +116,14 @@ def _pose(prepared: PreparedRun) -> Pose2D:
 
 def _plan_summary(route: PlannedRoute) -> PlanSummary:
     return PlanSummary(
-        method=route.plan.method, heuristic=route.plan.heuristic, nodes=route.plan.nodes_expanded,
-        time_s=route.plan.time_s, length_m=route.plan.length_m, turns=route.grid_metrics.turns,
-        smoothed_length_m=route.path.length_m, smoothed_turns=route.path_metrics.turns,
+        method=route.plan.method,
+        heuristic=route.plan.heuristic,
+        nodes=route.plan.nodes_expanded,
+        time_s=route.plan.time_s,
+        length_m=route.plan.length_m,
+        turns=route.grid_metrics.turns,
+        smoothed_length_m=route.path.length_m,
+        smoothed_turns=route.path_metrics.turns,
     )
 
 
@@ -144,7 +156,9 @@ class _Driver:
         data, pose = self.prepared.data, _pose(self.prepared)
         velocity = data.qvel[self.free_dof : self.free_dof + 6]
         forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
-        self.rows.append((float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5])))
+        self.rows.append(
+            (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5]))
+        )
 
     def _apply(self, command: VelocityCommand) -> None:
         robot, scene, data = self.prepared.robot, self.prepared.scene, self.prepared.data
@@ -172,7 +186,9 @@ class _Driver:
         model, data = self.prepared.scene.model, self.prepared.data
         quiet = self.collisions.quiet
         check_collisions = self.collisions.check
-        goal_reached = self.goal.reached if self.arrival_time_s is None and self._goal_possible_this_tick() else None
+        goal_reached = (
+            self.goal.reached if self.arrival_time_s is None and self._goal_possible_this_tick() else None
+        )
         stop_on_collision = self.prepared.scenario.stop_on_collision
         observers = self.observers
         step = mujoco.mj_step
@@ -227,7 +243,9 @@ def _distance(trajectory: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(trajectory[:, 1:3], axis=0), axis=1).sum())
 
 
-def execute(prepared: PreparedRun, observers: Sequence[StepObserver] = (), wall_start: float | None = None) -> RunResult:
+def execute(
+    prepared: PreparedRun, observers: Sequence[StepObserver] = (), wall_start: float | None = None
+) -> RunResult:
     """Drive a prepared run to its end and collect the result."""
     wall_start = time.perf_counter() if wall_start is None else wall_start
     scenario = prepared.scenario
@@ -265,7 +283,9 @@ def execute(prepared: PreparedRun, observers: Sequence[StepObserver] = (), wall_
         footprint_radius_m=prepared.robot.footprint_radius_m,
         inflation_radius_m=prepared.grid.radius_m,
         rasterize_time_s=prepared.rasterize_time_s,
-        planned_cells_m=route.plan.world_points(prepared.grid.spec) if route is not None else np.zeros((0, 2)),
+        planned_cells_m=route.plan.world_points(prepared.grid.spec)
+        if route is not None
+        else np.zeros((0, 2)),
         path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
         trajectory=trajectory,
     )

@@ -82,7 +82,9 @@ def _load_spec(path: Path, role: str) -> mujoco.MjSpec:
 def _named_id(model: mujoco.MjModel, kind: mujoco.mjtObj, name: str, path: Path) -> int:
     index = mujoco.mj_name2id(model, kind, ROBOT_PREFIX + name)
     if index < 0:
-        raise SceneError(f"{path}: the robot has no {kind.name[6:].lower()} named {name!r} (see the robot file convention)")
+        raise SceneError(
+            f"{path}: the robot has no {kind.name[6:].lower()} named {name!r} (see the robot file convention)"
+        )
     return index
 
 
@@ -126,11 +128,16 @@ def compose_scene(scene_path: str | Path, robot_path: str | Path | None, start: 
 def _wheel_radius(scene: ComposedScene, joint_id: int) -> float:
     model = scene.model
     body = int(model.jnt_bodyid[joint_id])
-    radii = [float(model.geom_size[g][0]) for g in range(model.ngeom)
-             if int(model.geom_bodyid[g]) == body
-             and int(model.geom_type[g]) in (ShapeType.CYLINDER, ShapeType.SPHERE, ShapeType.ELLIPSOID)]
+    radii = [
+        float(model.geom_size[g][0])
+        for g in range(model.ngeom)
+        if int(model.geom_bodyid[g]) == body
+        and int(model.geom_type[g]) in (ShapeType.CYLINDER, ShapeType.SPHERE, ShapeType.ELLIPSOID)
+    ]
     if not radii:
-        raise SceneError(f"{scene.robot_path}: wheel body of joint {model.joint(joint_id).name!r} has no cylinder geom")
+        raise SceneError(
+            f"{scene.robot_path}: wheel body of joint {model.joint(joint_id).name!r} has no cylinder geom"
+        )
     return max(radii)
 
 

@@ -52,8 +52,9 @@ def test_projection_and_lookahead_point_on_an_l_path() -> None:
 
 
 def test_speed_regulation() -> None:
-    params = PurePursuitParams(max_speed_mps=0.5, min_turn_radius_m=0.8, approach_distance_m=0.6,
-                               min_approach_speed_mps=0.05)
+    params = PurePursuitParams(
+        max_speed_mps=0.5, min_turn_radius_m=0.8, approach_distance_m=0.6, min_approach_speed_mps=0.05
+    )
     assert regulated_speed(0.0, 5.0, params) == pytest.approx(0.5)
     assert regulated_speed(2.5, 5.0, params) == pytest.approx(0.5 * 0.4 / 0.8)  # radius 0.4 m
     assert regulated_speed(0.0, 0.3, params) == pytest.approx(0.25)  # half the approach distance

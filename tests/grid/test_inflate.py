@@ -41,9 +41,12 @@ def test_clearance_and_inflation_match_brute_force(occupied: np.ndarray, radius_
     obstacles = np.argwhere(occupied)
     rows, cols = np.indices(occupied.shape)
     if len(obstacles):
-        distances = np.sqrt(
-            (rows[..., None] - obstacles[:, 0]) ** 2 + (cols[..., None] - obstacles[:, 1]) ** 2
-        ).min(axis=-1) * 0.5
+        distances = (
+            np.sqrt((rows[..., None] - obstacles[:, 0]) ** 2 + (cols[..., None] - obstacles[:, 1]) ** 2).min(
+                axis=-1
+            )
+            * 0.5
+        )
     else:
         distances = np.full(occupied.shape, np.inf)
     np.testing.assert_allclose(clearance_map(grid), distances)

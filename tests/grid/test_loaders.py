@@ -4,10 +4,17 @@ import numpy as np
 import pytest
 
 from robot_nav.errors import MapFormatError, OutOfBounds
-from robot_nav.grid import CellClass, load_array, load_image, load_movingai_map, load_movingai_scen, load_ros_map
+from robot_nav.grid import (
+    CellClass,
+    load_array,
+    load_image,
+    load_movingai_map,
+    load_movingai_scen,
+    load_ros_map,
+)
 from robot_nav.grid.loaders import load_map
 
-F, O, U = CellClass.FREE, CellClass.OCCUPIED, CellClass.UNKNOWN
+F, X, U = CellClass.FREE, CellClass.OCCUPIED, CellClass.UNKNOWN
 
 
 def write_pgm(path: Path, pixels: list[list[int]], maxval: int = 255) -> None:
@@ -33,11 +40,13 @@ def test_ros_map_matches_hand_counted_cells(tmp_path: Path) -> None:
     grid = load_ros_map(tmp_path / "tiny.yaml")
     # occ = 1 - p/255: 0 -> 1.0 occupied; 254 -> 0.004 free; 205 -> 0.196 unknown;
     # 100 -> 0.608 unknown. Grid row 0 is the image's bottom row.
-    expected_bottom_up = np.array([
-        [U, F, F, F],
-        [F, F, O, U],
-        [O, F, F, U],
-    ])
+    expected_bottom_up = np.array(
+        [
+            [U, F, F, F],
+            [F, F, X, U],
+            [X, F, F, U],
+        ]
+    )
     np.testing.assert_array_equal(grid.cells, expected_bottom_up)
     assert grid.spec.resolution_m == 0.5
     assert grid.spec.world_to_cell(-1.0, 2.0) == (0, 0)  # origin is the lower-left pixel
@@ -53,11 +62,13 @@ def test_ros_negate_and_thresholds(tmp_path: Path) -> None:
     )
     grid = load_ros_map(tmp_path / "neg.yaml")
     # negate: occ = p/255: 0 -> free, 254 -> occupied, 205 (0.80) occupied, 100 (0.39) unknown
-    expected_bottom_up = np.array([
-        [U, O, O, O],
-        [O, O, F, O],
-        [F, O, O, O],
-    ])
+    expected_bottom_up = np.array(
+        [
+            [U, X, X, X],
+            [X, X, F, X],
+            [F, X, X, X],
+        ]
+    )
     np.testing.assert_array_equal(grid.cells, expected_bottom_up)
 
 
@@ -96,7 +107,7 @@ def test_movingai_map_flips_rows_and_scen_converts_cells(tmp_path: Path) -> None
     grid = load_movingai_map(tmp_path / "m.map")
     assert grid.spec.shape == (3, 4)
     # file row 0 ".@.." is the top, i.e. grid row 2
-    assert grid.cells[2, 1] == O and grid.cells[1, 2] == O and grid.occupied.sum() == 2
+    assert grid.cells[2, 1] == X and grid.cells[1, 2] == X and grid.occupied.sum() == 2
     (tmp_path / "m.map.scen").write_text("version 1\n0\tm.map\t4\t3\t0\t0\t3\t2\t3.41421356\n")
     (problem,) = load_movingai_scen(tmp_path / "m.map.scen", grid)
     assert problem.start_cell == (2, 0) and problem.goal_cell == (0, 3)
@@ -138,7 +149,7 @@ def test_array_and_image_loaders(tmp_path: Path) -> None:
     values = np.array([[0, 1, -1], [0, 0, 100]])
     np.save(tmp_path / "a.npy", values)
     grid = load_array(tmp_path / "a.npy", resolution_m=0.25)
-    np.testing.assert_array_equal(grid.cells, [[F, O, U], [F, F, O]])
+    np.testing.assert_array_equal(grid.cells, [[F, X, U], [F, F, X]])
     assert load_array(values.astype(bool)).occupied.sum() == 3
     with pytest.raises(MapFormatError, match="2-D"):
         load_array(np.zeros(3))
@@ -148,7 +159,7 @@ def test_array_and_image_loaders(tmp_path: Path) -> None:
 
     iio.imwrite(tmp_path / "m.png", np.array([[0, 255], [255, 255]], dtype=np.uint8))
     image_grid = load_image(tmp_path / "m.png")
-    assert image_grid.cells[1, 0] == O and image_grid.occupied.sum() == 1  # top-left pixel
+    assert image_grid.cells[1, 0] == X and image_grid.occupied.sum() == 1  # top-left pixel
     with pytest.raises(MapFormatError, match="unknown map format"):
         load_map(tmp_path / "m.txt")
     (tmp_path / "junk.png").write_text("not an image")

@@ -42,7 +42,9 @@ def ray_grid(model, data, xs: np.ndarray, ys: np.ndarray, band: HeightBand) -> n
                 up_hit = mujoco.mj_rayMesh(model, data, gid, np.array([x, y, below]), up)
             else:
                 pos, mat, size = data.geom_xpos[gid], data.geom_xmat[gid], model.geom_size[gid]
-                down_hit = mujoco.mju_rayGeom(pos, mat, size, np.array([x, y, above]), DOWN, model.geom_type[gid])
+                down_hit = mujoco.mju_rayGeom(
+                    pos, mat, size, np.array([x, y, above]), DOWN, model.geom_type[gid]
+                )
                 up_hit = mujoco.mju_rayGeom(pos, mat, size, np.array([x, y, below]), up, model.geom_type[gid])
             if down_hit < 0 or up_hit < 0:
                 continue

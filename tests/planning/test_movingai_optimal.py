@@ -6,8 +6,11 @@ from robot_nav.grid import inflate, load_movingai_map, load_movingai_scen
 from robot_nav.planning import PlannerConfig
 from robot_nav.planning.benchmark import run_benchmark, summarise
 
-OPTIMAL = [PlannerConfig("dijkstra"), PlannerConfig("astar", "octile"),
-           PlannerConfig("bidirectional_astar", "octile")]
+OPTIMAL = [
+    PlannerConfig("dijkstra"),
+    PlannerConfig("astar", "octile"),
+    PlannerConfig("bidirectional_astar", "octile"),
+]
 
 
 def test_arena_problems_are_solved_optimally(shared_data: Path) -> None:

@@ -33,7 +33,6 @@ def assert_valid_path(grid, cells: np.ndarray, start, goal) -> None:
         assert grid.traversable[row + drow, col] and grid.traversable[row, col + dcol], "corner cut"
 
 
-
 def _endpoints(data, occupied: np.ndarray):
     free = np.argwhere(~occupied)
     assume(len(free) >= 2)
@@ -85,8 +84,11 @@ def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
 
 
 @settings(max_examples=100, deadline=None)
-@given(occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))), data=st.data(),
-       heuristic=st.sampled_from(["octile", "manhattan", "line_euclidean", "euclidean"]))
+@given(
+    occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))),
+    data=st.data(),
+    heuristic=st.sampled_from(["octile", "manhattan", "line_euclidean", "euclidean"]),
+)
 def test_improved_astar_with_infinite_limit_is_astar(occupied, data, heuristic) -> None:
     grid = grid_from_mask(occupied)
     start, goal = _endpoints(data, occupied)

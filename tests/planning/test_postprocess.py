@@ -1,3 +1,5 @@
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings
@@ -52,7 +54,9 @@ def test_segment_check_agrees_with_dense_sampling(blocked, row0, col0, row1, col
 
 
 @settings(max_examples=150, deadline=None)
-@given(arrays(bool, st.tuples(st.integers(3, 20), st.integers(3, 20))), st.data(), st.sampled_from([0.0, 1.0]))
+@given(
+    arrays(bool, st.tuples(st.integers(3, 20), st.integers(3, 20))), st.data(), st.sampled_from([0.0, 1.0])
+)
 def test_optimised_path_stays_free_and_is_never_longer(occupied, data, radius) -> None:
     spec = GridSpec(occupied.shape[0], occupied.shape[1], 1.0)
     grid = inflate(OccupancyGrid.from_masks(spec, occupied), radius)
@@ -69,7 +73,7 @@ def test_optimised_path_stays_free_and_is_never_longer(occupied, data, radius) -
     kept = optimise_nodes(grid, plan.cells, keys)
     assert kept[0] == 0 and kept[-1] == len(plan.cells) - 1
     waypoints = plan.cells[kept]
-    for (r0, c0), (r1, c1) in zip(waypoints[:-1], waypoints[1:], strict=True):
+    for (r0, c0), (r1, c1) in itertools.pairwise(waypoints):
         for r, c in _dense_segment_cells(r0, c0, r1, c1):
             assert grid.traversable[r, c], "optimised path enters a blocked or inflated cell"
     path = smooth_path(grid, plan)

@@ -36,12 +36,21 @@ class RobotMasks:
             self._renderer = make_renderer(model, WIDTH, HEIGHT)
             self._renderer.enable_segmentation_rendering()
             spec = prepared.grid.spec
-            self._camera = overview_camera((spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m,
-                                            spec.origin_y_m + spec.height_m), WIDTH / HEIGHT)
+            self._camera = overview_camera(
+                (
+                    spec.origin_x_m,
+                    spec.origin_y_m,
+                    spec.origin_x_m + spec.width_m,
+                    spec.origin_y_m + spec.height_m,
+                ),
+                WIDTH / HEIGHT,
+            )
         self._renderer.update_scene(prepared.data, self._camera)
         segmentation = self._renderer.render()
         robot_geoms = prepared.scene.robot_geom_ids()
-        return (segmentation[:, :, 1] == mujoco.mjtObj.mjOBJ_GEOM) & np.isin(segmentation[:, :, 0], robot_geoms)
+        return (segmentation[:, :, 1] == mujoco.mjtObj.mjOBJ_GEOM) & np.isin(
+            segmentation[:, :, 0], robot_geoms
+        )
 
     def on_step(self, prepared, state) -> None:
         if not self.masks:
@@ -108,18 +117,41 @@ def _cli(env_overrides: dict[str, str], out: Path) -> subprocess.CompletedProces
     env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
     env.update(env_overrides)
     return subprocess.run(
-        [sys.executable, "-m", "robot_nav", "run", str(SCENARIO), "--video", "--out", str(out),
-         "--width", "320", "--height", "240", "--fps", "8"],
-        capture_output=True, text=True, env=env, timeout=300,
+        [
+            sys.executable,
+            "-m",
+            "robot_nav",
+            "run",
+            str(SCENARIO),
+            "--video",
+            "--out",
+            str(out),
+            "--width",
+            "320",
+            "--height",
+            "240",
+            "--fps",
+            "8",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
     )
 
 
 def test_egl_is_selected_unless_the_user_chose(tmp_path: Path) -> None:
     code = "import robot_nav, os; print(os.environ['MUJOCO_GL'])"
     env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
-    assert subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip() == "egl"
+    assert (
+        subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip()
+        == "egl"
+    )
     env["MUJOCO_GL"] = "osmesa"
-    assert subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip() == "osmesa"
+    assert (
+        subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip()
+        == "osmesa"
+    )
 
 
 @pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")

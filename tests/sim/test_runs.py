@@ -21,19 +21,36 @@ SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> None:
     result = run_scenario(load_scenario(path))
-    assert result.passed, f"{result.scenario}: expected {result.expected}, got {result.outcome} ({result.error})"
+    assert result.passed, (
+        f"{result.scenario}: expected {result.expected}, got {result.outcome} ({result.error})"
+    )
     if result.outcome == "reached":
         assert result.arrival_time_s is not None and not result.collisions
         final = result.final_pose
         goal = result.goal_xy_m
-        assert np.hypot(final.x_m - goal[0], final.y_m - goal[1]) <= load_scenario(path).goal_tolerance_m + 1e-9
+        assert (
+            np.hypot(final.x_m - goal[0], final.y_m - goal[1]) <= load_scenario(path).goal_tolerance_m + 1e-9
+        )
         assert result.plan is not None and result.plan.smoothed_length_m <= result.plan.length_m + 1e-9
     if result.outcome == "collision":
         assert result.collisions and result.arrival_time_s is None
     json_path, csv_path = result.write(tmp_path)
     saved = json.loads(json_path.read_text())
-    for key in ("scenario", "outcome", "expected", "passed", "arrival_time_s", "sim_time_s", "wall_time_s",
-                "collisions", "plan", "distance_travelled_m", "min_clearance_m", "final_pose", "error"):
+    for key in (
+        "scenario",
+        "outcome",
+        "expected",
+        "passed",
+        "arrival_time_s",
+        "sim_time_s",
+        "wall_time_s",
+        "collisions",
+        "plan",
+        "distance_travelled_m",
+        "min_clearance_m",
+        "final_pose",
+        "error",
+    ):
         assert key in saved
     assert csv_path.read_text().splitlines()[0] == "time_s,x_m,y_m,yaw_rad,v_mps,omega_radps"
 
@@ -52,8 +69,9 @@ def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
     event = stopped.collisions[0]
     assert event.time_s == pytest.approx(stopped.sim_time_s)
     assert event.robot_geom.startswith("robot/") and event.penetration_m >= 0.0
-    continuing = run_scenario(scenario.__class__(**{**scenario.__dict__, "stop_on_collision": False,
-                                                  "time_limit_s": 12.0}))
+    continuing = run_scenario(
+        scenario.__class__(**{**scenario.__dict__, "stop_on_collision": False, "time_limit_s": 12.0})
+    )
     assert continuing.outcome == "collision"
     assert continuing.sim_time_s > stopped.sim_time_s
     pairs = [(c.robot_geom, c.other_geom) for c in continuing.collisions]
@@ -64,8 +82,11 @@ def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
 
 
 def test_start_in_obstacle_is_a_scenario_error(tmp_path: Path) -> None:
-    doc = {"scene": str(REPO_ROOT / "assets" / "scenes" / "apartment.xml"), "start": [2.6, 0.6, 0.0],
-           "goal": [3.0, 7.0]}
+    doc = {
+        "scene": str(REPO_ROOT / "assets" / "scenes" / "apartment.xml"),
+        "start": [2.6, 0.6, 0.0],
+        "goal": [3.0, 7.0],
+    }
     with pytest.raises(ScenarioError, match="'start'.*obstacle"):
         run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
     doc["start"], doc["goal"] = [1.5, 2.0, 0.0], [40.0, 7.0]
