@@ -36,12 +36,13 @@ class HeuristicParams:
     """A heuristic by name, with its weight and the combined heuristic's coefficients.
 
     ``line_weight`` (d1) and ``goal_weight`` (d2) apply to ``line_euclidean`` only.
-    Defaults d2 = 1 and d1 = 0.25: d2 = 1 keeps h2 the exact straight-line lower bound,
-    so the only overestimate is the line term, at most ``d1`` times the detour's offset
-    from the start-goal line. d1 = 0.25 is the largest value (of 0.1, 0.25, 0.5, 1)
-    that kept the mean path within 1 % of optimal on the three indoor maps of
-    ``scripts/reproduce_paper.py`` while cutting expansions; larger values trade
-    length for nodes (see docs/results.md).
+    Defaults d2 = 1 and d1 = 0.25 (the paper gives no values): d2 = 1 keeps h2 the exact
+    straight-line lower bound, so the only overestimate is the line term, at most ``d1``
+    times the path's offset from the start-goal line. In the sweep of
+    ``scripts/reproduce_paper.py`` (three indoor maps, improved A*), d1 = 0.25 gave the
+    paths closest to optimal (0.12 % above on average) with 15 % fewer expansions than
+    d1 = 0; d1 = 0.5 expands another 14 % fewer at 0.19 % above optimal, and d1 = 1 is
+    worse on both counts (see docs/results.md).
     """
 
     name: str = "octile"

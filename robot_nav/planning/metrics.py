@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -37,15 +36,15 @@ def heading_changes(points_m: np.ndarray) -> np.ndarray:
 
 def sample_polyline(points_m: np.ndarray, spacing_m: float) -> np.ndarray:
     """Points along a polyline no farther apart than ``spacing_m``, vertices included."""
-    points = np.asarray(points_m, dtype=np.float64)
+    points = np.asarray(points_m, dtype=np.float64).reshape(-1, 2)
     if len(points) < 2:
         return points.copy()
-    pieces = [points[:1]]
-    for begin, end in itertools.pairwise(points):
-        count = max(1, int(np.ceil(np.linalg.norm(end - begin) / spacing_m)))
-        fractions = np.arange(1, count + 1)[:, None] / count
-        pieces.append(begin + fractions * (end - begin))
-    return np.concatenate(pieces)
+    deltas = np.diff(points, axis=0)
+    counts = np.maximum(1, np.ceil(np.linalg.norm(deltas, axis=1) / spacing_m).astype(np.int64))
+    segment = np.repeat(np.arange(len(deltas)), counts)
+    offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    fractions = (offsets + 1) / counts[segment]
+    return np.vstack([points[:1], points[segment] + fractions[:, None] * deltas[segment]])
 
 
 def clearance_along(grid: InflatedGrid, points_m: np.ndarray) -> np.ndarray:
