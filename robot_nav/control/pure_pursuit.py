@@ -98,25 +98,28 @@ def lookahead_point(
 ) -> np.ndarray:
     """The first point on the path after the projection (segment, fraction) that lies
     ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
-    centre = np.array([x_m, y_m])
-    start = points[segment] + fraction * (points[segment + 1] - points[segment])
-    for index in range(segment, len(points) - 1):
-        begin = start if index == segment else points[index]
-        end = points[index + 1]
-        delta = end - begin
-        offset = begin - centre
-        a = float(delta @ delta)
+    coords = points.tolist()
+    (x0, y0), (x1, y1) = coords[segment], coords[segment + 1]
+    begin_x, begin_y = x0 + fraction * (x1 - x0), y0 + fraction * (y1 - y0)
+    radius_sq = lookahead_m * lookahead_m
+    for index in range(segment, len(coords) - 1):
+        if index > segment:
+            begin_x, begin_y = coords[index]
+        end_x, end_y = coords[index + 1]
+        dx, dy = end_x - begin_x, end_y - begin_y
+        a = dx * dx + dy * dy
         if a < 1e-18:
             continue
-        b = 2.0 * float(offset @ delta)
-        c = float(offset @ offset) - lookahead_m * lookahead_m
+        offset_x, offset_y = begin_x - x_m, begin_y - y_m
+        b = 2.0 * (offset_x * dx + offset_y * dy)
+        c = offset_x * offset_x + offset_y * offset_y - radius_sq
         disc = b * b - 4.0 * a * c
         if disc < 0.0:
             continue
-        t = (-b + math.sqrt(disc)) / (2.0 * a)  # the exit of the circle along the segment
+        t = (-b + math.sqrt(disc)) / (2.0 * a)  # where the segment leaves the circle
         if 0.0 <= t <= 1.0:
-            return begin + t * delta
-    return points[-1].copy()
+            return np.array([begin_x + t * dx, begin_y + t * dy])
+    return np.array(coords[-1])
 
 
 def turn_angles(points: np.ndarray) -> np.ndarray:

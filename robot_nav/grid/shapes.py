@@ -213,3 +213,22 @@ def surface_points(shape: Shape, samples: int = 48) -> np.ndarray:
         else:
             raise ValueError(f"geom {shape.name!r} of type {shape.shape_type.name.lower()} has no extent")
     return shape.position + local @ shape.rotation.T
+
+
+def dilated(shape: Shape, distance_m: float) -> Shape:
+    """A shape containing every point within ``distance_m`` of ``shape`` (its Minkowski
+    sum with a ball, or a superset of it): sizes grow by the distance; a mesh gains
+    copies of its vertices shifted by the distance along each axis."""
+    size = shape.size.copy()
+    vertices = shape.vertices
+    if shape.shape_type in (ShapeType.BOX, ShapeType.ELLIPSOID):
+        size[:3] += distance_m
+    elif shape.shape_type in (ShapeType.SPHERE, ShapeType.CAPSULE):
+        size[0] += distance_m
+    elif shape.shape_type is ShapeType.CYLINDER:
+        size[:2] += distance_m
+    elif shape.shape_type is ShapeType.MESH:
+        assert vertices is not None
+        shifts = np.vstack([np.eye(3), -np.eye(3)]) * distance_m
+        vertices = (vertices[None, :, :] + shifts[:, None, :]).reshape(-1, 3)
+    return Shape(shape.name, shape.shape_type, shape.position, shape.rotation, size, vertices)

@@ -8,8 +8,11 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robot_nav.grid.shapes import ShapeType
-from robot_nav.sim.scene import ComposedScene
+from robot_nav.grid.inflate import clearance_map
+from robot_nav.grid.occupancy import GridSpec
+from robot_nav.grid.rasterize import HeightBand, geom_shape, rasterize_shapes
+from robot_nav.grid.shapes import ShapeType, dilated
+from robot_nav.sim.scene import ComposedScene, RobotGeometry
 
 
 @dataclass(frozen=True)
@@ -57,7 +60,9 @@ class CollisionMonitor:
         self._model = model
         self._base = scene.base_body_id
         self._active: set[tuple[int, int]] = set()
-        self._cache: dict[bytes, bool] = {}
+        self._cache: dict[bytes, bool] = {b"": False}
+        self._data: mujoco.MjData | None = None
+        self._contacts = None
 
     def _touching(self, data: mujoco.MjData) -> dict[tuple[int, int], float]:
         count = data.ncon
@@ -81,14 +86,20 @@ class CollisionMonitor:
                 pairs[pair] = max(pairs.get(pair, 0.0), -dist)
         return pairs
 
+    @property
+    def idle(self) -> bool:
+        """True while no robot/obstacle pair is in contact."""
+        return not self._active
+
     def quiet(self, data: mujoco.MjData) -> bool:
         """True when nothing can have changed: no pair was active and the current contacts
         are a set already known to hold no collision (the wheels on the floor). Cheap
         enough to call after every physics step; call :meth:`check` when it is False."""
         if self._active:
             return False
-        count = data.ncon
-        return count == 0 or self._cache.get(data.contact.geom[:count].tobytes()) is False
+        if data is not self._data:  # the contact list wrapper follows ncon; keep one per data
+            self._data, self._contacts = data, data.contact
+        return self._cache.get(self._contacts.geom.tobytes()) is False
 
     def check(self, data: mujoco.MjData) -> list[CollisionEvent]:
         """New collision events at the current step (usually none)."""
@@ -116,6 +127,70 @@ class CollisionMonitor:
                 )
             )
         return events
+
+
+class ProximityGuard:
+    """Says when no contact between the robot and a non-floor geom can begin during the
+    next control tick, so the physics can be stepped without per-step checks.
+
+    It maps every geom the robot can collide with (hidden ones included) over the robot's
+    height plus a margin, each dilated by a cell diagonal so that any cell a geom touches
+    is marked; the base is then at least ``clearance - resolution * sqrt(2)`` from every
+    such geom. The guard is off (never clear) when any body other than the robot can move.
+    """
+
+    ACCELERATION_BOUND_MPS2 = 20.0
+    """No point of a robot on a floor and touching nothing else accelerates faster than
+    this (2 g; floor friction and motor torque allow far less)."""
+
+    def __init__(
+        self, scene: ComposedScene, data: mujoco.MjData, robot: RobotGeometry, spec: GridSpec, tick_s: float
+    ) -> None:
+        model = scene.model
+        robot_geoms = scene.robot_geom_ids()
+        movable = [
+            b
+            for b in range(1, model.nbody)
+            if b not in scene.robot_body_ids and (model.body_jntnum[b] > 0 or model.body_mocapid[b] >= 0)
+        ]
+        self.enabled = not movable
+        self._spec = spec
+        if not self.enabled:
+            return
+        robot_type = np.bitwise_or.reduce(model.geom_contype[robot_geoms])
+        robot_affinity = np.bitwise_or.reduce(model.geom_conaffinity[robot_geoms])
+        diagonal = spec.resolution_m * math.sqrt(2.0)
+        shapes = [
+            dilated(geom_shape(model, data, g), diagonal / 2.0)
+            for g in range(model.ngeom)
+            if int(model.geom_bodyid[g]) not in scene.robot_body_ids
+            and model.geom_type[g] != ShapeType.PLANE
+            and ((model.geom_contype[g] & robot_affinity) or (model.geom_conaffinity[g] & robot_type))
+        ]
+        margin = float(model.geom_margin.max()) if model.ngeom else 0.0
+        band = HeightBand(robot.bottom_z_m - 0.05 - margin, robot.top_z_m + 0.05 + margin)
+        grid = rasterize_shapes(shapes, spec, band)
+        self._clearance = clearance_map(grid)
+        self._tick_s = tick_s
+        self._footprint_m = robot.footprint_radius_m
+        self._needed_m = robot.footprint_radius_m + diagonal + margin
+        self._free_dof = int(model.jnt_dofadr[int(model.body_jntadr[scene.base_body_id])])
+
+    def clear(self, data: mujoco.MjData, x_m: float, y_m: float) -> bool:
+        """True if no robot contact can begin within one tick from base position (x, y),
+        given the robot's current velocity."""
+        if not self.enabled:
+            return False
+        velocity = data.qvel[self._free_dof : self._free_dof + 6]
+        speed = math.hypot(velocity[0], velocity[1]) + abs(velocity[5]) * self._footprint_m
+        tick = self._tick_s
+        travel = speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
+        spec = self._spec
+        col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
+        row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
+        if not (0 <= row < spec.rows and 0 <= col < spec.cols):
+            return False
+        return bool(self._clearance[row, col] > self._needed_m + travel)
 
 
 class GoalMonitor:
@@ -149,10 +224,17 @@ class StabilityMonitor:
     def __init__(self) -> None:
         self._codes = np.array([int(w) for w in _WARNINGS])
         self._seen = np.zeros(len(_WARNINGS), dtype=np.int64)
+        self._total = 0
 
     def problem(self, data: mujoco.MjData) -> str | None:
         """A message if the simulation became unstable since the last call, else None."""
-        counts = data.warning.number[self._codes]
+        numbers = data.warning.number
+        total = int(numbers.sum())
+        if total == self._total:
+            counts = self._seen
+        else:
+            self._total = total
+            counts = numbers[self._codes]
         if (counts > self._seen).any():
             index = int(np.argmax(counts > self._seen))
             self._seen = counts.astype(np.int64)

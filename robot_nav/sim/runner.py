@@ -24,7 +24,14 @@ from robot_nav.grid.rasterize import RasterParams, rasterize_model
 from robot_nav.planning.metrics import clearance_along
 from robot_nav.planning.pipeline import PlannedRoute, plan_route
 from robot_nav.scenario import Scenario
-from robot_nav.sim.monitors import CollisionEvent, CollisionMonitor, GoalMonitor, StabilityMonitor, yaw_of
+from robot_nav.sim.monitors import (
+    CollisionEvent,
+    CollisionMonitor,
+    GoalMonitor,
+    ProximityGuard,
+    StabilityMonitor,
+    yaw_of,
+)
 from robot_nav.sim.result import PlanSummary, RunResult
 from robot_nav.sim.scene import ComposedScene, RobotGeometry, compose_scene, robot_geometry
 
@@ -41,6 +48,8 @@ class PreparedRun:
     obstacles: InflatedGrid
     route: PlannedRoute | None
     rasterize_time_s: float
+    guard: ProximityGuard
+    steps_per_tick: int
 
 
 @dataclass
@@ -106,7 +115,12 @@ def prepare_run(scenario: Scenario) -> PreparedRun:
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
     except NoPathFound:
         route = None
-    return PreparedRun(scenario, scene, data, robot, grid, obstacles, route, rasterize_time_s)
+    timestep = float(scene.model.opt.timestep)
+    steps_per_tick = max(1, round(1.0 / (scenario.control_rate_hz * timestep)))
+    guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)
+    return PreparedRun(
+        scenario, scene, data, robot, grid, obstacles, route, rasterize_time_s, guard, steps_per_tick
+    )
 
 
 def _pose(prepared: PreparedRun) -> Pose2D:
@@ -143,7 +157,7 @@ class _Driver:
         self.stability = StabilityMonitor()
         self.controller = make_controller("pure_pursuit", scenario.controller)
         timestep = float(scene.model.opt.timestep)
-        self.steps_per_tick = max(1, round(1.0 / (scenario.control_rate_hz * timestep)))
+        self.steps_per_tick = prepared.steps_per_tick
         self.tick_s = self.steps_per_tick * timestep
         self.max_steps = math.ceil(scenario.time_limit_s / timestep - 1e-9)
         dof = int(scene.model.jnt_dofadr[int(scene.model.body_jntadr[scene.base_body_id])])
@@ -152,13 +166,16 @@ class _Driver:
         self.arrival_time_s: float | None = None
         self.error: str | None = None
 
-    def _log(self) -> None:
-        data, pose = self.prepared.data, _pose(self.prepared)
+    def _log(self, pose: Pose2D | None = None) -> Pose2D:
+        """Append a trajectory row for the current state; returns the pose."""
+        data = self.prepared.data
+        pose = _pose(self.prepared) if pose is None else pose
         velocity = data.qvel[self.free_dof : self.free_dof + 6]
         forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
         self.rows.append(
             (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5]))
         )
+        return pose
 
     def _apply(self, command: VelocityCommand) -> None:
         robot, scene, data = self.prepared.robot, self.prepared.scene, self.prepared.data
@@ -171,26 +188,33 @@ class _Driver:
         for observer in self.observers:
             observer.on_step(self.prepared, self.state)
 
-    def _goal_possible_this_tick(self) -> bool:
+    def _goal_possible_this_tick(self, pose: Pose2D) -> bool:
         """Whether the base could reach the goal within the next control tick: false while
         it is farther than the tolerance plus GOAL_WATCH_M, which no robot covers in one
         tick (10 m/s at 20 Hz), so the per-step goal test can be skipped."""
-        pose = _pose(self.prepared)
         goal = self.prepared.scenario.goal_xy_m
         reach = self.prepared.scenario.goal_tolerance_m + GOAL_WATCH_M
         return math.hypot(pose.x_m - goal[0], pose.y_m - goal[1]) <= reach
 
-    def _run_tick(self, steps: int) -> str | None:
+    def _run_tick(self, steps: int, pose: Pose2D) -> str | None:
         """``steps`` physics steps with every monitor checked after each; the outcome if
         the run ends during them."""
         model, data = self.prepared.scene.model, self.prepared.data
         quiet = self.collisions.quiet
         check_collisions = self.collisions.check
-        goal_reached = (
-            self.goal.reached if self.arrival_time_s is None and self._goal_possible_this_tick() else None
-        )
+        near_goal = self.arrival_time_s is None and self._goal_possible_this_tick(pose)
+        goal_reached = self.goal.reached if near_goal else None
         stop_on_collision = self.prepared.scenario.stop_on_collision
         observers = self.observers
+        if (
+            not observers
+            and goal_reached is None
+            and self.collisions.idle
+            and self.prepared.guard.clear(data, pose.x_m, pose.y_m)
+        ):
+            # far from every obstacle and the goal: nothing can happen this tick
+            mujoco.mj_step(model, data, steps)
+            return None
         step = mujoco.mj_step
         for _ in range(steps):
             step(model, data)
@@ -221,10 +245,11 @@ class _Driver:
             self.arrival_time_s = float(prepared.data.time)
             return "reached"
         steps = 0
+        pose = _pose(prepared)
         while steps < self.max_steps:
-            self._apply(self.controller.command(_pose(prepared), self.tick_s))
+            self._apply(self.controller.command(pose, self.tick_s))
             count = min(self.steps_per_tick, self.max_steps - steps)
-            outcome = self._run_tick(count)
+            outcome = self._run_tick(count, pose)
             steps += count
             if outcome is not None:
                 self._log()
@@ -233,7 +258,7 @@ class _Driver:
             if self.error is not None:
                 self._log()
                 return "error"
-            self._log()
+            pose = self._log()
         return "timeout"
 
 

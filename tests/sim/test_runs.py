@@ -11,7 +11,7 @@ from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.scenario import find_scenarios, load_scenario, scenario_from_dict
 from robot_nav.sim.result import without_wall_clock
-from robot_nav.sim.runner import run_scenario
+from robot_nav.sim.runner import execute, prepare_run, run_scenario
 from robot_nav.sim.scene import compose_scene, robot_geometry
 from tests.conftest import REPO_ROOT
 
@@ -111,3 +111,36 @@ def test_robot_dimensions_come_from_the_model() -> None:
     assert geometry.top_z_m == pytest.approx(0.19) and abs(geometry.bottom_z_m) < 1e-6
     base = data.xpos[scene.base_body_id]
     assert base[:2] == pytest.approx([1.5, 2.0])  # the scenario's start pose placed the robot
+
+
+@pytest.mark.parametrize("name", ["apartment_hidden_box", "office_north_to_open_plan"])
+def test_fast_stepping_away_from_obstacles_changes_nothing(name: str) -> None:
+    scenario = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")
+    fast = prepare_run(scenario)
+    slow = prepare_run(scenario)
+    slow.guard.enabled = False
+    assert fast.guard.enabled
+    assert without_wall_clock(execute(fast).to_dict()) == without_wall_clock(execute(slow).to_dict())
+
+
+def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
+    scene = tmp_path / "thin.xml"
+    scene.write_text(
+        "<mujoco><worldbody><geom type='plane' size='5 5 0.1'/>"
+        "<geom name='foil' type='box' size='0.0005 1 0.5' pos='2 0 0.5' group='3'/>"
+        "<geom name='post' type='box' size='0.1 0.1 0.5' pos='-3 -3 0.5'/></worldbody></mujoco>"
+    )
+    composed = compose_scene(scene, None, Pose2D(0.0, 0.0, 0.0))
+    data = composed.new_data()
+    geometry = robot_geometry(composed, data)
+    from robot_nav.grid.rasterize import RasterParams, rasterize_model
+    from robot_nav.sim.monitors import ProximityGuard
+
+    grid = rasterize_model(
+        composed.model, data, geometry.height_band, composed.robot_body_ids, RasterParams()
+    )
+    guard = ProximityGuard(composed, data, geometry, grid.spec, 0.05)
+    assert guard.clear(data, 0.0, 0.0)
+    # 0.35 m from a 1 mm foil: the footprint (0.19 m) plus slack could reach it
+    assert not guard.clear(data, 2.0 - 0.35, 0.0)
+    assert not guard.clear(data, 40.0, 0.0)  # off the map is never clear
