@@ -6,10 +6,11 @@
   the wheel bodies' positions), never from Python constants.
   Convention: the root body is named "base"; wheel joints "left_wheel"/"right_wheel";
   actuators "left_motor"/"right_motor". +x is forward.
+  Physics options (timestep, integrator) belong to the scene the robot is placed in, so
+  this file sets none; the bundled scenes use a 2 ms step with implicitfast.
 -->
 <mujoco model="diffbot">
-  <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicitfast"/>
+  <compiler autolimits="true"/>
 
   <default>
     <default class="diffbot">

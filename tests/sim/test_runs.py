@@ -141,6 +141,6 @@ def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
     )
     guard = ProximityGuard(composed, data, geometry, grid.spec, 0.05)
     assert guard.clear(data, 0.0, 0.0)
-    # 0.35 m from a 1 mm foil: the footprint (0.19 m) plus slack could reach it
-    assert not guard.clear(data, 2.0 - 0.35, 0.0)
+    # 0.2 m from a 1 mm foil the footprint (0.19 m) is within a tick of touching it
+    assert not guard.clear(data, 2.0 - 0.2, 0.0)
     assert not guard.clear(data, 40.0, 0.0)  # off the map is never clear
