@@ -15,7 +15,7 @@ import numpy as np
 
 from robot_nav.control.base import VelocityCommand
 from robot_nav.errors import ParameterError
-from robot_nav.geometry import Pose2D, wrap_angle
+from robot_nav.geometry import Pose2D
 
 
 @dataclass(frozen=True)
@@ -249,8 +249,3 @@ class PurePursuitController:
         angular = rate_limited(angular, self._last.angular_radps, params.max_angular_accel_radps2, dt_s)
         self._last = VelocityCommand(linear, angular)
         return self._last
-
-
-def heading_error_to(pose: Pose2D, point: np.ndarray) -> float:
-    """Signed angle (rad) from the robot's heading to ``point``."""
-    return wrap_angle(math.atan2(point[1] - pose.y_m, point[0] - pose.x_m) - pose.yaw_rad)

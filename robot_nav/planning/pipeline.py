@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.metrics import PathMetrics, path_metrics
 from robot_nav.planning.postprocess import Path, optimise_nodes, turning_points
@@ -18,12 +20,13 @@ Cell = tuple[int, int]
 class PlannedRoute:
     """A plan with its key points, its optimised polyline and the metrics of both.
 
+    ``key_indices`` index the grid path's key points (turning points, start and goal);
     ``path`` is the optimised polyline when smoothing was asked for, else the polyline
     through the grid path's cell centres.
     """
 
     plan: PlanResult
-    key_indices: object
+    key_indices: np.ndarray
     path: Path
     grid_metrics: PathMetrics
     path_metrics: PathMetrics

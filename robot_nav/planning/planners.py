@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import ClassVar, Protocol
 
@@ -127,7 +128,7 @@ def _run_search(
     grid: InflatedGrid,
     start_cell: Cell,
     goal_cell: Cell,
-    search: object,
+    search: SearchFn,
 ) -> PlanResult:
     _check_endpoint(grid, start_cell, "start")
     _check_endpoint(grid, goal_cell, "goal")
@@ -137,7 +138,7 @@ def _run_search(
     goal = goal_cell[0] * cols + goal_cell[1]
     kernels.ensure_compiled()
     begin = time.perf_counter()
-    nodes, expanded, expansions = search(free, start, goal)  # type: ignore[operator]
+    nodes, expanded, expansions = search(free, start, goal)
     elapsed_s = time.perf_counter() - begin
     if len(nodes) == 0:
         raise NoPathFound(
@@ -159,32 +160,26 @@ def _run_search(
     )
 
 
-def _best_first(
+SearchFn = Callable[[np.ndarray, int, int], tuple[np.ndarray, int, np.ndarray]]
+"""A search over a flat free mask: (free, start, goal) -> (path, nodes expanded, counts)."""
+
+
+def _kernel_search(
+    kernel: Callable[..., tuple[np.ndarray, int, np.ndarray]],
     grid: InflatedGrid,
     start_cell: Cell,
     goal_cell: Cell,
     neighbours: int,
     heuristic: HeuristicParams,
-    increment_limit: float,
-) -> object:
+    *extra: float,
+) -> SearchFn:
+    """Bind a compiled kernel to a grid, its start-goal line and a heuristic."""
     line = start_goal_line(start_cell, goal_cell)
     rows, cols = grid.spec.shape
+    fixed = (heuristic.kind, heuristic.weight, line, heuristic.line_weight, heuristic.goal_weight, *extra)
 
     def search(free: np.ndarray, start: int, goal: int) -> tuple[np.ndarray, int, np.ndarray]:
-        return kernels.best_first_search(
-            free,
-            rows,
-            cols,
-            start,
-            goal,
-            neighbours,
-            heuristic.kind,
-            heuristic.weight,
-            line,
-            heuristic.line_weight,
-            heuristic.goal_weight,
-            increment_limit,
-        )
+        return kernel(free, rows, cols, start, goal, neighbours, *fixed)
 
     return search
 
@@ -200,7 +195,9 @@ class DijkstraPlanner:
     def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
         """See :class:`Planner`."""
         zero = HeuristicParams("zero")
-        search = _best_first(grid, start_cell, goal_cell, self.params.neighbours, zero, math.inf)
+        search = _kernel_search(
+            kernels.best_first_search, grid, start_cell, goal_cell, self.params.neighbours, zero, math.inf
+        )
         return _run_search(self.name, "zero", grid, start_cell, goal_cell, search)
 
 
@@ -215,7 +212,15 @@ class AStarPlanner:
     def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
         """See :class:`Planner`."""
         heuristic = self.params.heuristic
-        search = _best_first(grid, start_cell, goal_cell, self.params.neighbours, heuristic, math.inf)
+        search = _kernel_search(
+            kernels.best_first_search,
+            grid,
+            start_cell,
+            goal_cell,
+            self.params.neighbours,
+            heuristic,
+            math.inf,
+        )
         return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search)
 
 
@@ -230,8 +235,14 @@ class ImprovedAStarPlanner:
     def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
         """See :class:`Planner`."""
         params = self.params
-        search = _best_first(
-            grid, start_cell, goal_cell, params.neighbours, params.heuristic, params.increment_limit
+        search = _kernel_search(
+            kernels.best_first_search,
+            grid,
+            start_cell,
+            goal_cell,
+            params.neighbours,
+            params.heuristic,
+            params.increment_limit,
         )
         return _run_search(self.name, params.heuristic.name, grid, start_cell, goal_cell, search)
 
@@ -247,23 +258,7 @@ class BidirectionalAStarPlanner:
     def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
         """See :class:`Planner`."""
         heuristic = self.params.heuristic
-        line = start_goal_line(start_cell, goal_cell)
-        rows, cols = grid.spec.shape
-        neighbours = self.params.neighbours
-
-        def search(free: np.ndarray, start: int, goal: int) -> tuple[np.ndarray, int, np.ndarray]:
-            return kernels.bidirectional_search(
-                free,
-                rows,
-                cols,
-                start,
-                goal,
-                neighbours,
-                heuristic.kind,
-                heuristic.weight,
-                line,
-                heuristic.line_weight,
-                heuristic.goal_weight,
-            )
-
+        search = _kernel_search(
+            kernels.bidirectional_search, grid, start_cell, goal_cell, self.params.neighbours, heuristic
+        )
         return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search)

@@ -23,10 +23,10 @@ from robot_nav.errors import RenderError
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
 
 CAMERAS = ("overview", "follow", "both")
-_RGBA_GRID_PATH = (0.1, 0.35, 1.0, 0.9)
+_RGBA_GRID_PATH = (0.1, 0.35, 1.0, 1.0)
 _RGBA_SMOOTH_PATH = (0.0, 1.0, 1.0, 1.0)
 _RGBA_TRAIL = (1.0, 0.5, 0.0, 1.0)
-_RGBA_GOAL = (0.0, 1.0, 0.3, 0.6)
+_RGBA_GOAL = (0.0, 1.0, 0.3, 1.0)
 _RGBA_COLLISION = (1.0, 0.0, 0.0, 0.9)
 _RGBA_HIDDEN = (1.0, 0.0, 1.0, 0.3)
 OVERLAY_EMISSION = 0.7
