@@ -22,6 +22,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("scenarios", nargs="*", type=Path, default=[REPO_ROOT / "scenarios"])
     parser.add_argument("--out", type=Path, default=Path("results"))
+    parser.add_argument("--write", action="store_true", help="put the table into docs/results.md")
     args = parser.parse_args()
     try:
         entries = run_batch(args.scenarios, args.out)
@@ -31,7 +32,14 @@ def main() -> int:
     for entry in entries:
         if entry.invalid is not None:
             print(f"run_scenarios: error: {entry.invalid}", file=sys.stderr)
-    print(format_run_table(entries))
+    table = format_run_table(entries)
+    print(table)
+    if args.write:
+        from _results import machine_line, replace_section
+
+        replace_section(
+            "scenarios", f"`python scripts/run_scenarios.py`; {machine_line()}.\n\n```\n{table}\n```"
+        )
     if any(e.invalid is not None for e in entries):
         return 2
     return 0 if all(e.passed for e in entries) else 1

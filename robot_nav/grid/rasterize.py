@@ -105,6 +105,31 @@ def scene_extent(shapes: Sequence[Shape]) -> tuple[float, float, float, float]:
     )
 
 
+def model_extent(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float, float, float]:
+    """(x_min, y_min, x_max, y_max) of the scene: every geom but infinite planes (the
+    robot and unmapped geoms included, so the start pose and hidden obstacles lie on the
+    map), and the rectangle of every plane with a finite size (the floor)."""
+    shapes = [
+        geom_shape(model, data, g) for g in range(model.ngeom) if int(model.geom_type[g]) != ShapeType.PLANE
+    ]
+    points = [surface_points(s)[:, :2] for s in shapes]
+    for g in range(model.ngeom):
+        half_x, half_y = float(model.geom_size[g][0]), float(model.geom_size[g][1])
+        if int(model.geom_type[g]) == ShapeType.PLANE and half_x > 0 and half_y > 0:
+            corners = np.array([[sx * half_x, sy * half_y, 0.0] for sx in (-1, 1) for sy in (-1, 1)])
+            rotation = data.geom_xmat[g].reshape(3, 3)
+            points.append((data.geom_xpos[g] + corners @ rotation.T)[:, :2])
+    if not points:
+        raise SceneError("the scene has no geoms to map")
+    stacked = np.concatenate(points)
+    return (
+        float(stacked[:, 0].min()),
+        float(stacked[:, 1].min()),
+        float(stacked[:, 0].max()),
+        float(stacked[:, 1].max()),
+    )
+
+
 def grid_spec_for(extent: tuple[float, float, float, float], params: RasterParams) -> GridSpec:
     """A grid covering ``extent`` plus the border, its origin on a multiple of the
     resolution so cell edges fall on round coordinates."""
@@ -163,13 +188,11 @@ def rasterize_model(
 ) -> OccupancyGrid:
     """The occupancy grid of a compiled model in its current state.
 
-    The grid spans every obstacle geom (unmapped ones included, so hidden obstacles lie
-    on the map's area) plus ``params.border_m``. Raises SceneError for a geom type that
+    The grid spans the whole scene (see :func:`model_extent`) plus ``params.border_m``. Raises SceneError for a geom type that
     cannot be mapped or a scene with no obstacles.
     """
     params = params or RasterParams()
     excluded = list(excluded_bodies)
-    all_shapes = [geom_shape(model, data, g) for g in obstacle_geoms(model, excluded, include_unmapped=True)]
-    spec = grid_spec_for(scene_extent(all_shapes), params)
+    spec = grid_spec_for(model_extent(model, data), params)
     mapped = [geom_shape(model, data, g) for g in obstacle_geoms(model, excluded)]
     return rasterize_shapes(mapped, spec, band, params.supersample)

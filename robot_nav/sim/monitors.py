@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import mujoco
@@ -219,30 +221,52 @@ _WARNINGS = {
 
 
 class StabilityMonitor:
-    """Reports the first MuJoCo warning or non-finite state as an error message."""
+    """Reports the first MuJoCo warning or non-finite state as an error message.
+
+    While :meth:`capturing` is active, MuJoCo's warnings come here instead of being
+    printed by the library, so the run's result carries the message.
+    """
 
     def __init__(self) -> None:
         self._codes = np.array([int(w) for w in _WARNINGS])
         self._seen = np.zeros(len(_WARNINGS), dtype=np.int64)
         self._total = 0
+        self.messages: list[str] = []
+
+    def record(self, message: str) -> None:
+        """MuJoCo's warning callback."""
+        self.messages.append(message.strip())
+
+    def capturing(self) -> contextlib.AbstractContextManager[None]:
+        """Route MuJoCo's warnings to :meth:`record` (and restore the previous handler)."""
+        return _warning_handler(self.record)
 
     def problem(self, data: mujoco.MjData) -> str | None:
         """A message if the simulation became unstable since the last call, else None."""
         numbers = data.warning.number
         total = int(numbers.sum())
-        if total == self._total:
-            counts = self._seen
-        else:
+        if total != self._total:
             self._total = total
             counts = numbers[self._codes]
-        if (counts > self._seen).any():
-            index = int(np.argmax(counts > self._seen))
-            self._seen = counts.astype(np.int64)
-            warning = list(_WARNINGS)[index]
-            return f"MuJoCo warning {warning.name}: {_WARNINGS[warning]} at t = {data.time:.3f} s"
+            if (counts > self._seen).any():
+                index = int(np.argmax(counts > self._seen))
+                self._seen = counts.astype(np.int64)
+                warning = list(_WARNINGS)[index]
+                detail = f": {self.messages[0]}" if self.messages else ""
+                return f"MuJoCo warning {warning.name} ({_WARNINGS[warning]}){detail}"
         if not math.isfinite(float(data.qpos.sum()) + float(data.qvel.sum())):
             return f"non-finite state at t = {data.time:.3f} s"
         return None
+
+
+@contextlib.contextmanager
+def _warning_handler(handler: Callable[[str], None]) -> Iterator[None]:
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(handler)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
 
 
 def yaw_of(quat_wxyz: np.ndarray) -> float:

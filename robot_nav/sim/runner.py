@@ -279,7 +279,8 @@ def execute(
         outcome = "no_path"
         driver._log()
     else:
-        outcome = driver.drive()
+        with driver.stability.capturing():
+            outcome = driver.drive()
         if driver.state.collisions and outcome in ("reached", "timeout"):
             outcome = "collision"  # with stop_on_collision off, a collision still decides the outcome
     driver.state.outcome = outcome

@@ -144,3 +144,38 @@ def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
     # 0.2 m from a 1 mm foil the footprint (0.19 m) is within a tick of touching it
     assert not guard.clear(data, 2.0 - 0.2, 0.0)
     assert not guard.clear(data, 40.0, 0.0)  # off the map is never clear
+
+
+UNSTABLE = """
+<mujoco>
+  <option timestep="0.002" integrator="Euler"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <geom name="wall" type="box" size="0.1 2 0.5" pos="3 0 0.5"/>
+    <body name="spring" pos="-3 -3 0.5">
+      <joint type="slide" axis="1 0 0" stiffness="1e12" springref="0.5"/>
+      <geom type="sphere" size="0.05" mass="0.001"/>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_numerical_instability_ends_in_error_with_mujocos_message(tmp_path: Path, capfd) -> None:
+    (tmp_path / "unstable.xml").write_text(UNSTABLE)
+    doc = {"scene": "unstable.xml", "start": [0.0, 0.0, 0.0], "goal": [1.5, 1.0]}
+    result = run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
+    assert result.outcome == "error" and not result.passed
+    assert "BADQACC" in result.error and "unstable" in result.error
+    assert "WARNING" not in capfd.readouterr().out  # MuJoCo's own printing is captured
+
+
+def test_plane_floor_and_start_lie_on_the_grid(tmp_path: Path) -> None:
+    (tmp_path / "room.xml").write_text(
+        UNSTABLE.replace('<body name="spring"', '<body name="x"').replace(
+            'stiffness="1e12" springref="0.5"', 'stiffness="0"'
+        )
+    )
+    doc = {"scene": "room.xml", "start": [-4.0, 4.0, 0.0], "goal": [1.5, 1.0], "limits": {"time": 40}}
+    result = run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
+    assert result.outcome == "reached"
