@@ -188,8 +188,8 @@ def rasterize_model(
 ) -> OccupancyGrid:
     """The occupancy grid of a compiled model in its current state.
 
-    The grid spans the whole scene (see :func:`model_extent`) plus ``params.border_m``. Raises SceneError for a geom type that
-    cannot be mapped or a scene with no obstacles.
+    The grid spans the whole scene (see :func:`model_extent`) plus ``params.border_m``.
+    Raises SceneError for a geom type that cannot be mapped.
     """
     params = params or RasterParams()
     excluded = list(excluded_bodies)
