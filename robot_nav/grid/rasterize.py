@@ -92,19 +92,6 @@ def _check_mappable(shape: Shape) -> None:
         )
 
 
-def scene_extent(shapes: Sequence[Shape]) -> tuple[float, float, float, float]:
-    """(x_min, y_min, x_max, y_max) in metres of the shapes' surface points."""
-    if not shapes:
-        raise SceneError("the scene has no obstacle geoms to map (only floor and robot)")
-    points = np.concatenate([surface_points(s)[:, :2] for s in shapes])
-    return (
-        float(points[:, 0].min()),
-        float(points[:, 1].min()),
-        float(points[:, 0].max()),
-        float(points[:, 1].max()),
-    )
-
-
 def model_extent(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float, float, float]:
     """(x_min, y_min, x_max, y_max) of the scene: every geom but infinite planes (the
     robot and unmapped geoms included, so the start pose and hidden obstacles lie on the
