@@ -33,7 +33,7 @@ def _bare_rtf(model: mujoco.MjModel, steps: int) -> float:
 
 def _synthetic_scene(size_m: float = 20.0, objects: int = 400, seed: int = 0) -> str:
     rng = np.random.default_rng(seed)
-    parts = [f'<geom type="plane" size="{size_m} {size_m} 0.1"/>']
+    parts = [f'<geom type="plane" size="{size_m / 2} {size_m / 2} 0.1" pos="{size_m / 2} {size_m / 2} 0"/>']
     for index in range(objects):
         x, y = rng.uniform(0.5, size_m - 0.5, 2)
         yaw = rng.uniform(0, np.pi)
@@ -56,7 +56,7 @@ def main() -> int:
     lines = [
         f"`python scripts/bench_sim.py --repeats {args.repeats}`; {machine_line()}; medians of {args.repeats} runs.",
         "",
-        "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF | runner / bare | wall s per 60 s episode |",
+        "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF | runner / bare (median of pairs) | wall s per 60 s episode |",
         "|---|---|---:|---:|---:|---:|---:|---:|",
     ]
     for name in SCENARIOS:
@@ -73,10 +73,11 @@ def main() -> int:
             sim_s = result.sim_time_s
         spec = prepared.grid.spec
         rtf, bare_rtf = statistics.median(runner), statistics.median(bare)
+        ratio = statistics.median(r / b for r, b in zip(runner, bare, strict=True))
         lines.append(
             f"| {scenario.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
             f"{statistics.median(raster_ms):.1f} | {sim_s:.1f} | {rtf:.0f}x | {bare_rtf:.0f}x | "
-            f"{rtf / bare_rtf:.2f} | {60.0 / rtf:.2f} |"
+            f"{ratio:.2f} | {60.0 / rtf:.2f} |"
         )
         print(lines[-1], flush=True)
     model = mujoco.MjModel.from_xml_string(_synthetic_scene())

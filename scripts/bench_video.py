@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import sys
 import tempfile
 import time
@@ -24,16 +25,8 @@ from robot_nav.scenario import load_scenario
 from robot_nav.sim.runner import execute, prepare_run
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--width", type=int, default=640)
-    parser.add_argument("--height", type=int, default=480)
-    parser.add_argument("--fps", type=float, default=10.0)
-    parser.add_argument("--seconds", type=float, default=8.0, help="sim seconds recorded")
-    parser.add_argument("--write", action="store_true")
-    args = parser.parse_args()
-    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_living_to_study.yaml")
-    scenario = replace(scenario, time_limit_s=args.seconds, expect="timeout")
+def _record_once(scenario, args) -> tuple[int, float, float]:
+    """(frames, recording wall s, bare-loop wall s for as many frames)."""
     prepared = prepare_run(scenario)
     recorder = VideoRecorder(
         VideoParams(width=args.width, height=args.height, fps=args.fps), tempfile.mkdtemp()
@@ -42,8 +35,7 @@ def main() -> int:
     execute(prepared, [recorder])
     record_s = time.perf_counter() - begin
     frames = recorder.frames_written
-    model, data = prepared.scene.model, prepared.data
-    renderer = make_renderer(model, args.width, args.height)
+    renderer = make_renderer(prepared.scene.model, args.width, args.height)
     spec = prepared.grid.spec
     camera = overview_camera(
         (spec.origin_x_m, spec.origin_y_m, spec.origin_x_m + spec.width_m, spec.origin_y_m + spec.height_m),
@@ -51,26 +43,49 @@ def main() -> int:
     )
     begin = time.perf_counter()
     for _ in range(frames):
-        renderer.update_scene(data, camera)
+        renderer.update_scene(prepared.data, camera)
         renderer.render()
     bare_s = time.perf_counter() - begin
     renderer.close()
+    return frames, record_s, bare_s
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--width", type=int, default=640)
+    parser.add_argument("--height", type=int, default=480)
+    parser.add_argument("--fps", type=float, default=10.0)
+    parser.add_argument("--seconds", type=float, default=8.0, help="sim seconds recorded")
+    parser.add_argument(
+        "--repeats", type=int, default=3, help="recording + bare loop pairs; medians reported"
+    )
+    parser.add_argument("--write", action="store_true")
+    parser.add_argument("--section", default="video-speed-cpu", help="docs/results.md section to write")
+    args = parser.parse_args()
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_living_to_study.yaml")
+    scenario = replace(scenario, time_limit_s=args.seconds, expect="timeout")
+    runs = [_record_once(scenario, args) for _ in range(args.repeats)]
+    frames = runs[0][0]
+    record_fps = statistics.median(f / r for f, r, _ in runs)
+    bare_fps = statistics.median(f / b for f, _, b in runs)
+    ratio = statistics.median((f / r) / (f / b) for f, r, b in runs)
     backend = os.environ.get("MUJOCO_GL")
     lines = [
         f"`python scripts/bench_video.py --width {args.width} --height {args.height} --fps {args.fps} "
-        f"--seconds {args.seconds}`; {machine_line()}; MUJOCO_GL={backend}, "
-        f"GL renderer: {_gl_renderer()}.",
+        f"--seconds {args.seconds} --repeats {args.repeats}`; {machine_line()}; MUJOCO_GL={backend}, "
+        f"GL renderer: {_gl_renderer()}; medians of {args.repeats} pairs.",
         "",
-        "| what | frames | wall s | frames / s |",
-        "|---|---:|---:|---:|",
-        f"| whole recording (sim + render + overlays + caption + H.264) | {frames} | {record_s:.2f} | {frames / record_s:.2f} |",
-        f"| bare `Renderer.render()` loop, same size and model | {frames} | {bare_s:.2f} | {frames / bare_s:.2f} |",
+        "| what | frames | frames / s |",
+        "|---|---:|---:|",
+        f"| whole recording (sim + render + overlays + caption + H.264) | {frames} | {record_fps:.2f} |",
+        f"| bare `Renderer.render()` loop, same size and model | {frames} | {bare_fps:.2f} |",
         "",
-        f"Recording runs at {(frames / record_s) / (frames / bare_s):.2f} of the bare loop's frame rate.",
+        f"Recording runs at {ratio:.2f} of the bare loop's frame rate "
+        f"(per pair: {', '.join(f'{(f / r) / (f / b):.2f}' for f, r, b in runs)}).",
     ]
     print("\n".join(lines))
     if args.write:
-        replace_section("video-speed-cpu", "\n".join(lines))
+        replace_section(args.section, "\n".join(lines))
     return 0
 
 

@@ -93,11 +93,12 @@ def _add_geom(scene: mujoco.MjvScene, geom_type: int, size, pos, rgba, mat=None)
         np.asarray(rgba, np.float32),
     )
     geom.emission = OVERLAY_EMISSION
+    geom.category = mujoco.mjtCatBit.mjCAT_DECOR
     scene.ngeom += 1
 
 
 def _add_polyline(
-    scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_px: float, rgba, max_segments: int = 200
+    scene: mujoco.MjvScene, points_xy: np.ndarray, z_m: float, width_px: float, rgba, max_segments: int = 30
 ) -> None:
     """Draw a polyline as GL lines ``width_px`` pixels wide (cheap even on a software
     renderer), decimated to at most ``max_segments`` segments."""
@@ -131,6 +132,7 @@ def _add_polyline(
             np.array([end[0], end[1], z_m]),
         )
         geom.emission = OVERLAY_EMISSION
+        geom.category = mujoco.mjtCatBit.mjCAT_DECOR
         scene.ngeom += 1
 
 
@@ -335,7 +337,7 @@ class VideoRecorder:
             np.array(self._trail).reshape(-1, 2),
             [(c.x_m, c.y_m) for c in collisions],
         )
-        return self._renderer.render().copy()
+        return self._renderer.render()
 
     def _frame(self, prepared, state, outcome: str | None) -> np.ndarray:  # type: ignore[no-untyped-def]
         data, base = prepared.data, prepared.scene.base_body_id

@@ -157,6 +157,9 @@ class ProximityGuard:
         ]
         self.enabled = not movable
         self._spec = spec
+        self._tick_s = tick_s
+        self._footprint_m = robot.footprint_radius_m
+        self._free_dof = int(model.jnt_dofadr[int(model.body_jntadr[scene.base_body_id])])
         if not self.enabled:
             return
         robot_type = np.bitwise_or.reduce(model.geom_contype[robot_geoms])
@@ -173,20 +176,24 @@ class ProximityGuard:
         band = HeightBand(robot.bottom_z_m - 0.05 - margin, robot.top_z_m + 0.05 + margin)
         grid = rasterize_shapes(shapes, spec, band)
         self._clearance = clearance_map(grid)
-        self._tick_s = tick_s
-        self._footprint_m = robot.footprint_radius_m
         self._needed_m = robot.footprint_radius_m + diagonal + margin
-        self._free_dof = int(model.jnt_dofadr[int(model.body_jntadr[scene.base_body_id])])
+
+    def travel_m(self, data: mujoco.MjData, whole_robot: bool = True) -> float:
+        """An upper bound on how far the base (or, with ``whole_robot``, any point of the
+        robot) can move during the next tick, from the current velocity."""
+        velocity = data.qvel[self._free_dof : self._free_dof + 6]
+        speed = math.hypot(velocity[0], velocity[1])
+        if whole_robot:
+            speed += abs(velocity[5]) * self._footprint_m
+        tick = self._tick_s
+        return speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
 
     def clear(self, data: mujoco.MjData, x_m: float, y_m: float) -> bool:
         """True if no robot contact can begin within one tick from base position (x, y),
         given the robot's current velocity."""
         if not self.enabled:
             return False
-        velocity = data.qvel[self._free_dof : self._free_dof + 6]
-        speed = math.hypot(velocity[0], velocity[1]) + abs(velocity[5]) * self._footprint_m
-        tick = self._tick_s
-        travel = speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
+        travel = self.travel_m(data)
         spec = self._spec
         col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
         row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)

@@ -141,9 +141,6 @@ def _plan_summary(route: PlannedRoute) -> PlanSummary:
     )
 
 
-GOAL_WATCH_M = 0.5
-
-
 class _Driver:
     """The control loop of one run."""
 
@@ -190,10 +187,11 @@ class _Driver:
 
     def _goal_possible_this_tick(self, pose: Pose2D) -> bool:
         """Whether the base could reach the goal within the next control tick: false while
-        it is farther than the tolerance plus GOAL_WATCH_M, which no robot covers in one
-        tick (10 m/s at 20 Hz), so the per-step goal test can be skipped."""
+        it is farther than the tolerance plus the most it can travel in a tick, so the
+        per-step goal test can be skipped."""
         goal = self.prepared.scenario.goal_xy_m
-        reach = self.prepared.scenario.goal_tolerance_m + GOAL_WATCH_M
+        travel = self.prepared.guard.travel_m(self.prepared.data, whole_robot=False)
+        reach = self.prepared.scenario.goal_tolerance_m + travel
         return math.hypot(pose.x_m - goal[0], pose.y_m - goal[1]) <= reach
 
     def _run_tick(self, steps: int, pose: Pose2D) -> str | None:
