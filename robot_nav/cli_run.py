@@ -78,6 +78,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         + (", .mp4 and .png" if args.video else "")
         + ")"
     )
+    if not args.video:
+        print("add --video to also write an MP4 and a still PNG per scenario (off-screen, through EGL)")
     if any(e.invalid is not None for e in entries):
         return EXIT_USAGE
     return EXIT_OK if all(e.passed for e in entries) else EXIT_FAILED

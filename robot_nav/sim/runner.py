@@ -59,7 +59,6 @@ class RunState:
     outcome: str | None = None
     command: VelocityCommand = field(default_factory=lambda: VelocityCommand(0.0, 0.0))
     collisions: list[CollisionEvent] = field(default_factory=list)
-    trail_m: list[tuple[float, float]] = field(default_factory=list)
 
 
 class StepObserver(Protocol):
