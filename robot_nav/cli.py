@@ -142,7 +142,12 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         )
     if args.png is not None:
         image = plan_image(
-            grid, plan.expansions, plan.cells, plan.cells[route.key_indices], route.path.points_m
+            grid,
+            plan.expansions,
+            plan.cells,
+            plan.cells[route.key_indices],
+            route.path.points_m,
+            crop_unknown=True,
         )
         write_png(args.png, image)
     return EXIT_OK

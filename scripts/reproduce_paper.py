@@ -148,6 +148,7 @@ def _figure3(maps: list[IndoorMap], figures_dir: Path) -> str:
                     route.plan.cells,
                     route.plan.cells[route.key_indices],
                     route.path.points_m,
+                    crop_unknown=True,
                 )
             )
         height = max(t.shape[0] for t in tiles)

@@ -79,9 +79,11 @@ def plan_image(
     key_cells: np.ndarray | None = None,
     smoothed_points_m: np.ndarray | None = None,
     style: PlanImageStyle | None = None,
+    crop_unknown: bool = False,
 ) -> np.ndarray:
     """An RGB picture of a plan: cells coloured by class and expansion count, the grid
-    path, its key points and the optimised path drawn over them."""
+    path, its key points and the optimised path drawn over them. ``crop_unknown`` cuts
+    away the margins that are unknown space only (ROS maps are mostly unknown)."""
     style = style or PlanImageStyle()
     rows, cols = grid.spec.shape
     scale = _scale(style, rows, cols)
@@ -106,7 +108,20 @@ def plan_image(
         _draw_polyline(image, cells_to_px(cells), style.smoothed_path, line_px)
     if key_cells is not None and len(key_cells):
         _stamp(image, cells_to_px(key_cells), style.key_points, max(3, scale + 1), *image.shape[:2])
+    if crop_unknown:
+        image = _crop(image, style.unknown, margin_px=2 * scale)
     return image
+
+
+def _crop(image: np.ndarray, background: RGB, margin_px: int) -> np.ndarray:
+    content = np.any(image != np.asarray(background, dtype=np.uint8), axis=2)
+    if not content.any():
+        return image
+    rows = np.flatnonzero(content.any(axis=1))
+    cols = np.flatnonzero(content.any(axis=0))
+    top, bottom = max(0, rows[0] - margin_px), min(image.shape[0], rows[-1] + 1 + margin_px)
+    left, right = max(0, cols[0] - margin_px), min(image.shape[1], cols[-1] + 1 + margin_px)
+    return image[top:bottom, left:right]
 
 
 def write_png(path: str | FilePath, image: np.ndarray) -> None:
