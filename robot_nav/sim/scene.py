@@ -95,6 +95,11 @@ def compose_scene(scene_path: str | Path, robot_path: str | Path | None, start: 
     or invalid file, a robot without the conventional names, or a compile error.
     """
     scene_path = Path(scene_path)
+    if robot_path is None and not BUILTIN_ROBOT.is_file():
+        raise SceneError(
+            f"the built-in robot {BUILTIN_ROBOT} is missing (robot_nav installed without its assets/); "
+            "install from a checkout with 'pip install -e .' or set 'robot:' in the scenario"
+        )
     robot_path = Path(robot_path) if robot_path is not None else BUILTIN_ROBOT
     scene = _load_spec(scene_path, "scene")
     robot = _load_spec(robot_path, "robot")

@@ -1,0 +1,39 @@
+"""``robot-nav run``: batches, summary and exit codes."""
+
+import json
+from pathlib import Path
+
+from robot_nav.cli import main
+from tests.conftest import REPO_ROOT
+
+SCENE = REPO_ROOT / "assets" / "scenes" / "apartment_hidden_box.xml"
+
+
+def _write(folder: Path, name: str, body: str) -> Path:
+    path = folder / name
+    path.write_text(f"scene: {SCENE}\n" + body)
+    return path
+
+
+def test_batch_goes_on_past_an_invalid_scenario(tmp_path: Path, capsys) -> None:
+    scenarios = tmp_path / "scenarios"
+    scenarios.mkdir()
+    _write(scenarios, "a_hits_box.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nexpect: collision\n")
+    _write(scenarios, "b_broken.yaml", "start: [5.3, 3.6]\ngoal: [8.0, 1.6]\n")
+    _write(scenarios, "c_wrong_expectation.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\n")
+    code = main(["run", str(scenarios), "--out", str(tmp_path / "out")])
+    captured = capsys.readouterr()
+    assert code == 2  # an invalid scenario is a usage error, after the others ran
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    outcomes = {row["scenario"]: row["outcome"] for row in summary["results"]}
+    assert outcomes == {"a_hits_box": "collision", "b_broken": "invalid", "c_wrong_expectation": "collision"}
+    assert summary["passed"] == 1
+    assert (tmp_path / "out" / "a_hits_box.trajectory.csv").is_file()
+    assert "b_broken.yaml: key 'start'" in captured.err
+    assert "1/3 scenarios met their expectation" in captured.out and "--video" in captured.out
+
+
+def test_exit_code_is_1_when_a_run_misses_its_expectation(tmp_path: Path) -> None:
+    path = _write(tmp_path, "miss.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nexpect: reached\n")
+    assert main(["run", str(path), "--out", str(tmp_path / "out")]) == 1
+    assert main(["run", str(tmp_path / "nothing_here"), "--out", str(tmp_path / "out")]) == 2
