@@ -143,7 +143,7 @@ def rasterize_shapes(
             spec.origin_y_m,
         )
         fine = rasterize_shapes(shapes, fine_spec, band).occupied
-        coarse = fine.reshape(spec.rows, supersample, spec.cols, supersample).any(axis=(1, 3))
+        coarse = np.asarray(fine.reshape(spec.rows, supersample, spec.cols, supersample).any(axis=(1, 3)))
         return OccupancyGrid.from_masks(spec, coarse)
     occupied = np.zeros(spec.shape, dtype=bool)
     res = spec.resolution_m

@@ -110,31 +110,31 @@ def run_benchmark(
     return records
 
 
+def _mean(values: Sequence[float | None]) -> float:
+    present = [v for v in values if v is not None]
+    return float(np.mean(present)) if present else math.nan
+
+
 def summarise(records: Sequence[BenchRecord]) -> list[BenchSummary]:
     """One summary per method, in the order methods first appear."""
-    methods = list(dict.fromkeys(r.method for r in records))
     summaries = []
-    for method in methods:
+    for method in dict.fromkeys(r.method for r in records):
         rows = [r for r in records if r.method == method]
-        solved = [r for r in rows if r.found]
-
-        def mean(values: list[float]) -> float:
-            return float(np.mean(values)) if values else math.nan
-
-        gaps = [r.length / r.optimal - 1.0 for r in solved if r.optimal > 0]  # type: ignore[operator]
+        solved = [r for r in rows if r.found and r.length is not None]
+        gaps = [r.length / r.optimal - 1.0 for r in solved if r.length is not None and r.optimal > 0]
         total_time = sum(r.time_s for r in solved)
         summaries.append(
             BenchSummary(
                 method=method,
                 problems=len(rows),
                 solved=len(solved),
-                mean_nodes=mean([r.nodes for r in solved]),
-                mean_length=mean([r.length for r in solved]),  # type: ignore[misc]
-                mean_time_s=mean([r.time_s for r in solved]),
-                mean_turns=mean([r.turns for r in solved]),  # type: ignore[misc]
-                mean_smoothed_length=mean([r.smoothed_length for r in solved]),  # type: ignore[misc]
-                mean_smoothed_turns=mean([r.smoothed_turns for r in solved]),  # type: ignore[misc]
-                mean_suboptimality=mean(gaps),
+                mean_nodes=_mean([r.nodes for r in solved]),
+                mean_length=_mean([r.length for r in solved]),
+                mean_time_s=_mean([r.time_s for r in solved]),
+                mean_turns=_mean([r.turns for r in solved]),
+                mean_smoothed_length=_mean([r.smoothed_length for r in solved]),
+                mean_smoothed_turns=_mean([r.smoothed_turns for r in solved]),
+                mean_suboptimality=_mean(gaps),
                 max_suboptimality=max(gaps) if gaps else math.nan,
                 nodes_per_s=sum(r.nodes for r in solved) / total_time if total_time > 0 else math.nan,
                 optimal_count=sum(1 for r in solved if r.matches_optimum),

@@ -13,14 +13,20 @@ import math
 import os
 import queue
 import threading
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import mujoco
 import numpy as np
 
 from robot_nav.errors import RenderError
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
+
+if TYPE_CHECKING:
+    from robot_nav.sim.monitors import CollisionEvent
+    from robot_nav.sim.runner import PreparedRun, RunState
 
 CAMERAS = ("overview", "follow", "both")
 _RGBA_GRID_PATH = (0.1, 0.35, 1.0, 1.0)
@@ -292,7 +298,7 @@ class VideoRecorder:
         """Frames handed to the encoder so far."""
         return self._frames
 
-    def _setup(self, prepared) -> None:  # type: ignore[no-untyped-def]
+    def _setup(self, prepared: PreparedRun) -> None:
         params = self.params
         views = 2 if params.camera == "both" else 1
         self._view_width = params.width // views
@@ -326,7 +332,9 @@ class VideoRecorder:
         self.still_path = self.out_dir / f"{name}.png"
         self._encoder = _Encoder(self.video_path, params.fps, params.quality)
 
-    def _view(self, prepared, camera: mujoco.MjvCamera, collisions) -> np.ndarray:  # type: ignore[no-untyped-def]
+    def _view(
+        self, prepared: PreparedRun, camera: mujoco.MjvCamera, collisions: Sequence[CollisionEvent]
+    ) -> np.ndarray:
         assert self._renderer is not None
         self._renderer.update_scene(prepared.data, camera, self._option)
         draw_overlay(
@@ -339,7 +347,7 @@ class VideoRecorder:
         )
         return self._renderer.render()
 
-    def _frame(self, prepared, state, outcome: str | None) -> np.ndarray:  # type: ignore[no-untyped-def]
+    def _frame(self, prepared: PreparedRun, state: RunState, outcome: str | None) -> np.ndarray:
         data, base = prepared.data, prepared.scene.base_body_id
         x_m, y_m = float(data.xpos[base, 0]), float(data.xpos[base, 1])
         quat = data.xquat[base]
@@ -366,7 +374,7 @@ class VideoRecorder:
             lines.append("magenta: hidden from map")
         return caption(frame, lines)
 
-    def on_step(self, prepared, state) -> None:  # type: ignore[no-untyped-def]
+    def on_step(self, prepared: PreparedRun, state: RunState) -> None:
         """Render a frame when the sim time reaches the next frame time."""
         if self._renderer is None:
             self._setup(prepared)
@@ -383,7 +391,7 @@ class VideoRecorder:
     def _frames_due(self) -> int:
         return self._frames
 
-    def on_end(self, prepared, state) -> None:  # type: ignore[no-untyped-def]
+    def on_end(self, prepared: PreparedRun, state: RunState) -> None:
         """Finish the video with the final state and outcome, and write the still."""
         if self._renderer is None:
             self._setup(prepared)
@@ -394,10 +402,11 @@ class VideoRecorder:
         self._pending = None
         self._encoder.close()
         self._write_still(prepared, state)
-        self._renderer.close()
+        if self._renderer is not None:
+            self._renderer.close()
         self._renderer = None
 
-    def _write_still(self, prepared, state) -> None:  # type: ignore[no-untyped-def]
+    def _write_still(self, prepared: PreparedRun, state: RunState) -> None:
         from robot_nav.render.plan_image import write_png
 
         aspect = self._view_width / self.params.height
@@ -407,7 +416,7 @@ class VideoRecorder:
         write_png(self.still_path, caption(still, lines))
 
 
-def video_observer_factory(params: VideoParams):  # type: ignore[no-untyped-def]
+def video_observer_factory(params: VideoParams) -> Callable[[Path], list[VideoRecorder]]:
     """For ``run_batch``: one fresh VideoRecorder per scenario, writing into its folder."""
 
     def factory(out_dir: Path) -> list[VideoRecorder]:

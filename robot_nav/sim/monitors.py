@@ -6,6 +6,7 @@ import contextlib
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -64,7 +65,7 @@ class CollisionMonitor:
         self._active: set[tuple[int, int]] = set()
         self._cache: dict[bytes, bool] = {b"": False}
         self._data: mujoco.MjData | None = None
-        self._contacts = None
+        self._contacts: Any = None  # mujoco's contact list wrapper for self._data
 
     def _touching(self, data: mujoco.MjData) -> dict[tuple[int, int], float]:
         count = data.ncon
