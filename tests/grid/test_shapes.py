@@ -1,0 +1,78 @@
+"""Exactness of the vertical-line shape tests against MuJoCo's ray casting, for random
+shapes, sizes and rotations."""
+
+import mujoco
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from robot_nav.grid.occupancy import GridSpec
+from robot_nav.grid.rasterize import HeightBand, geom_shape, rasterize_shapes
+from robot_nav.grid.shapes import dilated, surface_points, vertical_hits
+
+BAND = HeightBand(0.05, 0.3)
+TYPES = ["box", "sphere", "ellipsoid", "cylinder", "capsule"]
+
+
+def _model(kind: str, size: list[float], quat: list[float], z: float) -> tuple[mujoco.MjModel, mujoco.MjData]:
+    size_text = " ".join(f"{v:.4f}" for v in size)
+    quat_text = " ".join(f"{v:.6f}" for v in quat)
+    xml = (
+        f"<mujoco><worldbody><geom type='{kind}' size='{size_text}' pos='0.013 -0.021 {z:.4f}' "
+        f"quat='{quat_text}'/></worldbody></mujoco>"
+    )
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    return model, data
+
+
+def _ray_interval_hits(model, data, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
+    hits = np.zeros(xs.shape, dtype=bool)
+    pos, mat, size, kind = data.geom_xpos[0], data.geom_xmat[0], model.geom_size[0], model.geom_type[0]
+    for index, (x, y) in enumerate(zip(xs, ys, strict=True)):
+        down = mujoco.mju_rayGeom(pos, mat, size, np.array([x, y, 10.0]), np.array([0.0, 0.0, -1.0]), kind)
+        up = mujoco.mju_rayGeom(pos, mat, size, np.array([x, y, -10.0]), np.array([0.0, 0.0, 1.0]), kind)
+        if down >= 0 and up >= 0:
+            top, bottom = 10.0 - down, -10.0 + up
+            hits[index] = max(bottom, BAND.z_low_m) <= min(top, BAND.z_high_m)
+    return hits
+
+
+quaternions = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda q: np.linalg.norm(q) > 0.2)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.sampled_from(TYPES),
+    st.lists(st.floats(0.03, 0.4), min_size=3, max_size=3),
+    quaternions,
+    st.floats(-0.2, 0.6),
+)
+def test_vertical_hits_match_ray_casting(kind, size, quat, z) -> None:
+    model, data = _model(kind, size, quat, z)
+    shape = geom_shape(model, data, 0)
+    spec = GridSpec(40, 40, 0.025, -0.5, -0.5)
+    xs, ys = spec.cell_centres()
+    ours = vertical_hits(shape, xs.ravel(), ys.ravel(), BAND.z_low_m, BAND.z_high_m)
+    rays = _ray_interval_hits(model, data, xs.ravel(), ys.ravel())
+    # cells within a hair of a boundary may round either way
+    assert np.count_nonzero(ours != rays) <= max(2, int(0.01 * rays.sum()))
+    grid = rasterize_shapes([shape], spec, BAND)
+    assert np.array_equal(grid.occupied.ravel(), ours)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(TYPES), st.lists(st.floats(0.03, 0.4), min_size=3, max_size=3), quaternions)
+def test_dilated_shape_contains_the_shape_grown_by_the_distance(kind, size, quat) -> None:
+    model, data = _model(kind, size, quat, 0.2)
+    shape = geom_shape(model, data, 0)
+    grown = dilated(shape, 0.05)
+    points = surface_points(shape)
+    rng = np.random.default_rng(0)
+    directions = rng.normal(size=points.shape)
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    pushed = points + 0.049 * directions
+    # every point within 0.049 m of the surface lies on a vertical line that meets the grown shape
+    hits = vertical_hits(grown, pushed[:, 0], pushed[:, 1], pushed[:, 2] - 1e-9, pushed[:, 2] + 1e-9)
+    assert hits.all()
