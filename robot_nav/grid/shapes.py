@@ -216,19 +216,23 @@ def surface_points(shape: Shape, samples: int = 48) -> np.ndarray:
 
 
 def dilated(shape: Shape, distance_m: float) -> Shape:
-    """A shape containing every point within ``distance_m`` of ``shape`` (its Minkowski
-    sum with a ball, or a superset of it): sizes grow by the distance; a mesh gains
-    copies of its vertices shifted by the distance along each axis."""
+    """A shape containing every point within ``distance_m`` of ``shape`` (a superset of
+    its Minkowski sum with a ball): boxes, cylinders, spheres and capsules grow by the
+    distance; an ellipsoid E is scaled by ``1 + distance / smallest semi-axis`` (it
+    contains a ball of that radius, so E + ball lies inside the scaled E); a mesh's
+    vertices are copied to the eight corners of a cube of half-side ``distance``."""
     size = shape.size.copy()
     vertices = shape.vertices
-    if shape.shape_type in (ShapeType.BOX, ShapeType.ELLIPSOID):
+    if shape.shape_type is ShapeType.BOX:
         size[:3] += distance_m
+    elif shape.shape_type is ShapeType.ELLIPSOID:
+        size[:3] *= 1.0 + distance_m / float(min(size[:3]))
     elif shape.shape_type in (ShapeType.SPHERE, ShapeType.CAPSULE):
         size[0] += distance_m
     elif shape.shape_type is ShapeType.CYLINDER:
         size[:2] += distance_m
     elif shape.shape_type is ShapeType.MESH:
         assert vertices is not None
-        shifts = np.vstack([np.eye(3), -np.eye(3)]) * distance_m
-        vertices = (vertices[None, :, :] + shifts[:, None, :]).reshape(-1, 3)
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * distance_m
+        vertices = (vertices[None, :, :] + corners[:, None, :]).reshape(-1, 3)
     return Shape(shape.name, shape.shape_type, shape.position, shape.rotation, size, vertices)

@@ -76,3 +76,30 @@ def test_dilated_shape_contains_the_shape_grown_by_the_distance(kind, size, quat
     # every point within 0.049 m of the surface lies on a vertical line that meets the grown shape
     hits = vertical_hits(grown, pushed[:, 0], pushed[:, 1], pushed[:, 2] - 1e-9, pushed[:, 2] + 1e-9)
     assert hits.all()
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.lists(st.floats(-0.3, 0.3), min_size=3, max_size=3), min_size=5, max_size=12), quaternions)
+def test_dilated_mesh_contains_the_mesh_grown_by_the_distance(vertices, quat) -> None:
+    points = np.array(vertices)
+    if np.linalg.matrix_rank(points - points.mean(axis=0)) < 3:
+        return  # MuJoCo needs a mesh with volume
+    vertex_text = " ".join(f"{v:.5f}" for v in points.ravel())
+    quat_text = " ".join(f"{v:.6f}" for v in quat)
+    xml = (
+        f"<mujoco><asset><mesh name='m' vertex='{vertex_text}'/></asset><worldbody>"
+        f"<geom type='mesh' mesh='m' pos='0 0 0.5' quat='{quat_text}'/></worldbody></mujoco>"
+    )
+    try:
+        model = mujoco.MjModel.from_xml_string(xml)
+    except ValueError:
+        return  # degenerate hull rejected by MuJoCo
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    shape = geom_shape(model, data, 0)
+    grown = dilated(shape, 0.05)
+    directions = np.random.default_rng(1).normal(size=shape.vertices.shape)
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    pushed = shape.vertices + 0.049 * directions
+    for x, y, z in pushed:
+        assert vertical_hits(grown, np.array([x]), np.array([y]), z - 1e-9, z + 1e-9).all()
