@@ -50,7 +50,7 @@ def _synthetic_scene(size_m: float = 20.0, objects: int = 400, seed: int = 0) ->
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
     lines = [

@@ -73,12 +73,12 @@ class PurePursuitParams:
 
 
 def project_onto_path(
-    points: np.ndarray, x_m: float, y_m: float, first_segment: int = 0
+    points: np.ndarray | list[list[float]], x_m: float, y_m: float, first_segment: int = 0
 ) -> tuple[int, float]:
     """The segment index and fraction (0..1) of the point of ``points[first_segment:]``
     nearest to (x, y). Ties go to the earliest segment."""
     best_segment, best_fraction, best_distance_sq = first_segment, 0.0, math.inf
-    coords = points.tolist()
+    coords = points.tolist() if isinstance(points, np.ndarray) else points
     for index in range(first_segment, len(coords) - 1):
         (x0, y0), (x1, y1) = coords[index], coords[index + 1]
         dx, dy = x1 - x0, y1 - y0
@@ -94,11 +94,16 @@ def project_onto_path(
 
 
 def lookahead_point(
-    points: np.ndarray, segment: int, fraction: float, x_m: float, y_m: float, lookahead_m: float
+    points: np.ndarray | list[list[float]],
+    segment: int,
+    fraction: float,
+    x_m: float,
+    y_m: float,
+    lookahead_m: float,
 ) -> np.ndarray:
     """The first point on the path after the projection (segment, fraction) that lies
     ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
-    coords = points.tolist()
+    coords = points.tolist() if isinstance(points, np.ndarray) else points
     (x0, y0), (x1, y1) = coords[segment], coords[segment + 1]
     begin_x, begin_y = x0 + fraction * (x1 - x0), y0 + fraction * (y1 - y0)
     radius_sq = lookahead_m * lookahead_m
@@ -194,6 +199,7 @@ class PurePursuitController:
     def __init__(self, params: PurePursuitParams | None = None) -> None:
         self.params = params or PurePursuitParams()
         self._points = np.zeros((0, 2))
+        self._coords: list[list[float]] = []
         self._angles = np.zeros(0)
         self._segment = 0
         self._last = VelocityCommand(0.0, 0.0)
@@ -204,6 +210,7 @@ class PurePursuitController:
         if len(points) == 1:
             points = np.vstack([points, points])
         self._points = points
+        self._coords = points.tolist()
         self._angles = turn_angles(points)
         self._segment = 0
         self._last = VelocityCommand(0.0, 0.0)
@@ -211,7 +218,7 @@ class PurePursuitController:
     def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
         window_end = min(len(self._points), self._segment + 8)
         segment, fraction = project_onto_path(
-            self._points[: window_end + 1], pose.x_m, pose.y_m, self._segment
+            self._coords[: window_end + 1], pose.x_m, pose.y_m, self._segment
         )
         self._segment = min(segment, len(self._points) - 2)
         lookahead = corner_limited_lookahead(
@@ -223,8 +230,8 @@ class PurePursuitController:
             lookahead_distance(self.params, self._last.linear_mps),
             self.params,
         )
-        target = lookahead_point(self._points, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
-        goal = self._points[-1]
+        target = lookahead_point(self._coords, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
+        goal = self._coords[-1]
         return target, math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
 
     def command(self, pose: Pose2D, dt_s: float) -> VelocityCommand:
