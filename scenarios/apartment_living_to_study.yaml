@@ -1,5 +1,5 @@
 # Across the apartment: living room -> kitchen doorway -> past the round dining table and
-# its chairs -> the 0.85 m doorway into the study -> under-table region of the study.
+# its chairs -> the 0.85 m doorway into the study, beside its table on four legs.
 name: apartment_living_to_study
 scene: ../assets/scenes/apartment.xml
 start: [1.5, 2.0, 0.0]

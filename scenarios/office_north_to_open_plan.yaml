@@ -1,5 +1,5 @@
-# From the north-west office, under nothing, past the sofa and a column, into the
-# open-plan area between the desk rows.
+# From beside the desk in the north-west office, past the sofa and a corridor column, into
+# the open-plan area between the desk rows; plain A* (octile) and a velocity-scaled lookahead.
 scene: ../assets/scenes/office.xml
 start: [1.2, 8.8, -1.5708]
 goal: [10.0, 1.8]
