@@ -3,7 +3,7 @@ shapes, sizes and rotations."""
 
 import mujoco
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from robot_nav.grid.occupancy import GridSpec
@@ -52,6 +52,15 @@ quaternions = st.lists(st.floats(-1, 1), min_size=4, max_size=4).filter(lambda q
 def test_vertical_hits_match_ray_casting(kind, size, quat, z) -> None:
     model, data = _model(kind, size, quat, z)
     shape = geom_shape(model, data, 0)
+    heights = surface_points(shape)[:, 2]
+    # a face lying in a band plane touches it everywhere: either rounding is right there
+    assume(
+        all(
+            abs(h - plane) > 1e-6
+            for h in (heights.min(), heights.max())
+            for plane in (BAND.z_low_m, BAND.z_high_m)
+        )
+    )
     spec = GridSpec(40, 40, 0.025, -0.5, -0.5)
     xs, ys = spec.cell_centres()
     ours = vertical_hits(shape, xs.ravel(), ys.ravel(), BAND.z_low_m, BAND.z_high_m)
