@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 
 @dataclass(frozen=True)
 class Pose2D:
@@ -14,11 +16,13 @@ class Pose2D:
     y_m: float
     yaw_rad: float = 0.0
 
-    def distance_to(self, x_m: float, y_m: float) -> float:
-        """Euclidean distance in metres from this pose's position to (x_m, y_m)."""
-        return math.hypot(x_m - self.x_m, y_m - self.y_m)
 
-
-def wrap_angle(angle_rad: float) -> float:
-    """Return the angle wrapped into [-pi, pi)."""
+def wrap_angle(angle_rad: float | np.ndarray) -> float | np.ndarray:
+    """Return the angle (or each angle of an array) wrapped into [-pi, pi)."""
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def yaw_of(quat_wxyz: np.ndarray) -> float:
+    """Heading (rad) of a body from its world quaternion (w, x, y, z)."""
+    w, x, y, z = (float(v) for v in quat_wxyz)
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))

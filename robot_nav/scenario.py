@@ -36,7 +36,6 @@ from robot_nav.geometry import Pose2D
 from robot_nav.planning.heuristics import HEURISTIC_KINDS
 from robot_nav.planning.registry import PlannerConfig, make_planner, planner_names
 
-OUTCOMES = ("reached", "collision", "timeout", "no_path", "error")
 EXPECTABLE = ("reached", "collision", "timeout", "no_path")
 
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from robot_nav.control.base import VelocityCommand
 from robot_nav.errors import ParameterError
-from robot_nav.geometry import Pose2D
+from robot_nav.geometry import Pose2D, wrap_angle
 
 
 @dataclass(frozen=True)
@@ -134,7 +134,7 @@ def turn_angles(points: np.ndarray) -> np.ndarray:
         return angles
     segments = np.diff(points, axis=0)
     headings = np.arctan2(segments[:, 1], segments[:, 0])
-    angles[1:-1] = np.abs((np.diff(headings) + np.pi) % (2.0 * np.pi) - np.pi)
+    angles[1:-1] = np.abs(wrap_angle(np.diff(headings)))
     return angles
 
 

@@ -61,12 +61,6 @@ class LoadedMap:
             )
         return (spec.rows - 1 - row, col) if self.rows_down else (row, col)
 
-    def cell_to_point(self, row: int, col: int) -> tuple[float, float]:
-        """Inverse of :meth:`point_to_cell` (cell centres for metric maps)."""
-        if self.units is PointUnits.METRES:
-            return self.grid.spec.cell_to_world(row, col)
-        return (float(col), float(self.grid.spec.rows - 1 - row if self.rows_down else row))
-
 
 def load_array(
     source: str | Path | np.ndarray,

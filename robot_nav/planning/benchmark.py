@@ -87,7 +87,6 @@ def warm_up(grid: InflatedGrid, problems: Sequence[MapProblem], configs: Sequenc
     """Solve the first problem once per method so compilation is not timed."""
     if problems:
         for config in configs:
-            make_planner(config)
             solve_problem(grid, problems[0], config)
 
 

@@ -28,8 +28,6 @@ HEURISTIC_KINDS: dict[str, int] = {
 }
 """Names accepted wherever a heuristic is chosen. ``zero`` is Dijkstra's."""
 
-ADMISSIBLE_8_CONNECTED = frozenset({"zero", "euclidean", "octile", "chebyshev"})
-
 
 @dataclass(frozen=True)
 class HeuristicParams:
@@ -78,22 +76,3 @@ def start_goal_line(start_cell: tuple[int, int], goal_cell: tuple[int, int]) -> 
     b = float(start_x - goal_x)
     c = float(goal_x * start_y - start_x * goal_y)
     return np.array([a, b, c, math.hypot(a, b)])
-
-
-def heuristic_cells(
-    params: HeuristicParams,
-    cell: tuple[int, int],
-    target: tuple[int, int],
-    line: np.ndarray,
-) -> float:
-    """The heuristic from ``cell`` to ``target`` in cells (weight included)."""
-    return params.weight * kernels.heuristic_value(
-        params.kind,
-        cell[0],
-        cell[1],
-        target[0],
-        target[1],
-        line,
-        params.line_weight,
-        params.goal_weight,
-    )

@@ -118,23 +118,6 @@ def _grown(array):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True)
-def _trace(parent, start, end):  # type: ignore[no-untyped-def]
-    """Nodes from ``start`` to ``end`` following ``parent`` back from ``end``."""
-    count = 1
-    node = end
-    while node != start:
-        node = parent[node]
-        count += 1
-    path = np.empty(count, dtype=np.int64)
-    node = end
-    for index in range(count - 1, -1, -1):
-        path[index] = node
-        if index > 0:
-            node = parent[node]
-    return path
-
-
-@numba.njit(cache=True)
 def _trace_steps(parent_step, offsets, start, end):  # type: ignore[no-untyped-def]
     """Nodes from ``start`` to ``end``, walking back from ``end`` against the stored
     direction of the step that reached each node."""
@@ -150,20 +133,6 @@ def _trace_steps(parent_step, offsets, start, end):  # type: ignore[no-untyped-d
         if index > 0:
             node -= offsets[parent_step[node]]
     return path
-
-
-@numba.njit(cache=True, inline="always")
-def _step_allowed(free, rows, cols, row, col, drow, dcol):  # type: ignore[no-untyped-def]
-    next_row = row + drow
-    next_col = col + dcol
-    if next_row < 0 or next_row >= rows or next_col < 0 or next_col >= cols:
-        return False
-    if not free[next_row * cols + next_col]:
-        return False
-    # no corner cutting: both cells beside a diagonal move must be free
-    return not (
-        drow != 0 and dcol != 0 and (not free[next_row * cols + col] or not free[row * cols + next_col])
-    )
 
 
 @numba.njit(cache=True)
@@ -273,6 +242,7 @@ def best_first_search(
         row = node // width - 1
         col = node % width - 1
         for direction in range(neighbours):
+            # the step rule, written out in both kernels: a helper costs 20 % of the speed
             neighbour = node + offsets[direction]
             if not passable[neighbour]:
                 continue
@@ -341,10 +311,15 @@ def bidirectional_search(
 
     Returns (path as flat nodes, empty if none; nodes expanded; expansions per cell).
     """
-    cells = rows * cols
+    width = cols + 2
+    cells = (rows + 2) * width
+    passable = _padded(free, rows, cols)
+    offsets = _DROWS * width + _DCOLS
+    start_p = (start // cols + 1) * width + start % cols + 1
+    goal_p = (goal // cols + 1) * width + goal % cols + 1
     targets = np.array([goal, start], dtype=np.int64)
     best_g = np.full((2, cells), np.inf)
-    parent = np.full((2, cells), -1, dtype=np.int64)
+    parent_step = np.zeros((2, cells), dtype=np.int8)
     closed = np.zeros((2, cells), dtype=np.bool_)
     expansions = np.zeros(cells, dtype=np.int32)
     capacity = 1024
@@ -354,7 +329,8 @@ def bidirectional_search(
     sizes = np.zeros(2, dtype=np.int64)
     for side in range(2):
         origin = start if side == 0 else goal
-        best_g[side, origin] = 0.0
+        origin_p = start_p if side == 0 else goal_p
+        best_g[side, origin_p] = 0.0
         h0 = weight * heuristic_value(
             heuristic_kind,
             origin // cols,
@@ -365,9 +341,9 @@ def bidirectional_search(
             d1,
             d2,
         )
-        sizes[side] = _heap_push(keys[side], ties[side], nodes[side], sizes[side], h0, 0.0, origin)
+        sizes[side] = _heap_push(keys[side], ties[side], nodes[side], sizes[side], h0, 0.0, origin_p)
     mu = 0.0 if start == goal else np.inf
-    meet = start if start == goal else -1
+    meet = start_p if start == goal else -1
     expanded = 0
     while True:
         # drop stale tops so both keys are true lower bounds
@@ -389,28 +365,39 @@ def bidirectional_search(
         closed[side, node] = True
         expansions[node] += 1
         expanded += 1
-        row = node // cols
-        col = node % cols
+        row = node // width - 1
+        col = node % width - 1
         target_row = targets[side] // cols
         target_col = targets[side] % cols
         for direction in range(neighbours):
-            drow = _DROWS[direction]
-            dcol = _DCOLS[direction]
-            if not _step_allowed(free, rows, cols, row, col, drow, dcol):
+            # the step rule, written out in both kernels: a helper costs 20 % of the speed
+            neighbour = node + offsets[direction]
+            if not passable[neighbour]:
                 continue
-            neighbour = (row + drow) * cols + col + dcol
-            step = SQRT2 if direction >= 4 else 1.0
-            g_new = g_node + step
+            if direction >= 4:
+                # no corner cutting: both cells beside a diagonal move must be free
+                if not passable[node + _DROWS[direction] * width] or not passable[node + _DCOLS[direction]]:
+                    continue
+                g_new = g_node + SQRT2
+            else:
+                g_new = g_node + 1.0
             if g_new >= best_g[side, neighbour] - COST_EPSILON:
                 continue
             best_g[side, neighbour] = g_new
-            parent[side, neighbour] = node
+            parent_step[side, neighbour] = direction
             closed[side, neighbour] = False
             if g_new + best_g[other, neighbour] < mu:
                 mu = g_new + best_g[other, neighbour]
                 meet = neighbour
             f_new = g_new + weight * heuristic_value(
-                heuristic_kind, row + drow, col + dcol, target_row, target_col, line, d1, d2
+                heuristic_kind,
+                row + _DROWS[direction],
+                col + _DCOLS[direction],
+                target_row,
+                target_col,
+                line,
+                d1,
+                d2,
             )
             if sizes[side] == keys.shape[1]:
                 keys = _grown_rows(keys)
@@ -419,15 +406,16 @@ def bidirectional_search(
             sizes[side] = _heap_push(
                 keys[side], ties[side], nodes[side], sizes[side], f_new, -g_new, neighbour
             )
+    counts = _unpad_counts(expansions, rows, cols)
     if meet < 0:
-        return np.empty(0, dtype=np.int64), expanded, expansions.reshape(rows, cols)
-    forward = _trace(parent[0], start, meet)
-    backward = _trace(parent[1], goal, meet)
+        return np.empty(0, dtype=np.int64), expanded, counts
+    forward = _trace_steps(parent_step[0], offsets, start_p, meet)
+    backward = _trace_steps(parent_step[1], offsets, goal_p, meet)
     path = np.empty(forward.shape[0] + backward.shape[0] - 1, dtype=np.int64)
     path[: forward.shape[0]] = forward
     for index in range(backward.shape[0] - 1):
         path[forward.shape[0] + index] = backward[backward.shape[0] - 2 - index]
-    return path, expanded, expansions.reshape(rows, cols)
+    return _unpad_path(path, cols), expanded, counts
 
 
 @numba.njit(cache=True)

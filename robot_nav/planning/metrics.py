@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robot_nav.geometry import wrap_angle
 from robot_nav.grid.inflate import InflatedGrid
 
 
@@ -30,8 +31,7 @@ def heading_changes(points_m: np.ndarray) -> np.ndarray:
     if len(segments) < 2:
         return np.zeros(0)
     headings = np.arctan2(segments[:, 1], segments[:, 0])
-    change = np.diff(headings)
-    return np.abs((change + np.pi) % (2.0 * np.pi) - np.pi)
+    return np.abs(wrap_angle(np.diff(headings)))
 
 
 def sample_polyline(points_m: np.ndarray, spacing_m: float) -> np.ndarray:

@@ -31,11 +31,6 @@ class PlannedRoute:
     grid_metrics: PathMetrics
     path_metrics: PathMetrics
 
-    @property
-    def grid_turns(self) -> int:
-        """Turning points of the grid path (direction changes)."""
-        return self.grid_metrics.turns
-
 
 def plan_route(
     grid: InflatedGrid,

@@ -22,6 +22,7 @@ import mujoco
 import numpy as np
 
 from robot_nav.errors import RenderError
+from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
 
 if TYPE_CHECKING:
@@ -350,17 +351,12 @@ class VideoRecorder:
     def _frame(self, prepared: PreparedRun, state: RunState, outcome: str | None) -> np.ndarray:
         data, base = prepared.data, prepared.scene.base_body_id
         x_m, y_m = float(data.xpos[base, 0]), float(data.xpos[base, 1])
-        quat = data.xquat[base]
-        yaw = math.atan2(
-            2.0 * (quat[0] * quat[3] + quat[1] * quat[2]), 1.0 - 2.0 * (quat[2] ** 2 + quat[3] ** 2)
-        )
-        aspect = self._view_width / self.params.height
-        cameras = {
-            "overview": [overview_camera(self._extent, aspect)],
-            "follow": [follow_camera(x_m, y_m, yaw)],
-            "both": [overview_camera(self._extent, aspect), follow_camera(x_m, y_m, yaw)],
-        }
-        views = [self._view(prepared, camera, state.collisions) for camera in cameras[self.params.camera]]
+        cameras = []
+        if self.params.camera in ("overview", "both"):
+            cameras.append(overview_camera(self._extent, self._view_width / self.params.height))
+        if self.params.camera in ("follow", "both"):
+            cameras.append(follow_camera(x_m, y_m, yaw_of(data.xquat[base])))
+        views = [self._view(prepared, camera, state.collisions) for camera in cameras]
         frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
         lines = [
             f"{prepared.scenario.name}",
@@ -379,7 +375,7 @@ class VideoRecorder:
         if self._renderer is None:
             self._setup(prepared)
         data = prepared.data
-        if data.time + 1e-9 < self._frames_due() / self.params.fps:
+        if data.time + 1e-9 < self._frames / self.params.fps:
             return
         base = prepared.scene.base_body_id
         self._trail.append((float(data.xpos[base, 0]), float(data.xpos[base, 1])))
@@ -387,9 +383,6 @@ class VideoRecorder:
             self._encoder.add(self._pending)
         self._pending = self._frame(prepared, state, None)
         self._frames += 1
-
-    def _frames_due(self) -> int:
-        return self._frames
 
     def on_end(self, prepared: PreparedRun, state: RunState) -> None:
         """Finish the video with the final state and outcome, and write the still."""

@@ -275,9 +275,3 @@ def _warning_handler(handler: Callable[[str], None]) -> Iterator[None]:
         yield
     finally:
         mujoco.set_mju_user_warning(previous)
-
-
-def yaw_of(quat_wxyz: np.ndarray) -> float:
-    """Heading (rad) of a body from its world quaternion (w, x, y, z)."""
-    w, x, y, z = (float(v) for v in quat_wxyz)
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))

@@ -112,8 +112,11 @@ class RunResult:
 def without_wall_clock(result: dict[str, object]) -> dict[str, object]:
     """A result dict with the wall-clock fields removed, for comparing runs."""
     copy = json.loads(json.dumps(result))
-    copy.pop("wall_time_s", None)
-    copy.pop("rasterize_time_s", None)
-    if isinstance(copy.get("plan"), dict):
-        copy["plan"].pop("time_s", None)
+    for dotted in WALL_CLOCK_FIELDS:
+        *parents, leaf = dotted.split(".")
+        holder = copy
+        for key in parents:
+            holder = holder.get(key) if isinstance(holder, dict) else None
+        if isinstance(holder, dict):
+            holder.pop(leaf, None)
     return copy

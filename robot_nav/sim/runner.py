@@ -18,7 +18,7 @@ import numpy as np
 
 from robot_nav.control.base import VelocityCommand, make_controller, wheel_speeds
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ScenarioError, StartOccupied
-from robot_nav.geometry import Pose2D
+from robot_nav.geometry import Pose2D, yaw_of
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
 from robot_nav.planning.metrics import clearance_along
@@ -30,7 +30,6 @@ from robot_nav.sim.monitors import (
     GoalMonitor,
     ProximityGuard,
     StabilityMonitor,
-    yaw_of,
 )
 from robot_nav.sim.result import PlanSummary, RunResult
 from robot_nav.sim.scene import ComposedScene, RobotGeometry, compose_scene, robot_geometry
@@ -45,7 +44,6 @@ class PreparedRun:
     data: mujoco.MjData
     robot: RobotGeometry
     grid: InflatedGrid
-    obstacles: InflatedGrid
     route: PlannedRoute | None
     rasterize_time_s: float
     guard: ProximityGuard
@@ -104,7 +102,6 @@ def prepare_run(scenario: Scenario) -> PreparedRun:
     )
     rasterize_time_s = time.perf_counter() - begin
     grid = inflate(occupancy, robot.footprint_radius_m + scenario.grid.margin_m)
-    obstacles = inflate(occupancy, 0.0)
     start_cell = _check_endpoint(scenario, grid, scenario.start.x_m, scenario.start.y_m, "start")
     goal_cell = _check_endpoint(scenario, grid, *scenario.goal_xy_m, "goal")
     try:
@@ -117,9 +114,7 @@ def prepare_run(scenario: Scenario) -> PreparedRun:
     timestep = float(scene.model.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (scenario.control_rate_hz * timestep)))
     guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)
-    return PreparedRun(
-        scenario, scene, data, robot, grid, obstacles, route, rasterize_time_s, guard, steps_per_tick
-    )
+    return PreparedRun(scenario, scene, data, robot, grid, route, rasterize_time_s, guard, steps_per_tick)
 
 
 def _pose(prepared: PreparedRun) -> Pose2D:
@@ -284,7 +279,8 @@ def execute(
     for observer in observers:
         observer.on_end(prepared, driver.state)
     trajectory = np.array(driver.rows, dtype=np.float64).reshape(-1, 6)
-    clearance = clearance_along(prepared.obstacles, trajectory[:, 1:3]) if len(trajectory) else np.zeros(0)
+    # clearance_m does not depend on the inflation radius: it is the un-inflated distance
+    clearance = clearance_along(prepared.grid, trajectory[:, 1:3]) if len(trajectory) else np.zeros(0)
     final = _pose(prepared)
     route = prepared.route
     return RunResult(
