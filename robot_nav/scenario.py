@@ -49,23 +49,39 @@ class GridSettings:
 
 
 @dataclass(frozen=True)
-class Scenario:
-    """A validated scenario. Paths are absolute."""
+class WorldSettings:
+    """What a world is built from, once, before any episode: the scene, the robot, the
+    grid and the control rate (the proximity guard's tick). Paths are absolute."""
 
-    name: str
-    source: Path | None
     scene: Path
-    robot: Path | None
-    start: Pose2D
-    goal_xy_m: tuple[float, float]
+    robot: Path | None = None
     grid: GridSettings = field(default_factory=GridSettings)
+    control_rate_hz: float = 20.0
+
+
+@dataclass(frozen=True)
+class EpisodeSettings:
+    """How an episode plans, drives and ends, whatever its start and goal."""
+
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     smooth: bool = True
     controller: PurePursuitParams = field(default_factory=PurePursuitParams)
     goal_tolerance_m: float = 0.15
     time_limit_s: float = 120.0
-    control_rate_hz: float = 20.0
     stop_on_collision: bool = True
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: a world, the episode settings, one start and goal, and the
+    outcome it expects."""
+
+    name: str
+    source: Path | None
+    world: WorldSettings
+    start: Pose2D
+    goal_xy_m: tuple[float, float]
+    episode: EpisodeSettings = field(default_factory=EpisodeSettings)
     expect: str = "reached"
 
 
@@ -101,7 +117,7 @@ _CONTROLLER_KEYS = {
 _LIMIT_KEYS = {"time", "control_rate"}
 
 
-class _Reader:
+class DocumentReader:
     """Typed access to a scenario document that names the file and key in every error."""
 
     def __init__(self, path: Path | None) -> None:
@@ -150,7 +166,7 @@ class _Reader:
         return path
 
 
-def _planner(reader: _Reader, raw: Any) -> tuple[PlannerConfig, bool]:
+def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool]:
     doc = reader.mapping(raw, "planner", _PLANNER_KEYS)
     method = doc.get("method", "improved_astar")
     if method not in planner_names():
@@ -176,7 +192,7 @@ def _planner(reader: _Reader, raw: Any) -> tuple[PlannerConfig, bool]:
     return config, smooth
 
 
-def _controller(reader: _Reader, raw: Any) -> tuple[PurePursuitParams, float]:
+def _controller(reader: DocumentReader, raw: Any) -> tuple[PurePursuitParams, float]:
     doc = reader.mapping(raw, "controller", {*_CONTROLLER_KEYS, "goal_tolerance"})
     values = {
         field_name: reader.number(doc[key], f"controller.{key}")
@@ -184,7 +200,9 @@ def _controller(reader: _Reader, raw: Any) -> tuple[PurePursuitParams, float]:
         if key in doc
     }
     tolerance = (
-        reader.number(doc["goal_tolerance"], "controller.goal_tolerance") if "goal_tolerance" in doc else 0.15
+        reader.number(doc["goal_tolerance"], "controller.goal_tolerance")
+        if "goal_tolerance" in doc
+        else EpisodeSettings().goal_tolerance_m
     )
     try:
         return PurePursuitParams(**values), tolerance
@@ -192,18 +210,14 @@ def _controller(reader: _Reader, raw: Any) -> tuple[PurePursuitParams, float]:
         raise reader.fail("controller", str(exc)) from None
 
 
-def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
-    """Validate a parsed scenario document. Raises ScenarioError naming the key."""
-    reader = _Reader(source)
-    doc = reader.mapping(doc, "", _TOP_KEYS)
-    for required in ("scene", "start", "goal"):
-        if required not in doc:
-            raise reader.fail(required, "missing; it is required")
-    name = doc.get("name", source.stem if source is not None else "scenario")
-    if not isinstance(name, str) or not name:
-        raise reader.fail("name", f"expected a non-empty string, got {name!r}")
-    start = reader.vector(doc["start"], "start", 3, "x, y, yaw in metres and radians")
-    goal = reader.vector(doc["goal"], "goal", 2, "x, y in metres")
+SHARED_KEYS = _TOP_KEYS - {"name", "start", "goal", "expect"}
+"""The keys a scenario and a sweep file share (every key but the task and its verdict)."""
+
+
+def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSettings, EpisodeSettings]:
+    """Validate the keys scenarios and sweeps share. Raises ScenarioError naming the key."""
+    if "scene" not in doc:
+        raise reader.fail("scene", "missing; it is required")
     grid_doc = reader.mapping(doc.get("grid"), "grid", _GRID_KEYS)
     grid_values = {}
     for key, field_name in _GRID_KEYS.items():
@@ -216,41 +230,79 @@ def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
     planner, smooth = _planner(reader, doc.get("planner"))
     controller, tolerance = _controller(reader, doc.get("controller"))
     limits = reader.mapping(doc.get("limits"), "limits", _LIMIT_KEYS)
+    world_defaults, episode_defaults = WorldSettings(Path()), EpisodeSettings()
+    world = WorldSettings(
+        scene=reader.file(doc["scene"], "scene"),
+        robot=reader.file(doc["robot"], "robot") if doc.get("robot") is not None else None,
+        grid=GridSettings(**grid_values),
+        control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")
+        if "control_rate" in limits
+        else world_defaults.control_rate_hz,
+    )
+    episode = EpisodeSettings(
+        planner=planner,
+        smooth=smooth,
+        controller=controller,
+        goal_tolerance_m=tolerance,
+        time_limit_s=reader.number(limits["time"], "limits.time")
+        if "time" in limits
+        else episode_defaults.time_limit_s,
+        stop_on_collision=reader.boolean(doc["stop_on_collision"], "stop_on_collision")
+        if "stop_on_collision" in doc
+        else episode_defaults.stop_on_collision,
+    )
+    return world, episode
+
+
+def read_name(reader: DocumentReader, doc: dict[str, Any], source: Path | None, fallback: str) -> str:
+    """The document's ``name``, else the file name without suffix, else ``fallback``."""
+    name = doc.get("name", source.stem if source is not None else fallback)
+    if not isinstance(name, str) or not name:
+        raise reader.fail("name", f"expected a non-empty string, got {name!r}")
+    return name
+
+
+def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
+    """Validate a parsed scenario document. Raises ScenarioError naming the key."""
+    reader = DocumentReader(source)
+    doc = reader.mapping(doc, "", _TOP_KEYS)
+    for required in ("scene", "start", "goal"):
+        if required not in doc:
+            raise reader.fail(required, "missing; it is required")
+    name = read_name(reader, doc, source, "scenario")
+    start = reader.vector(doc["start"], "start", 3, "x, y, yaw in metres and radians")
+    goal = reader.vector(doc["goal"], "goal", 2, "x, y in metres")
+    world, episode = read_settings(reader, doc)
     expect = doc.get("expect", "reached")
     if expect not in EXPECTABLE:
         raise reader.fail("expect", f"expected one of {', '.join(EXPECTABLE)}, got {expect!r}")
     return Scenario(
         name=name,
         source=source,
-        scene=reader.file(doc["scene"], "scene"),
-        robot=reader.file(doc["robot"], "robot") if doc.get("robot") is not None else None,
+        world=world,
         start=Pose2D(*start),
         goal_xy_m=(goal[0], goal[1]),
-        grid=GridSettings(**grid_values),
-        planner=planner,
-        smooth=smooth,
-        controller=controller,
-        goal_tolerance_m=tolerance,
-        time_limit_s=reader.number(limits["time"], "limits.time") if "time" in limits else 120.0,
-        control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")
-        if "control_rate" in limits
-        else 20.0,
-        stop_on_collision=reader.boolean(doc["stop_on_collision"], "stop_on_collision")
-        if "stop_on_collision" in doc
-        else True,
+        episode=episode,
         expect=expect,
     )
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario file. Raises ScenarioError."""
+def load_document(path: str | Path) -> tuple[Path, Any]:
+    """Read a YAML file: its absolute path and parsed content. Raises ScenarioError."""
     path = Path(path).resolve()
     try:
-        doc = yaml.safe_load(path.read_text())
+        return path, yaml.safe_load(path.read_text())
     except FileNotFoundError:
-        raise ScenarioError(f"{path}: scenario file not found") from None
+        raise ScenarioError(f"{path}: file not found") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{path}: is a folder, not a YAML file") from None
     except yaml.YAMLError as exc:
         raise ScenarioError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario file. Raises ScenarioError."""
+    path, doc = load_document(path)
     return scenario_from_dict(doc, path)
 
 

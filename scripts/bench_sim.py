@@ -17,7 +17,8 @@ from _results import REPO_ROOT, machine_line, replace_section
 
 from robot_nav.grid.rasterize import HeightBand, RasterParams, rasterize_model
 from robot_nav.scenario import load_scenario
-from robot_nav.sim.runner import execute, prepare_run
+from robot_nav.sim.episode import run_episode
+from robot_nav.sim.runner import prepare_run
 
 SCENARIOS = ["apartment_living_to_study", "office_west_to_meeting", "warehouse_aisle_to_dock"]
 
@@ -66,7 +67,7 @@ def main() -> int:
             prepared = prepare_run(scenario)
             raster_ms.append(prepared.rasterize_time_s * 1e3)
             begin = time.perf_counter()
-            result = execute(prepared)
+            result = run_episode(prepared)
             runner.append(result.sim_time_s / (time.perf_counter() - begin))
             steps = round(result.sim_time_s / prepared.scene.model.opt.timestep)
             bare.append(_bare_rtf(prepared.scene.model, steps))
@@ -75,7 +76,7 @@ def main() -> int:
         rtf, bare_rtf = statistics.median(runner), statistics.median(bare)
         ratio = statistics.median(r / b for r, b in zip(runner, bare, strict=True))
         lines.append(
-            f"| {scenario.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
+            f"| {scenario.world.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
             f"{statistics.median(raster_ms):.1f} | {sim_s:.1f} | {rtf:.0f}x | {bare_rtf:.0f}x | "
             f"{ratio:.2f} | {60.0 / rtf:.2f} |"
         )

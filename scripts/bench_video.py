@@ -22,7 +22,8 @@ from _results import REPO_ROOT, machine_line, replace_section
 
 from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera
 from robot_nav.scenario import load_scenario
-from robot_nav.sim.runner import execute, prepare_run
+from robot_nav.sim.episode import run_episode
+from robot_nav.sim.runner import prepare_run
 
 
 def _record_once(scenario, args) -> tuple[int, float, float]:
@@ -32,7 +33,7 @@ def _record_once(scenario, args) -> tuple[int, float, float]:
         VideoParams(width=args.width, height=args.height, fps=args.fps), tempfile.mkdtemp()
     )
     begin = time.perf_counter()
-    execute(prepared, [recorder])
+    run_episode(prepared, [recorder])
     record_s = time.perf_counter() - begin
     frames = recorder.frames_written
     renderer = make_renderer(prepared.scene.model, args.width, args.height)

@@ -23,10 +23,11 @@ def test_defaults_and_relative_paths(tmp_path: Path) -> None:
     path = tmp_path / "mine.yaml"
     path.write_text("scene: scenes/s.xml\nstart: [1, 2, 0.5]\ngoal: [3, 4]\n")
     scenario = load_scenario(path)
-    assert scenario.name == "mine" and scenario.scene == (tmp_path / "scenes" / "s.xml").resolve()
-    assert scenario.robot is None and scenario.expect == "reached" and scenario.stop_on_collision
-    assert scenario.planner.method == "improved_astar" and scenario.smooth
-    assert scenario.grid.resolution_m == 0.05 and scenario.time_limit_s == 120.0
+    world, episode = scenario.world, scenario.episode
+    assert scenario.name == "mine" and world.scene == (tmp_path / "scenes" / "s.xml").resolve()
+    assert world.robot is None and scenario.expect == "reached" and episode.stop_on_collision
+    assert episode.planner.method == "improved_astar" and episode.smooth
+    assert world.grid.resolution_m == 0.05 and episode.time_limit_s == 120.0
     assert scenario.start.yaw_rad == 0.5 and scenario.goal_xy_m == (3.0, 4.0)
 
 
@@ -72,5 +73,5 @@ def test_bundled_scenarios_are_valid_and_cover_three_scenes() -> None:
     files = find_scenarios([REPO_ROOT / "scenarios"])
     scenarios = [load_scenario(f) for f in files]
     assert len(scenarios) >= 6
-    assert {s.scene.stem.split("_")[0] for s in scenarios} >= {"apartment", "office", "warehouse"}
+    assert {s.world.scene.stem.split("_")[0] for s in scenarios} >= {"apartment", "office", "warehouse"}
     assert any(s.expect == "collision" for s in scenarios)

@@ -92,12 +92,17 @@ def _check_mappable(shape: Shape) -> None:
         )
 
 
-def model_extent(model: mujoco.MjModel, data: mujoco.MjData) -> tuple[float, float, float, float]:
-    """(x_min, y_min, x_max, y_max) of the scene: every geom but infinite planes (the
-    robot and unmapped geoms included, so the start pose and hidden obstacles lie on the
+def model_extent(
+    model: mujoco.MjModel, data: mujoco.MjData, excluded_bodies: Iterable[int] = ()
+) -> tuple[float, float, float, float]:
+    """(x_min, y_min, x_max, y_max) of the scene: every geom but infinite planes and the
+    geoms of ``excluded_bodies`` (unmapped geoms included, so hidden obstacles lie on the
     map), and the rectangle of every plane with a finite size (the floor)."""
+    excluded = set(excluded_bodies)
     shapes = [
-        geom_shape(model, data, g) for g in range(model.ngeom) if int(model.geom_type[g]) != ShapeType.PLANE
+        geom_shape(model, data, g)
+        for g in range(model.ngeom)
+        if int(model.geom_type[g]) != ShapeType.PLANE and int(model.geom_bodyid[g]) not in excluded
     ]
     points = [surface_points(s)[:, :2] for s in shapes]
     for g in range(model.ngeom):
@@ -175,11 +180,11 @@ def rasterize_model(
 ) -> OccupancyGrid:
     """The occupancy grid of a compiled model in its current state.
 
-    The grid spans the whole scene (see :func:`model_extent`) plus ``params.border_m``.
-    Raises SceneError for a geom type that cannot be mapped.
+    The grid spans the whole scene but the excluded bodies (see :func:`model_extent`)
+    plus ``params.border_m``. Raises SceneError for a geom type that cannot be mapped.
     """
     params = params or RasterParams()
     excluded = list(excluded_bodies)
-    spec = grid_spec_for(model_extent(model, data), params)
+    spec = grid_spec_for(model_extent(model, data, excluded), params)
     mapped = [geom_shape(model, data, g) for g in obstacle_geoms(model, excluded)]
     return rasterize_shapes(mapped, spec, band, params.supersample)

@@ -26,8 +26,8 @@ from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
 
 if TYPE_CHECKING:
+    from robot_nav.sim.episode import Episode, RunState
     from robot_nav.sim.monitors import CollisionEvent
-    from robot_nav.sim.runner import PreparedRun, RunState
 
 CAMERAS = ("overview", "follow", "both")
 _RGBA_GRID_PATH = (0.1, 0.35, 1.0, 1.0)
@@ -299,67 +299,67 @@ class VideoRecorder:
         """Frames handed to the encoder so far."""
         return self._frames
 
-    def _setup(self, prepared: PreparedRun) -> None:
+    def _setup(self, episode: Episode) -> None:
         params = self.params
         views = 2 if params.camera == "both" else 1
         self._view_width = params.width // views
-        model = prepared.scene.model
+        model = episode.scene.model
         self._renderer = make_renderer(model, self._view_width, params.height)
         self._option = mujoco.MjvOption()
         self._option.geomgroup[UNMAPPED_GROUP] = 1
-        spec = prepared.grid.spec
+        spec = episode.grid.spec
         self._extent = (
             spec.origin_x_m,
             spec.origin_y_m,
             spec.origin_x_m + spec.width_m,
             spec.origin_y_m + spec.height_m,
         )
-        route = prepared.route
+        route = episode.route
         hidden = tuple(
             g
             for g in range(model.ngeom)
             if int(model.geom_group[g]) == UNMAPPED_GROUP
-            and int(model.geom_bodyid[g]) not in prepared.scene.robot_body_ids
+            and int(model.geom_bodyid[g]) not in episode.scene.robot_body_ids
         )
         self._overlay = Overlay(
             grid_path_m=route.plan.world_points(spec) if route is not None else np.zeros((0, 2)),
             smooth_path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
-            goal_xy_m=prepared.scenario.goal_xy_m,
-            goal_tolerance_m=prepared.scenario.goal_tolerance_m,
+            goal_xy_m=episode.scenario.goal_xy_m,
+            goal_tolerance_m=episode.scenario.episode.goal_tolerance_m,
             hidden_geoms=hidden,
         )
-        name = prepared.scenario.name
+        name = episode.scenario.name
         self.video_path = self.out_dir / f"{name}.mp4"
         self.still_path = self.out_dir / f"{name}.png"
         self._encoder = _Encoder(self.video_path, params.fps, params.quality)
 
     def _view(
-        self, prepared: PreparedRun, camera: mujoco.MjvCamera, collisions: Sequence[CollisionEvent]
+        self, episode: Episode, camera: mujoco.MjvCamera, collisions: Sequence[CollisionEvent]
     ) -> np.ndarray:
         assert self._renderer is not None
-        self._renderer.update_scene(prepared.data, camera, self._option)
+        self._renderer.update_scene(episode.data, camera, self._option)
         draw_overlay(
             self._renderer.scene,
-            prepared.scene.model,
-            prepared.data,
+            episode.scene.model,
+            episode.data,
             self._overlay,
             np.array(self._trail).reshape(-1, 2),
             [(c.x_m, c.y_m) for c in collisions],
         )
         return self._renderer.render()
 
-    def _frame(self, prepared: PreparedRun, state: RunState, outcome: str | None) -> np.ndarray:
-        data, base = prepared.data, prepared.scene.base_body_id
+    def _frame(self, episode: Episode, state: RunState, outcome: str | None) -> np.ndarray:
+        data, base = episode.data, episode.scene.base_body_id
         x_m, y_m = float(data.xpos[base, 0]), float(data.xpos[base, 1])
         cameras = []
         if self.params.camera in ("overview", "both"):
             cameras.append(overview_camera(self._extent, self._view_width / self.params.height))
         if self.params.camera in ("follow", "both"):
             cameras.append(follow_camera(x_m, y_m, yaw_of(data.xquat[base])))
-        views = [self._view(prepared, camera, state.collisions) for camera in cameras]
+        views = [self._view(episode, camera, state.collisions) for camera in cameras]
         frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
         lines = [
-            f"{prepared.scenario.name}",
+            f"{episode.scenario.name}",
             f"t = {data.time:6.2f} s   v = {state.command.linear_mps:4.2f} m/s",
         ]
         if state.collisions:
@@ -370,41 +370,41 @@ class VideoRecorder:
             lines.append("magenta: hidden from map")
         return caption(frame, lines)
 
-    def on_step(self, prepared: PreparedRun, state: RunState) -> None:
+    def on_step(self, episode: Episode, state: RunState) -> None:
         """Render a frame when the sim time reaches the next frame time."""
         if self._renderer is None:
-            self._setup(prepared)
-        data = prepared.data
+            self._setup(episode)
+        data = episode.data
         if data.time + 1e-9 < self._frames / self.params.fps:
             return
-        base = prepared.scene.base_body_id
+        base = episode.scene.base_body_id
         self._trail.append((float(data.xpos[base, 0]), float(data.xpos[base, 1])))
         if self._pending is not None:
             self._encoder.add(self._pending)
-        self._pending = self._frame(prepared, state, None)
+        self._pending = self._frame(episode, state, None)
         self._frames += 1
 
-    def on_end(self, prepared: PreparedRun, state: RunState) -> None:
+    def on_end(self, episode: Episode, state: RunState) -> None:
         """Finish the video with the final state and outcome, and write the still."""
         if self._renderer is None:
-            self._setup(prepared)
+            self._setup(episode)
             self._frames += 1
-        base = prepared.scene.base_body_id
-        self._trail.append((float(prepared.data.xpos[base, 0]), float(prepared.data.xpos[base, 1])))
-        self._encoder.add(self._frame(prepared, state, state.outcome))
+        base = episode.scene.base_body_id
+        self._trail.append((float(episode.data.xpos[base, 0]), float(episode.data.xpos[base, 1])))
+        self._encoder.add(self._frame(episode, state, state.outcome))
         self._pending = None
         self._encoder.close()
-        self._write_still(prepared, state)
+        self._write_still(episode, state)
         if self._renderer is not None:
             self._renderer.close()
         self._renderer = None
 
-    def _write_still(self, prepared: PreparedRun, state: RunState) -> None:
+    def _write_still(self, episode: Episode, state: RunState) -> None:
         from robot_nav.render.plan_image import write_png
 
         aspect = self._view_width / self.params.height
-        still = self._view(prepared, overview_camera(self._extent, aspect), state.collisions)
-        lines = [prepared.scenario.name, f"outcome: {state.outcome}   t = {prepared.data.time:.2f} s"]
+        still = self._view(episode, overview_camera(self._extent, aspect), state.collisions)
+        lines = [episode.scenario.name, f"outcome: {state.outcome}   t = {episode.data.time:.2f} s"]
         assert self.still_path is not None
         write_png(self.still_path, caption(still, lines))
 

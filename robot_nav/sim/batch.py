@@ -10,8 +10,9 @@ from pathlib import Path
 
 from robot_nav.errors import RobotNavError
 from robot_nav.scenario import find_scenarios, load_scenario
+from robot_nav.sim.episode import StepObserver, run_episode
 from robot_nav.sim.result import RunResult
-from robot_nav.sim.runner import StepObserver, execute, prepare_run
+from robot_nav.sim.runner import prepare_run
 
 
 @dataclass(frozen=True)
@@ -76,7 +77,7 @@ def run_batch(
         try:
             scenario = load_scenario(file)
             prepared = prepare_run(scenario)
-            result = execute(prepared, observers(out) if observers is not None else ())
+            result = run_episode(prepared, observers(out) if observers is not None else ())
             result.write(out)
             entry = BatchEntry(file, result, None)
         except RobotNavError as exc:

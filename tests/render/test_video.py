@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import imageio.v2 as imageio
@@ -14,8 +15,9 @@ import pytest
 
 from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera
 from robot_nav.scenario import load_scenario
+from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
-from robot_nav.sim.runner import execute, prepare_run
+from robot_nav.sim.runner import prepare_run
 from tests.conftest import REPO_ROOT
 
 SCENARIO = REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml"
@@ -67,7 +69,7 @@ def recorded(tmp_path_factory):
     scenario = load_scenario(SCENARIO)
     recorder = VideoRecorder(VideoParams(width=WIDTH, height=HEIGHT, fps=FPS), out)
     masks = RobotMasks()
-    result = execute(prepare_run(scenario), [recorder, masks])
+    result = run_episode(prepare_run(scenario), [recorder, masks])
     return out, recorder, masks, result
 
 
@@ -100,15 +102,15 @@ def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
 
 def test_recording_does_not_change_the_result(recorded) -> None:
     _, _, _, with_video = recorded
-    plain = execute(prepare_run(load_scenario(SCENARIO)))
+    plain = run_episode(prepare_run(load_scenario(SCENARIO)))
     assert without_wall_clock(with_video.to_dict()) == without_wall_clock(plain.to_dict())
 
 
 def test_both_cameras_side_by_side(tmp_path: Path) -> None:
     scenario = load_scenario(SCENARIO)
-    scenario = scenario.__class__(**{**scenario.__dict__, "time_limit_s": 0.5})
+    scenario = replace(scenario, episode=replace(scenario.episode, time_limit_s=0.5))
     recorder = VideoRecorder(VideoParams(camera="both", width=320, height=120, fps=4.0), tmp_path)
-    execute(prepare_run(scenario), [recorder])
+    run_episode(prepare_run(scenario), [recorder])
     frames = [frame for frame in imageio.get_reader(tmp_path / f"{scenario.name}.mp4")]
     assert frames[0].shape == (120, 320, 3) and len(frames) == 3
 

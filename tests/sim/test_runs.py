@@ -2,6 +2,7 @@
 deterministic, collisions are logged once per contact, and bad inputs are typed errors."""
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -10,8 +11,9 @@ import pytest
 from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.scenario import find_scenarios, load_scenario, scenario_from_dict
+from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
-from robot_nav.sim.runner import execute, prepare_run, run_scenario
+from robot_nav.sim.runner import prepare_run, run_scenario
 from robot_nav.sim.scene import compose_scene, robot_geometry
 from tests.conftest import REPO_ROOT
 
@@ -29,7 +31,8 @@ def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> N
         final = result.final_pose
         goal = result.goal_xy_m
         assert (
-            np.hypot(final.x_m - goal[0], final.y_m - goal[1]) <= load_scenario(path).goal_tolerance_m + 1e-9
+            np.hypot(final.x_m - goal[0], final.y_m - goal[1])
+            <= load_scenario(path).episode.goal_tolerance_m + 1e-9
         )
         assert result.plan is not None and result.plan.smoothed_length_m <= result.plan.length_m + 1e-9
     if result.outcome == "collision":
@@ -70,7 +73,7 @@ def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
     assert event.time_s == pytest.approx(stopped.sim_time_s)
     assert event.robot_geom.startswith("robot/") and event.penetration_m >= 0.0
     continuing = run_scenario(
-        scenario.__class__(**{**scenario.__dict__, "stop_on_collision": False, "time_limit_s": 12.0})
+        replace(scenario, episode=replace(scenario.episode, stop_on_collision=False, time_limit_s=12.0))
     )
     assert continuing.outcome == "collision"
     assert continuing.sim_time_s > stopped.sim_time_s
@@ -120,7 +123,7 @@ def test_fast_stepping_away_from_obstacles_changes_nothing(name: str) -> None:
     slow = prepare_run(scenario)
     slow.guard.enabled = False
     assert fast.guard.enabled
-    assert without_wall_clock(execute(fast).to_dict()) == without_wall_clock(execute(slow).to_dict())
+    assert without_wall_clock(run_episode(fast).to_dict()) == without_wall_clock(run_episode(slow).to_dict())
 
 
 def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:

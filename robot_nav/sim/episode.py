@@ -1,0 +1,327 @@
+"""One episode in a world: reset to the task's start, plan, then drive the robot with the
+controller at a fixed control rate while monitors watch every physics step.
+
+Sim time decides everything (control ticks, arrival, time limit), so an episode gives
+the same result every time, wall-clock fields aside, whatever episodes ran before it in
+the same world. ``robot-nav run``, sweeps and videos all run episodes through
+:func:`start_episode` and :func:`run_episode`.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import mujoco
+import numpy as np
+
+from robot_nav.control.base import VelocityCommand, make_controller, wheel_speeds
+from robot_nav.errors import (
+    GoalOccupied,
+    NoPathFound,
+    OutOfBounds,
+    ParameterError,
+    ScenarioError,
+    StartOccupied,
+)
+from robot_nav.geometry import Pose2D, yaw_of
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.planning.metrics import clearance_along
+from robot_nav.planning.pipeline import PlannedRoute, plan_route
+from robot_nav.scenario import Scenario
+from robot_nav.sim.monitors import (
+    CollisionEvent,
+    CollisionMonitor,
+    GoalMonitor,
+    ProximityGuard,
+    StabilityMonitor,
+)
+from robot_nav.sim.result import PlanSummary, RunResult
+from robot_nav.sim.scene import ComposedScene, RobotGeometry
+from robot_nav.sim.world import World
+
+
+@dataclass(frozen=True, eq=False)
+class Episode:
+    """A world reset to a scenario's start, with the plan: everything before the first
+    step of one episode. The properties read through to the world."""
+
+    world: World
+    scenario: Scenario
+    route: PlannedRoute | None
+
+    @property
+    def scene(self) -> ComposedScene:
+        """The compiled scene with the robot."""
+        return self.world.scene
+
+    @property
+    def data(self) -> mujoco.MjData:
+        """The world's MjData (stepped by this episode)."""
+        return self.world.data
+
+    @property
+    def robot(self) -> RobotGeometry:
+        """The robot's dimensions."""
+        return self.world.robot
+
+    @property
+    def grid(self) -> InflatedGrid:
+        """The world's inflated grid."""
+        return self.world.grid
+
+    @property
+    def guard(self) -> ProximityGuard:
+        """The world's proximity guard."""
+        return self.world.guard
+
+    @property
+    def steps_per_tick(self) -> int:
+        """Physics steps per control tick."""
+        return self.world.steps_per_tick
+
+
+@dataclass
+class RunState:
+    """What observers see at each physics step (mutable, updated in place)."""
+
+    outcome: str | None = None
+    command: VelocityCommand = field(default_factory=lambda: VelocityCommand(0.0, 0.0))
+    collisions: list[CollisionEvent] = field(default_factory=list)
+
+
+class StepObserver(Protocol):
+    """Called after every physics step (and once at the start); must not change data."""
+
+    def on_step(self, episode: Episode, state: RunState) -> None:
+        """Observe the current step."""
+        ...
+
+    def on_end(self, episode: Episode, state: RunState) -> None:
+        """Observe the end of the episode (the outcome is set)."""
+        ...
+
+
+def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key: str) -> tuple[int, int]:
+    try:
+        return world.cell_of(x_m, y_m)
+    except OutOfBounds as exc:
+        raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
+
+
+def start_episode(world: World, scenario: Scenario) -> Episode:
+    """Reset ``world`` to the scenario's start pose and plan to its goal.
+
+    Raises ParameterError when the scenario asks for another world than ``world``, and
+    ScenarioError for a start or goal off the map or inside an (inflated) obstacle. An
+    unreachable goal is not an error: ``route`` is None.
+    """
+    if scenario.world != world.settings:
+        raise ParameterError(f"scenario {scenario.name!r} needs world {scenario.world}, not {world.settings}")
+    world.reset(scenario.start)
+    start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
+    goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
+    settings = scenario.episode
+    try:
+        route = plan_route(world.grid, start_cell, goal_cell, settings.planner, settings.smooth)
+    except (StartOccupied, GoalOccupied) as exc:
+        key = "start" if isinstance(exc, StartOccupied) else "goal"
+        raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
+    except NoPathFound:
+        route = None
+    return Episode(world, scenario, route)
+
+
+def _pose(episode: Episode) -> Pose2D:
+    data, base = episode.data, episode.scene.base_body_id
+    return Pose2D(float(data.xpos[base, 0]), float(data.xpos[base, 1]), yaw_of(data.xquat[base]))
+
+
+def _plan_summary(route: PlannedRoute) -> PlanSummary:
+    return PlanSummary(
+        method=route.plan.method,
+        heuristic=route.plan.heuristic,
+        nodes=route.plan.nodes_expanded,
+        time_s=route.plan.time_s,
+        length_m=route.plan.length_m,
+        turns=route.grid_metrics.turns,
+        smoothed_length_m=route.path.length_m,
+        smoothed_turns=route.path_metrics.turns,
+    )
+
+
+class _Driver:
+    """The control loop of one run."""
+
+    def __init__(self, episode: Episode, observers: Sequence[StepObserver]) -> None:
+        settings, scene = episode.scenario.episode, episode.scene
+        self.episode = episode
+        self.observers = list(observers)
+        self.state = RunState()
+        self.collisions = CollisionMonitor(scene)
+        self.goal = GoalMonitor(scene, episode.scenario.goal_xy_m, settings.goal_tolerance_m)
+        self.stability = StabilityMonitor()
+        self.controller = make_controller("pure_pursuit", settings.controller)
+        timestep = float(scene.model.opt.timestep)
+        self.steps_per_tick = episode.steps_per_tick
+        self.tick_s = self.steps_per_tick * timestep
+        self.max_steps = math.ceil(settings.time_limit_s / timestep - 1e-9)
+        dof = int(scene.model.jnt_dofadr[int(scene.model.body_jntadr[scene.base_body_id])])
+        self.free_dof = dof
+        self.rows: list[tuple[float, ...]] = []
+        self.arrival_time_s: float | None = None
+        self.error: str | None = None
+
+    def _log(self, pose: Pose2D | None = None) -> Pose2D:
+        """Append a trajectory row for the current state; returns the pose."""
+        data = self.episode.data
+        pose = _pose(self.episode) if pose is None else pose
+        velocity = data.qvel[self.free_dof : self.free_dof + 6]
+        forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
+        self.rows.append(
+            (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5]))
+        )
+        return pose
+
+    def _apply(self, command: VelocityCommand) -> None:
+        robot, scene, data = self.episode.robot, self.episode.scene, self.episode.data
+        left, right = wheel_speeds(command, robot.wheel_radius_m, robot.track_width_m)
+        data.ctrl[scene.left_actuator_id] = left
+        data.ctrl[scene.right_actuator_id] = right
+        self.state.command = command
+
+    def _notify(self) -> None:
+        for observer in self.observers:
+            observer.on_step(self.episode, self.state)
+
+    def _goal_possible_this_tick(self, pose: Pose2D) -> bool:
+        """Whether the base could reach the goal within the next control tick: false while
+        it is farther than the tolerance plus the most it can travel in a tick, so the
+        per-step goal test can be skipped."""
+        goal = self.episode.scenario.goal_xy_m
+        travel = self.episode.guard.travel_m(self.episode.data, whole_robot=False)
+        reach = self.episode.scenario.episode.goal_tolerance_m + travel
+        return math.hypot(pose.x_m - goal[0], pose.y_m - goal[1]) <= reach
+
+    def _run_tick(self, steps: int, pose: Pose2D) -> str | None:
+        """``steps`` physics steps with every monitor checked after each; the outcome if
+        the run ends during them."""
+        model, data = self.episode.scene.model, self.episode.data
+        quiet = self.collisions.quiet
+        check_collisions = self.collisions.check
+        near_goal = self.arrival_time_s is None and self._goal_possible_this_tick(pose)
+        goal_reached = self.goal.reached if near_goal else None
+        stop_on_collision = self.episode.scenario.episode.stop_on_collision
+        observers = self.observers
+        if (
+            not observers
+            and goal_reached is None
+            and self.collisions.idle
+            and self.episode.guard.clear(data, pose.x_m, pose.y_m)
+        ):
+            # far from every obstacle and the goal: nothing can happen this tick
+            mujoco.mj_step(model, data, steps)
+            return None
+        step = mujoco.mj_step
+        for _ in range(steps):
+            step(model, data)
+            events = None if quiet(data) else check_collisions(data)
+            if events:
+                self.state.collisions.extend(events)
+                if stop_on_collision:
+                    if observers:
+                        self._notify()
+                    return "collision"
+            if goal_reached is not None and goal_reached(data):
+                self.arrival_time_s = float(data.time)
+                if observers:
+                    self._notify()
+                return "reached"
+            if observers:
+                self._notify()
+        return None
+
+    def drive(self) -> str:
+        episode = self.episode
+        assert episode.route is not None
+        self.controller.reset(episode.route.path.points_m)
+        self._log()
+        if self.observers:
+            self._notify()
+        if self.goal.reached(episode.data):
+            self.arrival_time_s = float(episode.data.time)
+            return "reached"
+        steps = 0
+        pose = _pose(episode)
+        while steps < self.max_steps:
+            self._apply(self.controller.command(pose, self.tick_s))
+            count = min(self.steps_per_tick, self.max_steps - steps)
+            outcome = self._run_tick(count, pose)
+            steps += count
+            if outcome is not None:
+                self._log()
+                return outcome
+            self.error = self.stability.problem(episode.data)
+            if self.error is not None:
+                self._log()
+                return "error"
+            pose = self._log()
+        return "timeout"
+
+
+def _distance(trajectory: np.ndarray) -> float:
+    if len(trajectory) < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(trajectory[:, 1:3], axis=0), axis=1).sum())
+
+
+def run_episode(
+    episode: Episode, observers: Sequence[StepObserver] = (), wall_start: float | None = None
+) -> RunResult:
+    """Drive an episode to its end and collect the result. ``wall_start`` (a
+    ``time.perf_counter()`` reading) is when its wall time began, by default now."""
+    wall_start = time.perf_counter() if wall_start is None else wall_start
+    scenario = episode.scenario
+    driver = _Driver(episode, observers)
+    if episode.route is None:
+        outcome = "no_path"
+        driver._log()
+    else:
+        with driver.stability.capturing():
+            outcome = driver.drive()
+        if driver.state.collisions and outcome in ("reached", "timeout"):
+            outcome = "collision"  # with stop_on_collision off, a collision still decides the outcome
+    driver.state.outcome = outcome
+    for observer in observers:
+        observer.on_end(episode, driver.state)
+    trajectory = np.array(driver.rows, dtype=np.float64).reshape(-1, 6)
+    # clearance_m does not depend on the inflation radius: it is the un-inflated distance
+    clearance = clearance_along(episode.grid, trajectory[:, 1:3]) if len(trajectory) else np.zeros(0)
+    final = _pose(episode)
+    route = episode.route
+    return RunResult(
+        scenario=scenario.name,
+        outcome=outcome,
+        expected=scenario.expect,
+        arrival_time_s=driver.arrival_time_s,
+        sim_time_s=float(episode.data.time),
+        wall_time_s=time.perf_counter() - wall_start,
+        collisions=tuple(driver.state.collisions),
+        plan=_plan_summary(route) if route is not None else None,
+        distance_travelled_m=_distance(trajectory),
+        min_clearance_m=float(clearance.min()) if len(clearance) and np.isfinite(clearance.min()) else None,
+        final_pose=final,
+        error=driver.error,
+        scene=str(scenario.world.scene),
+        start=scenario.start,
+        goal_xy_m=scenario.goal_xy_m,
+        footprint_radius_m=episode.robot.footprint_radius_m,
+        inflation_radius_m=episode.grid.radius_m,
+        rasterize_time_s=episode.world.rasterize_time_s,
+        planned_cells_m=route.plan.world_points(episode.grid.spec) if route is not None else np.zeros((0, 2)),
+        path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
+        trajectory=trajectory,
+    )

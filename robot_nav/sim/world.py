@@ -1,0 +1,117 @@
+"""A world: a scene composed with its robot, compiled, rasterised and inflated once, then
+reset to a new start pose for every episode (as dm_control resets a physics).
+
+The robot is composed at the world origin; :meth:`World.reset` moves its free joint to
+the episode's start pose. Nothing an episode does survives a reset: ``mj_resetData``
+restores every state variable, so an episode gives the same result whatever ran before
+it in the same world.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from robot_nav.errors import SceneError
+from robot_nav.geometry import Pose2D
+from robot_nav.grid.inflate import InflatedGrid, inflate
+from robot_nav.grid.rasterize import RasterParams, rasterize_model
+from robot_nav.scenario import WorldSettings
+from robot_nav.sim.monitors import ProximityGuard
+from robot_nav.sim.scene import ComposedScene, RobotGeometry, compose_scene, robot_geometry
+
+Cell = tuple[int, int]
+
+
+@dataclass(frozen=True, eq=False)
+class World:
+    """Everything before an episode's first step that does not depend on its task.
+
+    ``data`` is the one MjData every episode of this world steps; ``grid`` is the scene
+    rasterised without the robot and inflated by the footprint radius plus the margin.
+    """
+
+    settings: WorldSettings
+    scene: ComposedScene
+    data: mujoco.MjData
+    robot: RobotGeometry
+    grid: InflatedGrid
+    guard: ProximityGuard
+    steps_per_tick: int
+    rasterize_time_s: float
+    build_time_s: float
+    base_qpos_address: int
+
+    @property
+    def tick_s(self) -> float:
+        """Seconds of sim time between two control ticks."""
+        return self.steps_per_tick * float(self.scene.model.opt.timestep)
+
+    def reset(self, start: Pose2D) -> None:
+        """Restore the initial state with the robot's base at ``start`` (its pose in the
+        robot file, turned by the start yaw and moved to the start position)."""
+        model, data = self.scene.model, self.data
+        mujoco.mj_resetData(model, data)
+        address = self.base_qpos_address
+        x0_m, y0_m, z0_m = (float(v) for v in model.qpos0[address : address + 3])
+        cos_yaw, sin_yaw = math.cos(start.yaw_rad), math.sin(start.yaw_rad)
+        data.qpos[address : address + 3] = (
+            start.x_m + cos_yaw * x0_m - sin_yaw * y0_m,
+            start.y_m + sin_yaw * x0_m + cos_yaw * y0_m,
+            z0_m,
+        )
+        half_yaw = start.yaw_rad / 2.0
+        turn = np.array([math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw)])
+        quat = np.empty(4)
+        mujoco.mju_mulQuat(quat, turn, model.qpos0[address + 3 : address + 7])
+        data.qpos[address + 3 : address + 7] = quat
+        mujoco.mj_forward(model, data)
+
+    def cell_of(self, x_m: float, y_m: float) -> Cell:
+        """The grid cell under a world point. Raises OutOfBounds off the grid."""
+        return self.grid.spec.world_to_cell(x_m, y_m)
+
+
+def build_world(settings: WorldSettings) -> World:
+    """Compose, compile, rasterise and inflate a scene with its robot.
+
+    Raises SceneError for a bad scene or robot, or when the robot's
+    base has no free joint (a world resets its pose through that joint).
+    """
+    begin = time.perf_counter()
+    scene = compose_scene(settings.scene, settings.robot, Pose2D(0.0, 0.0, 0.0))
+    model = scene.model
+    joint = int(model.body_jntadr[scene.base_body_id])
+    if joint < 0 or int(model.jnt_type[joint]) != mujoco.mjtJoint.mjJNT_FREE:
+        raise SceneError(f"{scene.robot_path}: the robot's 'base' body needs a free joint")
+    data = scene.new_data()
+    robot = robot_geometry(scene, data)
+    raster_begin = time.perf_counter()
+    occupancy = rasterize_model(
+        model,
+        data,
+        robot.height_band,
+        scene.robot_body_ids,
+        RasterParams(settings.grid.resolution_m, settings.grid.border_m),
+    )
+    rasterize_time_s = time.perf_counter() - raster_begin
+    grid = inflate(occupancy, robot.footprint_radius_m + settings.grid.margin_m)
+    timestep = float(model.opt.timestep)
+    steps_per_tick = max(1, round(1.0 / (settings.control_rate_hz * timestep)))
+    guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)
+    return World(
+        settings=settings,
+        scene=scene,
+        data=data,
+        robot=robot,
+        grid=grid,
+        guard=guard,
+        steps_per_tick=steps_per_tick,
+        rasterize_time_s=rasterize_time_s,
+        build_time_s=time.perf_counter() - begin,
+        base_qpos_address=int(model.jnt_qposadr[joint]),
+    )
