@@ -83,8 +83,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_plan(subparsers)
     _add_bench(subparsers)
     from robot_nav.cli_run import add_run_command
+    from robot_nav.cli_sweep import add_sweep_command
 
     add_run_command(subparsers)
+    add_sweep_command(subparsers)
     return parser
 
 

@@ -66,11 +66,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 
     observers = None
     if args.video:
-        from robot_nav.render.video import VideoParams, check_rendering, video_observer_factory
+        from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
 
         params = VideoParams(camera=args.camera, width=args.width, height=args.height, fps=args.fps)
         check_rendering()
-        observers = video_observer_factory(params)
+        observers = VideoSpec(params).observers
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
     print(

@@ -8,7 +8,7 @@ from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 RESULTS_MD = REPO_ROOT / "docs" / "results.md"
-SHARED_DATA = REPO_ROOT.parent / "shared" / "data"
+MAPS_DIR = REPO_ROOT / "assets" / "maps"
 
 
 def replace_section(name: str, body: str, path: Path = RESULTS_MD) -> None:

@@ -19,7 +19,7 @@ import sys
 import time
 
 import numpy as np
-from _results import SHARED_DATA, machine_line, replace_section
+from _results import MAPS_DIR, machine_line, replace_section
 
 from robot_nav.grid import inflate, load_movingai_map, load_movingai_scen
 from robot_nav.planning import PlannerConfig, make_planner
@@ -81,7 +81,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
-    map_path = SHARED_DATA / "movingai" / "room" / "8room_000.map"
+    map_path = MAPS_DIR / "movingai" / "room" / "8room_000.map"
     occupancy = load_movingai_map(map_path)
     problems = load_movingai_scen(map_path.with_name("8room_000.map.scen"), occupancy)
     rng = random.Random(args.seed)

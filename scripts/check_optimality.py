@@ -1,5 +1,5 @@
 """Check that Dijkstra, A* (octile) and bidirectional A* (octile) match the MovingAI
-optimum on every problem of every map in ../shared/data/movingai/, and record the counts
+optimum on every problem of every map in assets/maps/movingai/, and record the counts
 in docs/results.md.
 
     python scripts/check_optimality.py [--methods ...]
@@ -14,7 +14,7 @@ import argparse
 import sys
 import time
 
-from _results import SHARED_DATA, machine_line, replace_section
+from _results import MAPS_DIR, machine_line, replace_section
 
 from robot_nav.grid import inflate, load_movingai_map, load_movingai_scen
 from robot_nav.planning import parse_method_label
@@ -33,7 +33,7 @@ def main() -> int:
         "|---|---:|" + "---:|" * len(configs) + "---:|",
     ]
     all_ok = True
-    for map_path in sorted((SHARED_DATA / "movingai").glob("*/*.map")):
+    for map_path in sorted((MAPS_DIR / "movingai").glob("*/*.map")):
         grid = load_movingai_map(map_path)
         problems = load_movingai_scen(map_path.with_name(map_path.name + ".scen"), grid)
         begin = time.perf_counter()

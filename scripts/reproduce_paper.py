@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from _results import REPO_ROOT, SHARED_DATA, machine_line, replace_section
+from _results import MAPS_DIR, REPO_ROOT, machine_line, replace_section
 from scipy import ndimage
 
 from robot_nav.grid import InflatedGrid, inflate, load_movingai_map, load_ros_map
@@ -75,9 +75,9 @@ def _pairs(grid: InflatedGrid, count: int, rng: np.random.Generator) -> list:
 def load_maps(pair_count: int, seed: int) -> list[IndoorMap]:
     rng = np.random.default_rng(seed)
     sources = [
-        ("8room_000", load_movingai_map(SHARED_DATA / "movingai" / "room" / "8room_000.map")),
-        ("willow", load_ros_map(SHARED_DATA / "ros_maps" / "willow-2010-02-18-0.10.yaml")),
-        ("tb3_sandbox", load_ros_map(SHARED_DATA / "ros_maps" / "tb3_sandbox.yaml")),
+        ("8room_000", load_movingai_map(MAPS_DIR / "movingai" / "room" / "8room_000.map")),
+        ("willow", load_ros_map(MAPS_DIR / "ros_maps" / "willow-2010-02-18-0.10.yaml")),
+        ("tb3_sandbox", load_ros_map(MAPS_DIR / "ros_maps" / "tb3_sandbox.yaml")),
     ]
     maps = []
     for name, occupancy in sources:

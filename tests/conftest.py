@@ -10,7 +10,7 @@ import pytest
 from robot_nav.grid import GridSpec, InflatedGrid, OccupancyGrid, inflate
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
-SHARED_DATA = REPO_ROOT.parent / "shared" / "data"
+MAPS_DIR = REPO_ROOT / "assets" / "maps"
 
 
 def grid_from_rows(
@@ -31,8 +31,7 @@ def grid_from_mask(occupied: np.ndarray, resolution_m: float = 1.0) -> InflatedG
 
 
 @pytest.fixture
-def shared_data() -> Path:
-    """The shared benchmark data folder; skips the test if it is absent."""
-    if not SHARED_DATA.is_dir():
-        pytest.skip(f"shared data not found at {SHARED_DATA}")
-    return SHARED_DATA
+def maps_dir() -> Path:
+    """The in-repo benchmark maps folder (assets/maps); a missing folder fails the test."""
+    assert MAPS_DIR.is_dir(), f"benchmark maps not found at {MAPS_DIR}"
+    return MAPS_DIR

@@ -13,7 +13,7 @@ import math
 import os
 import queue
 import threading
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -409,10 +409,22 @@ class VideoRecorder:
         write_png(self.still_path, caption(still, lines))
 
 
-def video_observer_factory(params: VideoParams) -> Callable[[Path], list[VideoRecorder]]:
-    """For ``run_batch``: one fresh VideoRecorder per scenario, writing into its folder."""
+@dataclass(frozen=True)
+class VideoSpec:
+    """Which runs to record and how: a picklable recipe for video observers, so worker
+    processes can build them. A sweep records every ``every``-th task (0, every, ...)."""
 
-    def factory(out_dir: Path) -> list[VideoRecorder]:
-        return [VideoRecorder(params, out_dir)]
+    params: VideoParams = VideoParams()
+    every: int = 1
 
-    return factory
+    def __post_init__(self) -> None:
+        if self.every < 1:
+            raise RenderError(f"record every N-th task needs N >= 1, got {self.every}")
+
+    def records(self, task_index: int) -> bool:
+        """Whether task ``task_index`` of a sweep is recorded."""
+        return task_index % self.every == 0
+
+    def observers(self, out_dir: Path) -> list[VideoRecorder]:
+        """A fresh recorder writing into ``out_dir`` (one per run)."""
+        return [VideoRecorder(self.params, out_dir)]

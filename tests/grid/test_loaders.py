@@ -167,8 +167,8 @@ def test_array_and_image_loaders(tmp_path: Path) -> None:
         load_image(tmp_path / "junk.png")
 
 
-def test_shared_maps_load(shared_data: Path) -> None:
-    willow = load_ros_map(shared_data / "ros_maps" / "willow-2010-02-18-0.10.yaml")
+def test_shared_maps_load(maps_dir: Path) -> None:
+    willow = load_ros_map(maps_dir / "ros_maps" / "willow-2010-02-18-0.10.yaml")
     assert willow.spec.shape == (608, 566) and willow.spec.resolution_m == pytest.approx(0.1)
-    berlin = load_movingai_map(shared_data / "movingai" / "street" / "Berlin_0_512.map")  # CRLF
+    berlin = load_movingai_map(maps_dir / "movingai" / "street" / "Berlin_0_512.map")  # CRLF
     assert berlin.spec.shape == (512, 512)

@@ -13,8 +13,8 @@ OPTIMAL = [
 ]
 
 
-def test_arena_problems_are_solved_optimally(shared_data: Path) -> None:
-    map_path = shared_data / "movingai" / "dao" / "arena.map"
+def test_arena_problems_are_solved_optimally(maps_dir: Path) -> None:
+    map_path = maps_dir / "movingai" / "dao" / "arena.map"
     grid = load_movingai_map(map_path)
     problems = load_movingai_scen(map_path.with_name("arena.map.scen"), grid)
     assert len(problems) == 160
@@ -27,8 +27,8 @@ def test_arena_problems_are_solved_optimally(shared_data: Path) -> None:
         assert summary.optimal_count == 160
 
 
-def test_improved_astar_solves_every_arena_problem_never_below_optimum(shared_data: Path) -> None:
-    map_path = shared_data / "movingai" / "dao" / "arena.map"
+def test_improved_astar_solves_every_arena_problem_never_below_optimum(maps_dir: Path) -> None:
+    map_path = maps_dir / "movingai" / "dao" / "arena.map"
     grid = load_movingai_map(map_path)
     problems = load_movingai_scen(map_path.with_name("arena.map.scen"), grid)
     records = run_benchmark(inflate(grid, 0.0), problems, [PlannerConfig("improved_astar")])

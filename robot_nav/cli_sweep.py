@@ -1,0 +1,126 @@
+"""The ``robot-nav sweep`` subcommand: many random tasks per scene, measured."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from robot_nav.cli_run import EXIT_FAILED, EXIT_OK
+
+OUTPUT_FILES = ("results.jsonl", "summary.json", "summary.md", "trajectories.png", "outcomes.png")
+
+PLAIN_PROGRESS_EVERY_S = 5.0
+"""Seconds between progress lines when stderr is not a terminal (CI logs)."""
+
+
+def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
+    """Register ``sweep`` on the CLI's subparsers."""
+    sweep = subparsers.add_parser(
+        "sweep",
+        help="run random start/goal tasks per scene and measure success",
+        description="Run sweep files (a scenario file whose start and goal are replaced by "
+        "'tasks: {count, seed, min_distance, clearance}'): every task is an episode; writes "
+        "results.jsonl, summary.json, summary.md, trajectories.png and outcomes.png. Exit 0 when "
+        "every sweep met its 'expect' (or has none), 1 when one did not, 2 for bad input.",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    sweep.add_argument("sweeps", nargs="+", type=Path, metavar="SWEEP", help="sweep files or folders of them")
+    sweep.add_argument("--tasks", type=int, default=None, help="task count (overrides tasks.count)")
+    sweep.add_argument("--seed", type=int, default=None, help="task seed (overrides tasks.seed)")
+    sweep.add_argument("--workers", type=int, default=None, help="worker processes (default: the cores)")
+    sweep.add_argument("--backend", choices=("local", "ray"), default="local", help="where tasks run")
+    sweep.add_argument("--ray-address", default=None, help="a Ray cluster to join (--backend ray)")
+    sweep.add_argument(
+        "--out",
+        type=Path,
+        default=Path("sweep_results"),
+        help="output folder (a subfolder per sweep when several are given)",
+    )
+    sweep.add_argument("--resume", action="store_true", help="skip the tasks already in results.jsonl")
+    sweep.add_argument("--video", action="store_true", help="record videos of every N-th task")
+    sweep.add_argument("--video-every", type=int, default=10, metavar="N", help="record tasks 0, N, 2N, ...")
+    sweep.add_argument("--camera", choices=("overview", "follow", "both"), default="overview")
+    sweep.add_argument("--width", type=int, default=640)
+    sweep.add_argument("--height", type=int, default=480)
+    sweep.add_argument("--fps", type=float, default=20.0)
+    sweep.set_defaults(handler=cmd_sweep)
+
+
+class _ProgressDisplay:
+    """A tqdm bar on a terminal; one plain line every few seconds otherwise."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+        self._bar: Any = None
+        self._last_line_s = 0.0
+        self._interactive = sys.stderr.isatty()
+        self._begin_s = time.monotonic()
+
+    def __call__(self, done: int, total: int, reached: int) -> None:
+        rate = f"{100.0 * reached / done:.1f} %" if done else "-"
+        if self._interactive:
+            if self._bar is None:
+                from tqdm import tqdm
+
+                self._bar = tqdm(total=total, initial=done, desc=self.label, unit="task", file=sys.stderr)
+            else:
+                self._bar.update(done - self._bar.n)
+            self._bar.set_postfix_str(f"success {rate}", refresh=False)
+            return
+        now = time.monotonic()
+        if done == total or now - self._last_line_s >= PLAIN_PROGRESS_EVERY_S:
+            self._last_line_s = now
+            elapsed = now - self._begin_s
+            print(
+                f"{self.label}: {done}/{total} tasks, success {rate}, {elapsed:.0f} s",
+                file=sys.stderr,
+                flush=True,
+            )
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    """Run every sweep and choose the exit code."""
+    from robot_nav.sweep.backends import make_backend
+    from robot_nav.sweep.report import summary_table, sweeps_table
+    from robot_nav.sweep.runner import run_sweep
+    from robot_nav.sweep.spec import find_sweeps, load_sweep
+
+    sweeps = [
+        load_sweep(path).with_overrides(args.tasks, args.seed) for path in find_sweeps(list(args.sweeps))
+    ]
+    names = [sweep.name for sweep in sweeps]
+    duplicates = sorted({name for name in names if names.count(name) > 1})
+    if duplicates:
+        from robot_nav.errors import ScenarioError
+
+        raise ScenarioError(f"two sweeps are named {duplicates[0]!r}; give each a distinct 'name'")
+    video = None
+    if args.video:
+        from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
+
+        video = VideoSpec(VideoParams(args.camera, args.width, args.height, args.fps), args.video_every)
+        check_rendering()
+    backend = make_backend(args.backend, args.workers, args.ray_address)
+    runs = []
+    try:
+        for sweep in sweeps:
+            folder = args.out / sweep.name if len(sweeps) > 1 else args.out
+            display = _ProgressDisplay(sweep.name)
+            try:
+                runs.append(run_sweep(sweep, folder, backend, args.resume, video, display))
+            finally:
+                display.close()
+            print(summary_table(sweep.name, runs[-1].summary))
+            print(f"results in {folder}/ ({', '.join(OUTPUT_FILES)})")
+    finally:
+        backend.close()
+    if len(runs) > 1:
+        print(sweeps_table([(run.sweep.name, run.summary) for run in runs]))
+    return EXIT_OK if all(run.expect_met for run in runs) else EXIT_FAILED

@@ -1,0 +1,1 @@
+"""Sweeps: many random navigation tasks on one scene, their statistics and reports."""

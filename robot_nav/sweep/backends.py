@@ -1,0 +1,142 @@
+"""Where sweep tasks run: in this process, in a local process pool, or as Ray tasks.
+
+Every backend runs the same :func:`~robot_nav.sweep.worker.run_in_worker` on the same
+requests and yields the rows as tasks finish, in whatever order; a row never depends on
+the backend, the worker count or the order.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import importlib
+import multiprocessing
+import os
+from collections.abc import Iterator, Sequence
+from typing import Any, Protocol
+
+from robot_nav.errors import ParameterError, RobotNavError
+from robot_nav.sim.world import World
+from robot_nav.sweep.worker import TaskRequest, TaskRunner, run_in_worker
+
+BACKENDS = ("local", "ray")
+
+
+class Backend(Protocol):
+    """Runs task requests and yields their rows as they finish."""
+
+    name: str
+    workers: int
+
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+        """Rows of ``requests`` in completion order. ``world`` (already built for these
+        requests' sweep) may be used by a backend that runs in this process."""
+        ...
+
+    def close(self) -> None:
+        """Release the workers."""
+        ...
+
+
+def default_workers() -> int:
+    """The number of cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class LocalBackend:
+    """One worker runs in this process; more run in a pool of spawned processes, each
+    building a scene's world once and reusing it for every task it is given."""
+
+    name = "local"
+
+    def __init__(self, workers: int) -> None:
+        if workers < 1:
+            raise ParameterError(f"--workers must be at least 1, got {workers}")
+        self.workers = workers
+        self._pool: concurrent.futures.ProcessPoolExecutor | None = None
+        self._runner = TaskRunner()
+
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+        """Rows of ``requests`` as they finish."""
+        if self.workers == 1:
+            if world is not None:
+                self._runner = TaskRunner({world.settings: world})
+            for request in requests:
+                yield self._runner.run(request)
+            return
+        if self._pool is None:
+            self._pool = concurrent.futures.ProcessPoolExecutor(
+                self.workers, mp_context=multiprocessing.get_context("spawn")
+            )
+        futures = [self._pool.submit(run_in_worker, request) for request in requests]
+        try:
+            for future in concurrent.futures.as_completed(futures):
+                yield future.result()
+        finally:
+            for future in futures:
+                future.cancel()
+
+    def close(self) -> None:
+        """Shut the pool down."""
+        if self._pool is not None:
+            self._pool.shutdown(cancel_futures=True)
+            self._pool = None
+
+
+class RayBackend:
+    """Tasks as Ray tasks, on a local Ray (``workers`` CPUs) or the cluster at ``address``.
+
+    Ray reuses its worker processes, so each builds a scene's world once.
+    """
+
+    name = "ray"
+
+    def __init__(self, workers: int, address: str | None = None) -> None:
+        if workers < 1:
+            raise ParameterError(f"--workers must be at least 1, got {workers}")
+        try:
+            self._ray = importlib.import_module("ray")
+        except ImportError:
+            raise RobotNavError(
+                "the ray backend needs Ray: pip install -e '.[ray]' (or pip install ray)"
+            ) from None
+        self.workers = workers
+        self._started_here = not self._ray.is_initialized()
+        if self._started_here:
+            if address is None:
+                self._ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
+            else:
+                self._ray.init(address=address, log_to_driver=False)
+        self._remote = self._ray.remote(num_cpus=1)(run_in_worker)
+
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+        """Rows of ``requests`` as they finish."""
+        ray = self._ray
+        pending = [self._remote.remote(request) for request in requests]
+        try:
+            while pending:
+                done, pending = ray.wait(pending, num_returns=1)
+                yield ray.get(done[0])
+        finally:
+            for ref in pending:
+                ray.cancel(ref)
+
+    def close(self) -> None:
+        """Shut down the Ray this backend started (a cluster it joined keeps running)."""
+        if self._started_here and self._ray.is_initialized():
+            self._ray.shutdown()
+
+
+def make_backend(name: str, workers: int | None = None, address: str | None = None) -> Backend:
+    """A backend by name (``local`` or ``ray``). Raises ParameterError for another name
+    or a worker count below 1, RobotNavError when Ray is asked for but not installed."""
+    count = default_workers() if workers is None else workers
+    if name == "local":
+        if address is not None:
+            raise ParameterError("--ray-address applies to --backend ray only")
+        return LocalBackend(count)
+    if name == "ray":
+        return RayBackend(count, address)
+    raise ParameterError(f"unknown backend {name!r}; choose one of {', '.join(BACKENDS)}")

@@ -1,0 +1,202 @@
+"""Running a sweep: draw its tasks, run them on a backend, write each row as it finishes,
+then the summary and the figures.
+
+Output folder: ``results.jsonl`` (one row per task, appended as tasks finish and sorted
+by task at the end), ``summary.json``, ``summary.md``, ``trajectories.png`` and
+``outcomes.png``; videos, when asked for, in ``videos/``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from robot_nav.errors import ScenarioError
+from robot_nav.render.video import VideoSpec
+from robot_nav.sim.world import World, build_world
+from robot_nav.sweep.backends import Backend
+from robot_nav.sweep.metrics import sweep_stats
+from robot_nav.sweep.report import outcomes_figure, summary_table, trajectories_figure
+from robot_nav.sweep.sampling import TaskSampler
+from robot_nav.sweep.spec import Sweep, Task
+from robot_nav.sweep.worker import TaskRequest
+
+RESULTS_FILE = "results.jsonl"
+SUMMARY_FILE = "summary.json"
+
+Progress = Callable[[int, int, int], None]
+"""Called after every finished task with (tasks done, tasks in all, tasks reached)."""
+
+
+@dataclass(frozen=True, eq=False)
+class SweepRun:
+    """A finished sweep: its rows sorted by task, its summary and where they are."""
+
+    sweep: Sweep
+    folder: Path
+    rows: list[dict[str, Any]]
+    summary: dict[str, Any]
+
+    @property
+    def expect_met(self) -> bool:
+        """True when the sweep met its ``expect`` (or has none)."""
+        return bool(self.summary["expect_met"])
+
+
+def sample_tasks(sweep: Sweep, world: World) -> list[Task]:
+    """The sweep's tasks, drawn on ``world``'s grid. Raises ScenarioError."""
+    return TaskSampler(world.grid, sweep.tasks, str(sweep.source or sweep.name)).tasks()
+
+
+def _same_task(row: dict[str, Any], task: Task) -> bool:
+    start = [task.start.x_m, task.start.y_m, task.start.yaw_rad]
+    return row.get("start") == start and row.get("goal") == list(task.goal_xy_m)
+
+
+def read_finished(path: Path, tasks: Sequence[Task]) -> dict[int, dict[str, Any]]:
+    """The rows already in a results file, by task, for ``--resume``.
+
+    A last line cut short by a crash is ignored. Raises ScenarioError when a row does
+    not belong to this sweep (another seed, scene or task recipe).
+    """
+    if not path.is_file():
+        return {}
+    rows: dict[int, dict[str, Any]] = {}
+    lines = path.read_text().splitlines()
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:
+            if number == len(lines):
+                break  # the line a crash cut short
+            raise ScenarioError(
+                f"{path}: line {number} is not JSON; remove the file or drop --resume"
+            ) from None
+        index = row.get("task")
+        if not isinstance(index, int) or index < 0:
+            raise ScenarioError(f"{path}: line {number} has no task number; remove the file or drop --resume")
+        if index >= len(tasks):
+            continue
+        if not _same_task(row, tasks[index]):
+            raise ScenarioError(
+                f"{path}: task {index} was drawn differently (another seed, scene or tasks recipe); "
+                "remove the folder or drop --resume"
+            )
+        rows[index] = row
+    return rows
+
+
+def _write_sorted(path: Path, rows: Sequence[dict[str, Any]]) -> None:
+    partial = path.with_suffix(".jsonl.partial")
+    partial.write_text("".join(json.dumps(row) + "\n" for row in rows))
+    partial.replace(path)
+
+
+def summarise(
+    sweep: Sweep,
+    rows: Sequence[dict[str, Any]],
+    backend: Backend,
+    wall_time_s: float,
+    episodes_run: int,
+) -> dict[str, Any]:
+    """The summary.json content of a sweep's rows."""
+    stats = sweep_stats(rows).to_dict()
+    met = sweep.expect is None or sweep.expect.met(stats["success_rate"], stats["collided_tasks"])
+    return {
+        "sweep": sweep.name,
+        "source": str(sweep.source) if sweep.source is not None else None,
+        "scene": str(sweep.world.scene),
+        "seed": sweep.tasks.seed,
+        "task_recipe": {
+            "count": sweep.tasks.count,
+            "min_distance_m": sweep.tasks.min_distance_m,
+            "clearance_m": sweep.tasks.clearance_m,
+        },
+        **stats,
+        "wall_time_s": wall_time_s,
+        "episodes_run": episodes_run,
+        "episodes_per_s": episodes_run / wall_time_s if episodes_run and wall_time_s > 0 else None,
+        "workers": backend.workers,
+        "backend": backend.name,
+        "expect": sweep.expect.to_dict() if sweep.expect is not None else None,
+        "expect_met": met,
+    }
+
+
+def run_sweep(
+    sweep: Sweep,
+    out_dir: str | Path,
+    backend: Backend,
+    resume: bool = False,
+    video: VideoSpec | None = None,
+    progress: Progress | None = None,
+) -> SweepRun:
+    """Run every task of ``sweep`` on ``backend`` and write the sweep's files into
+    ``out_dir``. With ``resume``, tasks already in its results file are not run again.
+
+    Raises SceneError for a bad scene and ScenarioError when the tasks cannot be drawn
+    or the results file to resume belongs to another sweep.
+    """
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    world = build_world(sweep.world)
+    tasks = sample_tasks(sweep, world)
+    results_path = folder / RESULTS_FILE
+    finished = read_finished(results_path, tasks) if resume else {}
+    _write_sorted(results_path, [finished[i] for i in sorted(finished)])
+    requests = [
+        TaskRequest(
+            sweep,
+            task,
+            video if video is not None and video.records(task.index) else None,
+            folder / "videos",
+        )
+        for task in tasks
+        if task.index not in finished
+    ]
+    reached = sum(row["outcome"] == "reached" for row in finished.values())
+    if progress is not None:
+        progress(len(finished), len(tasks), reached)
+    begin = time.perf_counter()
+    with results_path.open("a") as handle:
+        for row in backend.run(requests, world):
+            handle.write(json.dumps(row) + "\n")
+            handle.flush()
+            finished[row["task"]] = row
+            reached += row["outcome"] == "reached"
+            if progress is not None:
+                progress(len(finished), len(tasks), reached)
+    wall_time_s = time.perf_counter() - begin
+    rows = [finished[i] for i in sorted(finished)]
+    _write_sorted(results_path, rows)
+    summary = summarise(sweep, rows, backend, wall_time_s, len(requests))
+    write_reports(sweep, world, rows, summary, folder)
+    return SweepRun(sweep, folder, rows, summary)
+
+
+def write_reports(
+    sweep: Sweep, world: World, rows: Sequence[dict[str, Any]], summary: dict[str, Any], folder: Path
+) -> None:
+    """Write summary.json, summary.md, trajectories.png and outcomes.png."""
+    (folder / SUMMARY_FILE).write_text(json.dumps(_finite(summary), indent=2) + "\n")
+    (folder / "summary.md").write_text(f"# Sweep {sweep.name}\n\n{summary_table(sweep.name, summary)}\n")
+    trajectories_figure(world.grid, rows, folder / "trajectories.png", title=f"{sweep.name}: trajectories")
+    outcomes_figure(rows, folder / "outcomes.png", title=f"{sweep.name}: outcomes")
+
+
+def _finite(value: Any) -> Any:
+    """``value`` with non-finite floats as None (JSON has no infinity)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {key: _finite(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(item) for item in value]
+    return value

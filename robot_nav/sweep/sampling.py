@@ -1,0 +1,111 @@
+"""Random start/goal tasks drawn from the free space of a world's own inflated grid.
+
+Task ``i`` of a sweep is drawn from its own seed sequence, ``SeedSequence(seed,
+spawn_key=(i,))``, so it is the same task whatever the task count: a sweep of 50 is the
+first 50 tasks of a sweep of 200.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+
+from robot_nav.errors import ScenarioError
+from robot_nav.geometry import Pose2D
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.sweep.spec import Task, TaskParams
+
+MAX_DRAWS_PER_TASK = 200
+"""Starts drawn for one task before giving up: a start with no goal far enough away in
+its region is drawn again."""
+
+COORDINATE_DECIMALS = 4
+"""Starts, goals and yaws are rounded to 0.1 mm / 0.1 mrad, so a task reads the same in
+a result row and in a scenario file; a cell centre moves far less than half a cell."""
+
+
+@dataclass(frozen=True, eq=False)
+class FreeRegions:
+    """The cells a task may start or end in, by connected region.
+
+    ``cells`` is (N, 2) of (row, col): FREE cells (for the planner), at least the
+    clearance from every mapped obstacle, and in a region that does not reach the edge
+    of the grid (the free border around the outer walls is outside the building).
+    ``labels[k]`` is the region of ``cells[k]``; two cells of one region are joined by a
+    path the planners can take (regions are 4-connected, as a move that cuts no corner
+    is).
+    """
+
+    cells: np.ndarray
+    labels: np.ndarray
+    points_m: np.ndarray
+
+
+def free_regions(grid: InflatedGrid, clearance_m: float) -> FreeRegions:
+    """The candidate cells of ``grid`` for tasks at least ``clearance_m`` from obstacles."""
+    traversable = grid.traversable
+    labels, _ = ndimage.label(traversable)
+    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
+    inside = traversable & ~np.isin(labels, edge[edge > 0])
+    candidate = inside & (grid.clearance_m >= clearance_m)
+    rows, cols = np.nonzero(candidate)
+    cells = np.column_stack([rows, cols]).astype(np.int64)
+    return FreeRegions(cells, labels[rows, cols], grid.spec.cells_to_world(cells))
+
+
+class TaskSampler:
+    """Draws the tasks of one sweep on one grid."""
+
+    def __init__(self, grid: InflatedGrid, params: TaskParams, source: str = "<sweep>") -> None:
+        """Find the candidate cells. Raises ScenarioError (naming ``source`` and the key)
+        when no cell inside the building is far enough from obstacles."""
+        self.params = params
+        self.source = source
+        self.regions = free_regions(grid, params.clearance_m)
+        if len(self.regions.cells) == 0:
+            raise ScenarioError(
+                f"{source}: key 'tasks.clearance': no free cell inside the building is "
+                f"{params.clearance_m} m from every mapped obstacle; lower the clearance"
+            )
+        order = np.argsort(self.regions.labels, kind="stable")
+        boundaries = np.flatnonzero(np.diff(self.regions.labels[order])) + 1
+        self._members = {int(self.regions.labels[group[0]]): group for group in np.split(order, boundaries)}
+
+    def task(self, index: int) -> Task:
+        """Task ``index``: start and goal at two cell centres of one region, at least
+        ``min_distance_m`` apart, the start yaw uniform in [-pi, pi). Raises
+        ScenarioError when no such pair is found in ``MAX_DRAWS_PER_TASK`` draws."""
+        rng = np.random.default_rng(np.random.SeedSequence(self.params.seed, spawn_key=(index,)))
+        points, labels = self.regions.points_m, self.regions.labels
+        min_distance_sq = self.params.min_distance_m**2
+        for _ in range(MAX_DRAWS_PER_TASK):
+            start = int(rng.integers(len(points)))
+            members = self._members[int(labels[start])]
+            offsets = points[members] - points[start]
+            distance_sq = np.einsum("ij,ij->i", offsets, offsets)
+            far = members[(distance_sq >= min_distance_sq) & (distance_sq > 0.0)]
+            if len(far) == 0:
+                continue
+            goal = int(far[rng.integers(len(far))])
+            yaw_rad = float(rng.uniform(-math.pi, math.pi))
+            return Task(
+                index=index,
+                start=Pose2D(*_rounded(points[start]), round(yaw_rad, COORDINATE_DECIMALS)),
+                goal_xy_m=_rounded(points[goal]),
+            )
+        raise ScenarioError(
+            f"{self.source}: key 'tasks.min_distance': no start/goal pair {self.params.min_distance_m} m "
+            f"apart found in {MAX_DRAWS_PER_TASK} draws for task {index}; the free space inside the "
+            "building is too small: lower tasks.min_distance or tasks.clearance"
+        )
+
+    def tasks(self) -> list[Task]:
+        """Tasks 0 .. count - 1."""
+        return [self.task(index) for index in range(self.params.count)]
+
+
+def _rounded(point: np.ndarray) -> tuple[float, float]:
+    return (round(float(point[0]), COORDINATE_DECIMALS), round(float(point[1]), COORDINATE_DECIMALS))
