@@ -12,7 +12,8 @@ import importlib
 import multiprocessing
 import os
 from collections.abc import Iterator, Sequence
-from typing import Any, Protocol
+from types import TracebackType
+from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
 from robot_nav.sim.world import World
@@ -45,8 +46,33 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-class LocalBackend:
-    """One worker runs in this process; more run in a pool of spawned processes, each
+def _pool_context() -> multiprocessing.context.BaseContext:
+    """Workers forked from a server that imported robot_nav once (fast to start, and no
+    fork of this process's threads); spawned where there is no fork server."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["robot_nav.sweep.worker", "robot_nav.planning.kernels"])
+    return context
+
+
+class _Closing:
+    """``with backend:`` closes the backend at the end of the block."""
+
+    def close(self) -> None:
+        """Release the workers."""
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(
+        self, kind: type[BaseException] | None, error: BaseException | None, trace: TracebackType | None
+    ) -> None:
+        self.close()
+
+
+class LocalBackend(_Closing):
+    """One worker runs in this process; more run in a pool of worker processes, each
     building a scene's world once and reusing it for every task it is given."""
 
     name = "local"
@@ -67,9 +93,7 @@ class LocalBackend:
                 yield self._runner.run(request)
             return
         if self._pool is None:
-            self._pool = concurrent.futures.ProcessPoolExecutor(
-                self.workers, mp_context=multiprocessing.get_context("spawn")
-            )
+            self._pool = concurrent.futures.ProcessPoolExecutor(self.workers, mp_context=_pool_context())
         futures = [self._pool.submit(run_in_worker, request) for request in requests]
         try:
             for future in concurrent.futures.as_completed(futures):
@@ -85,7 +109,7 @@ class LocalBackend:
             self._pool = None
 
 
-class RayBackend:
+class RayBackend(_Closing):
     """Tasks as Ray tasks, on a local Ray (``workers`` CPUs) or the cluster at ``address``.
 
     Ray reuses its worker processes, so each builds a scene's world once.

@@ -174,3 +174,19 @@ def test_bad_sweep_files_name_file_and_key(
     assert "bad.yaml" in str(info.value) and f"'{key}'" in str(info.value)
     assert main(["sweep", str(path), "--out", str(tmp_path / "out")]) == 2
     assert len(capsys.readouterr().err.strip().splitlines()) == 1
+
+
+def test_videos_of_every_nth_task_from_worker_processes(
+    room_sweep: Path, serial_rows: list[dict[str, Any]], tmp_path: Path
+) -> None:
+    from robot_nav.render.video import VideoParams, VideoSpec
+
+    video = VideoSpec(VideoParams(width=96, height=64, fps=4.0), every=2)
+    backend = LocalBackend(2)
+    try:
+        run = run_sweep(load_sweep(room_sweep).with_overrides(count=3), tmp_path, backend, video=video)
+    finally:
+        backend.close()
+    names = sorted(p.name for p in (tmp_path / "videos").iterdir())
+    assert names == ["room-0000.mp4", "room-0000.png", "room-0002.mp4", "room-0002.png"]
+    assert stripped(run.rows) == stripped(serial_rows[:3])  # recording changes no result
