@@ -58,6 +58,7 @@ class _ProgressDisplay:
         self._last_line_s = 0.0
         self._interactive = sys.stderr.isatty()
         self._begin_s = time.monotonic()
+        self._first_done: int | None = None
 
     def __call__(self, done: int, total: int, reached: int) -> None:
         rate = f"{100.0 * reached / done:.1f} %" if done else "-"
@@ -71,11 +72,15 @@ class _ProgressDisplay:
             self._bar.set_postfix_str(f"success {rate}", refresh=False)
             return
         now = time.monotonic()
+        if self._first_done is None:
+            self._first_done = done
         if done == total or now - self._last_line_s >= PLAIN_PROGRESS_EVERY_S:
             self._last_line_s = now
             elapsed = now - self._begin_s
+            ran = done - self._first_done
+            eta = f", about {elapsed / ran * (total - done):.0f} s left" if ran > 0 and done < total else ""
             print(
-                f"{self.label}: {done}/{total} tasks, success {rate}, {elapsed:.0f} s",
+                f"{self.label}: {done}/{total} tasks, success {rate}, {elapsed:.0f} s{eta}",
                 file=sys.stderr,
                 flush=True,
             )

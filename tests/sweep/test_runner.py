@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -190,3 +191,23 @@ def test_videos_of_every_nth_task_from_worker_processes(
     names = sorted(p.name for p in (tmp_path / "videos").iterdir())
     assert names == ["room-0000.mp4", "room-0000.png", "room-0002.mp4", "room-0002.png"]
     assert stripped(run.rows) == stripped(serial_rows[:3])  # recording changes no result
+
+
+def test_progress_lines_when_stderr_is_not_a_terminal(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = write_room_sweep(tmp_path, "tasks: {count: 2, seed: 3, min_distance: 1.5}\n", name="plain")
+    assert main(["sweep", str(path), "--out", str(tmp_path / "out"), "--workers", "1"]) == 0
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert lines and lines[-1].startswith("plain: 2/2 tasks, success ")
+    assert all("\r" not in line for line in lines)
+
+
+def test_ray_missing_or_bad_workers_is_one_line(
+    room_sweep: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray now raises ImportError
+    assert main(["sweep", str(room_sweep), "--backend", "ray", "--out", str(tmp_path)]) == 2
+    assert "pip install -e '.[ray]'" in capsys.readouterr().err
+    assert main(["sweep", str(room_sweep), "--workers", "0", "--out", str(tmp_path)]) == 2
+    assert "--workers must be at least 1" in capsys.readouterr().err
