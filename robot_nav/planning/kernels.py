@@ -6,6 +6,14 @@ stale when its g no longer equals the node's best g or the node is closed, and s
 entries are dropped without counting as expansions. A closed node is reopened when a
 cheaper way to it (by more than COST_EPSILON) is found, so an admissible but
 inconsistent heuristic still yields an optimal path; the per-cell expansion count records re-expansions.
+
+Step costs: a straight step costs 1 and a diagonal sqrt(2) (cells). Given a non-empty
+``penalty`` array (flat, one value >= 0 per cell), a step costs its length times
+``1 + penalty[entered cell]``, the cell the step moves into (the start cell is never
+charged, the goal cell is). With an empty ``penalty`` the kernels take exactly the
+uncosted branch, so paths, costs and expansion counts are bit-for-bit those of a search
+without costs. Every step still costs at least its length, so the octile, euclidean and
+chebyshev heuristics stay admissible and consistent.
 """
 
 from __future__ import annotations
@@ -148,6 +156,19 @@ def _padded(free, rows, cols):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True)
+def _padded_penalty(penalty, rows, cols):  # type: ignore[no-untyped-def]
+    """The per-cell penalty on the padded layout (0 on the border); empty stays empty."""
+    if penalty.shape[0] == 0:
+        return penalty
+    padded = np.zeros((rows + 2) * (cols + 2))
+    for row in range(rows):
+        base = (row + 1) * (cols + 2) + 1
+        for col in range(cols):
+            padded[base + col] = penalty[row * cols + col]
+    return padded
+
+
+@numba.njit(cache=True)
 def _unpad_path(path, cols):  # type: ignore[no-untyped-def]
     out = np.empty_like(path)
     for index in range(path.shape[0]):
@@ -168,6 +189,7 @@ def _unpad_counts(counts, rows, cols):  # type: ignore[no-untyped-def]
 @numba.njit(cache=True)
 def best_first_search(
     free: np.ndarray,
+    penalty: np.ndarray,
     rows: int,
     cols: int,
     start: int,
@@ -186,12 +208,15 @@ def best_first_search(
     ``increment_limit`` goes to a deferred heap instead of the open heap; whenever the
     open heap runs dry, the cheapest deferred node is moved back and the search resumes.
     With ``increment_limit = inf`` nothing is deferred and this is plain A*.
+    ``penalty`` (empty for none) prices the cell entered, see the module docstring.
 
     Returns (path as flat nodes, empty if none; nodes expanded; expansions per cell).
     """
     width = cols + 2
     cells = (rows + 2) * width
     passable = _padded(free, rows, cols)
+    cell_penalty = _padded_penalty(penalty, rows, cols)
+    costed = cell_penalty.shape[0] > 0
     offsets = _DROWS * width + _DCOLS
     start_p = (start // cols + 1) * width + start % cols + 1
     goal_p = (goal // cols + 1) * width + goal % cols + 1
@@ -250,9 +275,12 @@ def best_first_search(
                 # no corner cutting: both cells beside a diagonal move must be free
                 if not passable[node + _DROWS[direction] * width] or not passable[node + _DCOLS[direction]]:
                     continue
-                g_new = g_node + SQRT2
+                step = SQRT2
             else:
-                g_new = g_node + 1.0
+                step = 1.0
+            g_new = g_node + step
+            if costed:
+                g_new += step * cell_penalty[neighbour]
             if g_new >= best_g[neighbour] - COST_EPSILON:
                 continue
             best_g[neighbour] = g_new
@@ -291,6 +319,7 @@ def best_first_search(
 @numba.njit(cache=True)
 def bidirectional_search(
     free: np.ndarray,
+    penalty: np.ndarray,
     rows: int,
     cols: int,
     start: int,
@@ -308,12 +337,16 @@ def bidirectional_search(
     ``mu`` is the cheapest start-goal path seen where the two searches touch. The search
     stops when either side's lowest f reaches ``mu``: with consistent heuristics no
     path through that side's frontier can be cheaper, so the path is optimal.
+    ``penalty`` (empty for none) prices the cell entered in the start-to-goal direction:
+    the neighbour on the forward side, the node being expanded on the backward side.
 
     Returns (path as flat nodes, empty if none; nodes expanded; expansions per cell).
     """
     width = cols + 2
     cells = (rows + 2) * width
     passable = _padded(free, rows, cols)
+    cell_penalty = _padded_penalty(penalty, rows, cols)
+    costed = cell_penalty.shape[0] > 0
     offsets = _DROWS * width + _DCOLS
     start_p = (start // cols + 1) * width + start % cols + 1
     goal_p = (goal // cols + 1) * width + goal % cols + 1
@@ -378,9 +411,13 @@ def bidirectional_search(
                 # no corner cutting: both cells beside a diagonal move must be free
                 if not passable[node + _DROWS[direction] * width] or not passable[node + _DCOLS[direction]]:
                     continue
-                g_new = g_node + SQRT2
+                step = SQRT2
             else:
-                g_new = g_node + 1.0
+                step = 1.0
+            g_new = g_node + step
+            if costed:
+                # the forward step neighbour -> node of the backward side enters node
+                g_new += step * cell_penalty[neighbour if side == 0 else node]
             if g_new >= best_g[side, neighbour] - COST_EPSILON:
                 continue
             best_g[side, neighbour] = g_new
@@ -431,6 +468,7 @@ def ensure_compiled() -> None:
     if best_first_search.signatures and bidirectional_search.signatures:
         return
     free = np.ones(9, dtype=np.bool_)
+    no_penalty = np.zeros(0)
     line = np.zeros(4)
-    best_first_search(free, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0, np.inf)
-    bidirectional_search(free, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0)
+    best_first_search(free, no_penalty, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0, np.inf)
+    bidirectional_search(free, no_penalty, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0)

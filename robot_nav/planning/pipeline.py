@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robot_nav.costmap.inflation import Costmap
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.metrics import PathMetrics, path_metrics
 from robot_nav.planning.postprocess import Path, optimise_nodes, turning_points
@@ -38,18 +39,25 @@ def plan_route(
     goal_cell: Cell,
     config: PlannerConfig | str = "improved_astar",
     smooth: bool = True,
+    costmap: Costmap | None = None,
+    max_cost: int | None = None,
 ) -> PlannedRoute:
     """Plan with the configured method, then run turning-point evaluation and (if
     ``smooth``) node optimisation.
 
-    Raises the planner's errors (OutOfBounds, StartOccupied, GoalOccupied, NoPathFound)
-    and UnknownName for a bad method or heuristic.
+    ``costmap`` goes to the planner (used when the config's ``cost_weight`` > 0) and,
+    with ``max_cost``, bounds the cost of the cells node optimisation may shortcut
+    through (see :func:`optimise_nodes`).
+
+    Raises the planner's errors (OutOfBounds, StartOccupied, GoalOccupied, NoPathFound),
+    UnknownName for a bad method or heuristic, and ParameterError for cost_weight > 0
+    or max_cost without a costmap.
     """
-    plan = make_planner(config).plan(grid, start_cell, goal_cell)
+    plan = make_planner(config).plan(grid, start_cell, goal_cell, costmap=costmap)
     keys = turning_points(plan.cells)
     grid_path = Path.from_cells(grid.spec, plan.cells)
     if smooth:
-        kept = optimise_nodes(grid, plan.cells, keys)
+        kept = optimise_nodes(grid, plan.cells, keys, costmap, max_cost)
         path = Path.from_cells(grid.spec, plan.cells[kept])
     else:
         path = grid_path

@@ -3,6 +3,15 @@
 Every planner searches 4- or 8-connected grids with move costs 1 and sqrt(2), enters
 only FREE cells of an :class:`InflatedGrid`, and never cuts a corner (a diagonal move
 needs both cells beside it free).
+
+Cost-aware search: every planner takes an optional :class:`~robot_nav.costmap.Costmap`.
+With ``cost_weight`` w > 0 a step costs its length times ``1 + w * cost / 252``, where
+``cost`` is the costmap's value of the cell the step enters (the entered-cell
+convention; the start cell is never charged). The costmap only prices cells: which cells
+may be entered is still decided by the grid alone (FREE cells only). With w = 0, or
+without a costmap, every planner gives exactly the paths and node counts of the search
+without costs. Since no step costs less than its length, Dijkstra, A* and bidirectional
+A* with an admissible heuristic stay optimal for the weighted cost.
 """
 
 from __future__ import annotations
@@ -15,25 +24,31 @@ from typing import ClassVar, Protocol
 
 import numpy as np
 
+from robot_nav.costmap.inflation import MAX_NON_OBSTACLE, Costmap
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.planning import kernels
 from robot_nav.planning.heuristics import HeuristicParams, start_goal_line
-from robot_nav.planning.result import PlanResult, cell_path_length
+from robot_nav.planning.result import PlanResult, cell_path_cost, cell_path_length
 
 Cell = tuple[int, int]
 
 
 class Planner(Protocol):
-    """A planner plans on an inflated grid from a start cell to a goal cell."""
+    """A planner plans on an inflated grid from a start cell to a goal cell, optionally
+    pricing cells by a costmap."""
 
     name: ClassVar[str]
 
-    def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
         """Return a path of FREE cells from start to goal.
 
-        Raises OutOfBounds, StartOccupied, GoalOccupied or NoPathFound.
+        Raises OutOfBounds, StartOccupied, GoalOccupied or NoPathFound; ParameterError
+        when the planner's ``cost_weight`` is > 0 and no costmap is given, or the
+        costmap's grid spec differs from the grid's.
         """
         ...
 
@@ -43,37 +58,77 @@ def _check_neighbours(neighbours: int) -> None:
         raise ParameterError(f"neighbours must be 4 or 8, got {neighbours}")
 
 
+def _check_cost_weight(cost_weight: float) -> None:
+    if not (cost_weight >= 0.0 and math.isfinite(cost_weight)):
+        raise ParameterError(f"cost_weight must be a finite number >= 0, got {cost_weight}")
+
+
+def step_penalty(costmap: Costmap, cost_weight: float) -> np.ndarray:
+    """Per-cell extra step cost, (rows, cols) float64: ``cost_weight * cost / 252``.
+
+    A step into cell c costs its length times ``1 + step_penalty[c]``.
+    """
+    return cost_weight * (costmap.cost.astype(np.float64) / MAX_NON_OBSTACLE)
+
+
+def _search_penalty(grid: InflatedGrid, costmap: Costmap | None, cost_weight: float) -> np.ndarray | None:
+    """The 2-D penalty the search uses, or None for a search without costs (no costmap,
+    or cost_weight 0).
+
+    Raises ParameterError for cost_weight > 0 without a costmap, or a costmap of
+    another grid (whatever the weight).
+    """
+    if costmap is not None and costmap.spec != grid.spec:
+        raise ParameterError(f"costmap spec {costmap.spec} does not match the grid's {grid.spec}")
+    if cost_weight == 0.0:
+        return None
+    if costmap is None:
+        raise ParameterError(
+            f"cost_weight {cost_weight} needs a costmap; pass one to plan() or set cost_weight to 0"
+        )
+    return step_penalty(costmap, cost_weight)
+
+
 @dataclass(frozen=True)
 class DijkstraParams:
-    """Dijkstra: uniform-cost search, no heuristic."""
+    """Dijkstra: uniform-cost search, no heuristic. ``cost_weight``: see the module
+    docstring (0 ignores any costmap)."""
 
     neighbours: int = 8
+    cost_weight: float = 0.0
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
+        _check_cost_weight(self.cost_weight)
 
 
 @dataclass(frozen=True)
 class AStarParams:
-    """A* with any heuristic; ``heuristic.weight`` > 1 gives weighted A*."""
+    """A* with any heuristic; ``heuristic.weight`` > 1 gives weighted A*.
+    ``cost_weight``: see the module docstring (0 ignores any costmap)."""
 
     heuristic: HeuristicParams = field(default_factory=HeuristicParams)
     neighbours: int = 8
+    cost_weight: float = 0.0
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
+        _check_cost_weight(self.cost_weight)
 
 
 @dataclass(frozen=True)
 class BidirectionalAStarParams:
     """Bidirectional A*; optimal whenever the heuristic is consistent (octile,
-    euclidean, chebyshev on 8-connected grids)."""
+    euclidean, chebyshev on 8-connected grids), with or without costs.
+    ``cost_weight``: see the module docstring (0 ignores any costmap)."""
 
     heuristic: HeuristicParams = field(default_factory=HeuristicParams)
     neighbours: int = 8
+    cost_weight: float = 0.0
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
+        _check_cost_weight(self.cost_weight)
 
 
 @dataclass(frozen=True)
@@ -83,14 +138,18 @@ class ImprovedAStarParams:
     A neighbour whose f exceeds the f of the node being expanded by more than
     ``increment_limit`` (cells) is deferred; deferred nodes come back, cheapest first,
     only when the open list runs dry. ``inf`` turns the strategy off (plain A*).
+    ``cost_weight``: see the module docstring (0 ignores any costmap); with costs, f and
+    so the increment include the cell penalties.
     """
 
     heuristic: HeuristicParams = field(default_factory=lambda: HeuristicParams("line_euclidean"))
     increment_limit: float = 0.5
     neighbours: int = 8
+    cost_weight: float = 0.0
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
+        _check_cost_weight(self.cost_weight)
         if not self.increment_limit >= 0.0:
             raise ParameterError(f"increment_limit must be >= 0 (or inf), got {self.increment_limit}")
 
@@ -129,16 +188,18 @@ def _run_search(
     start_cell: Cell,
     goal_cell: Cell,
     search: SearchFn,
+    penalty: np.ndarray | None,
 ) -> PlanResult:
     _check_endpoint(grid, start_cell, "start")
     _check_endpoint(grid, goal_cell, "goal")
     cols = grid.spec.cols
     free = np.ascontiguousarray(grid.traversable.ravel())
+    flat_penalty = _NO_PENALTY if penalty is None else np.ascontiguousarray(penalty.ravel())
     start = start_cell[0] * cols + start_cell[1]
     goal = goal_cell[0] * cols + goal_cell[1]
     kernels.ensure_compiled()
     begin = time.perf_counter()
-    nodes, expanded, expansions = search(free, start, goal)
+    nodes, expanded, expansions = search(free, flat_penalty, start, goal)
     elapsed_s = time.perf_counter() - begin
     if len(nodes) == 0:
         raise NoPathFound(
@@ -157,11 +218,16 @@ def _run_search(
         nodes_expanded=int(expanded),
         expansions=expansions,
         time_s=elapsed_s,
+        cost_cells=length_cells if penalty is None else cell_path_cost(cells, penalty),
     )
 
 
-SearchFn = Callable[[np.ndarray, int, int], tuple[np.ndarray, int, np.ndarray]]
-"""A search over a flat free mask: (free, start, goal) -> (path, nodes expanded, counts)."""
+_NO_PENALTY = np.zeros(0)
+"""The kernels' "no costs" penalty (empty)."""
+
+SearchFn = Callable[[np.ndarray, np.ndarray, int, int], tuple[np.ndarray, int, np.ndarray]]
+"""A search over a flat free mask and flat penalty (empty for none):
+(free, penalty, start, goal) -> (path, nodes expanded, counts)."""
 
 
 def _kernel_search(
@@ -178,8 +244,10 @@ def _kernel_search(
     rows, cols = grid.spec.shape
     fixed = (heuristic.kind, heuristic.weight, line, heuristic.line_weight, heuristic.goal_weight, *extra)
 
-    def search(free: np.ndarray, start: int, goal: int) -> tuple[np.ndarray, int, np.ndarray]:
-        return kernel(free, rows, cols, start, goal, neighbours, *fixed)
+    def search(
+        free: np.ndarray, penalty: np.ndarray, start: int, goal: int
+    ) -> tuple[np.ndarray, int, np.ndarray]:
+        return kernel(free, penalty, rows, cols, start, goal, neighbours, *fixed)
 
     return search
 
@@ -192,13 +260,16 @@ class DijkstraPlanner:
     def __init__(self, params: DijkstraParams | None = None) -> None:
         self.params = params or DijkstraParams()
 
-    def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
         """See :class:`Planner`."""
+        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
         zero = HeuristicParams("zero")
         search = _kernel_search(
             kernels.best_first_search, grid, start_cell, goal_cell, self.params.neighbours, zero, math.inf
         )
-        return _run_search(self.name, "zero", grid, start_cell, goal_cell, search)
+        return _run_search(self.name, "zero", grid, start_cell, goal_cell, search, penalty)
 
 
 class AStarPlanner:
@@ -209,8 +280,11 @@ class AStarPlanner:
     def __init__(self, params: AStarParams | None = None) -> None:
         self.params = params or AStarParams()
 
-    def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
         """See :class:`Planner`."""
+        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
         heuristic = self.params.heuristic
         search = _kernel_search(
             kernels.best_first_search,
@@ -221,7 +295,7 @@ class AStarPlanner:
             heuristic,
             math.inf,
         )
-        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search)
+        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search, penalty)
 
 
 class ImprovedAStarPlanner:
@@ -232,8 +306,11 @@ class ImprovedAStarPlanner:
     def __init__(self, params: ImprovedAStarParams | None = None) -> None:
         self.params = params or ImprovedAStarParams()
 
-    def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
         """See :class:`Planner`."""
+        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
         params = self.params
         search = _kernel_search(
             kernels.best_first_search,
@@ -244,7 +321,7 @@ class ImprovedAStarPlanner:
             params.heuristic,
             params.increment_limit,
         )
-        return _run_search(self.name, params.heuristic.name, grid, start_cell, goal_cell, search)
+        return _run_search(self.name, params.heuristic.name, grid, start_cell, goal_cell, search, penalty)
 
 
 class BidirectionalAStarPlanner:
@@ -255,10 +332,13 @@ class BidirectionalAStarPlanner:
     def __init__(self, params: BidirectionalAStarParams | None = None) -> None:
         self.params = params or BidirectionalAStarParams()
 
-    def plan(self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell) -> PlanResult:
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
         """See :class:`Planner`."""
+        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
         heuristic = self.params.heuristic
         search = _kernel_search(
             kernels.bidirectional_search, grid, start_cell, goal_cell, self.params.neighbours, heuristic
         )
-        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search)
+        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search, penalty)

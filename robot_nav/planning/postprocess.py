@@ -8,6 +8,8 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from robot_nav.costmap.inflation import Costmap
+from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import GridSpec
 from robot_nav.planning.result import PlanResult
@@ -101,7 +103,35 @@ def _visible_run(free: np.ndarray, key_cells: np.ndarray) -> np.ndarray:
     return kept[:count]
 
 
-def optimise_nodes(grid: InflatedGrid, cells: np.ndarray, key_indices: np.ndarray) -> np.ndarray:
+def shortcut_mask(
+    grid: InflatedGrid, costmap: Costmap | None = None, max_cost: int | None = None
+) -> np.ndarray:
+    """The cells a node-optimisation shortcut may cross: the grid's traversable (FREE)
+    cells, and with a cost threshold only those whose cost is <= ``max_cost``.
+
+    ``costmap`` without ``max_cost`` sets no threshold. Raises ParameterError for
+    ``max_cost`` without a costmap, a ``max_cost`` outside 0..255, or a costmap of
+    another grid.
+    """
+    if costmap is not None and costmap.spec != grid.spec:
+        raise ParameterError(f"costmap spec {costmap.spec} does not match the grid's {grid.spec}")
+    free = grid.traversable
+    if max_cost is None:
+        return free
+    if costmap is None:
+        raise ParameterError(f"max_cost {max_cost} needs a costmap; pass one or drop max_cost")
+    if isinstance(max_cost, bool) or not isinstance(max_cost, int | np.integer) or not 0 <= max_cost <= 255:
+        raise ParameterError(f"max_cost must be an integer cost from 0 to 255, got {max_cost!r}")
+    return free & (costmap.cost <= max_cost)
+
+
+def optimise_nodes(
+    grid: InflatedGrid,
+    cells: np.ndarray,
+    key_indices: np.ndarray,
+    costmap: Costmap | None = None,
+    max_cost: int | None = None,
+) -> np.ndarray:
     """Node optimisation: from each kept key point, skip ahead over the following key
     points for as long as the straight segment to the next one stays free, and keep the
     last one reached. Returns the kept indices into ``cells`` (start and goal always
@@ -111,17 +141,28 @@ def optimise_nodes(grid: InflatedGrid, cells: np.ndarray, key_indices: np.ndarra
     Consecutive key points are joined by a straight run of the grid path, so a jump of
     one is always free; a straight segment is never longer than the grid path between
     its ends, so the result is never longer than the path.
+
+    With a ``costmap`` and ``max_cost``, a shortcut (a jump over at least one key point)
+    is taken only when every cell it touches is traversable and costs at most
+    ``max_cost``, so smoothing never pulls the path into higher-cost space than that; the
+    grid path's own runs between consecutive key points are kept as they are. Without
+    ``max_cost`` the result is exactly that without a costmap. Raises ParameterError as
+    :func:`shortcut_mask` does.
     """
+    allowed = shortcut_mask(grid, costmap, max_cost)
     cells = np.asarray(cells, dtype=np.int64)
     key_indices = np.asarray(key_indices, dtype=np.int64)
     if len(key_indices) <= 2:
         return key_indices
-    kept = _visible_run(grid.traversable, np.ascontiguousarray(cells[key_indices]))
+    kept = _visible_run(allowed, np.ascontiguousarray(cells[key_indices]))
     return key_indices[kept]
 
 
-def smooth_path(grid: InflatedGrid, plan: PlanResult) -> Path:
-    """The optimised waypoint polyline of a plan, in world coordinates."""
+def smooth_path(
+    grid: InflatedGrid, plan: PlanResult, costmap: Costmap | None = None, max_cost: int | None = None
+) -> Path:
+    """The optimised waypoint polyline of a plan, in world coordinates (cost threshold
+    as in :func:`optimise_nodes`)."""
     keys = turning_points(plan.cells)
-    kept = optimise_nodes(grid, plan.cells, keys)
+    kept = optimise_nodes(grid, plan.cells, keys, costmap, max_cost)
     return Path.from_cells(grid.spec, plan.cells[kept])

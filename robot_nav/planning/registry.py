@@ -26,7 +26,9 @@ class PlannerConfig:
 
     ``heuristic`` None means the method's default (``octile`` for A* and bidirectional
     A*, ``line_euclidean`` for improved A*); ``increment_limit`` applies to
-    ``improved_astar`` only.
+    ``improved_astar`` only. ``cost_weight`` (>= 0) prices the cells of a costmap
+    passed to the planner: a step costs its length x (1 + cost_weight x cost / 252) for
+    the cell entered; 0 plans exactly as without a costmap.
     """
 
     method: str = "improved_astar"
@@ -36,6 +38,7 @@ class PlannerConfig:
     line_weight: float = 0.25
     goal_weight: float = 1.0
     neighbours: int = 8
+    cost_weight: float = 0.0
 
     def heuristic_params(self, default: str) -> HeuristicParams:
         """The heuristic this config names, or ``default``."""
@@ -50,23 +53,26 @@ class PlannerConfig:
 def _dijkstra(config: PlannerConfig) -> Planner:
     if config.heuristic not in (None, "zero"):
         raise UnknownName(f"dijkstra uses no heuristic; drop heuristic {config.heuristic!r} or use astar")
-    return DijkstraPlanner(DijkstraParams(config.neighbours))
+    return DijkstraPlanner(DijkstraParams(config.neighbours, config.cost_weight))
 
 
 def _astar(config: PlannerConfig) -> Planner:
-    return AStarPlanner(AStarParams(config.heuristic_params("octile"), config.neighbours))
+    return AStarPlanner(AStarParams(config.heuristic_params("octile"), config.neighbours, config.cost_weight))
 
 
 def _bidirectional(config: PlannerConfig) -> Planner:
     return BidirectionalAStarPlanner(
-        BidirectionalAStarParams(config.heuristic_params("octile"), config.neighbours)
+        BidirectionalAStarParams(config.heuristic_params("octile"), config.neighbours, config.cost_weight)
     )
 
 
 def _improved(config: PlannerConfig) -> Planner:
     return ImprovedAStarPlanner(
         ImprovedAStarParams(
-            config.heuristic_params("line_euclidean"), config.increment_limit, config.neighbours
+            config.heuristic_params("line_euclidean"),
+            config.increment_limit,
+            config.neighbours,
+            config.cost_weight,
         )
     )
 

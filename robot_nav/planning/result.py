@@ -17,7 +17,10 @@ class PlanResult:
     ``cells`` is an (N, 2) array of (row, col), start first and goal last, each a
     neighbour of the one before. ``nodes_expanded`` counts nodes taken off an open list
     and expanded (re-expansions included); ``expansions[row, col]`` counts them per cell.
-    ``time_s`` is the wall time of the search itself.
+    ``time_s`` is the wall time of the search itself. ``cost_cells`` is the path's cost
+    as the search priced it: ``length_cells`` for a search without costs, else the sum
+    of step length x (1 + penalty of the cell entered), see :func:`cell_path_cost`
+    (``nan`` when not given).
     """
 
     method: str
@@ -28,6 +31,7 @@ class PlanResult:
     nodes_expanded: int
     expansions: np.ndarray
     time_s: float
+    cost_cells: float = math.nan
 
     def world_points(self, spec: GridSpec) -> np.ndarray:
         """The path's cell centres as an (N, 2) array of world (x, y) in metres."""
@@ -42,3 +46,16 @@ def cell_path_length(cells: np.ndarray) -> float:
     steps = np.abs(np.diff(np.asarray(cells, dtype=np.int64), axis=0))
     diagonal = int(np.count_nonzero((steps[:, 0] == 1) & (steps[:, 1] == 1)))
     return (len(steps) - diagonal) + diagonal * math.sqrt(2.0)
+
+
+def cell_path_cost(cells: np.ndarray, penalty: np.ndarray) -> float:
+    """Cost in cells of a path of neighbouring cells when a step into cell c costs its
+    length (1 or sqrt(2)) times ``1 + penalty[c]``; ``penalty`` is (rows, cols). The
+    start cell is not charged."""
+    if len(cells) < 2:
+        return 0.0
+    cells = np.asarray(cells, dtype=np.int64)
+    steps = np.abs(np.diff(cells, axis=0))
+    lengths = np.where((steps[:, 0] == 1) & (steps[:, 1] == 1), math.sqrt(2.0), 1.0)
+    entered = penalty[cells[1:, 0], cells[1:, 1]]
+    return float(np.sum(lengths * (1.0 + entered)))

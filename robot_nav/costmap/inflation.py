@@ -1,0 +1,156 @@
+"""An inflation costmap with the semantics of Nav2's inflation layer.
+
+Every cell gets a ``uint8`` cost from its distance ``d`` (metres, cell centre to the
+centre of the nearest occupied cell, the grid's Euclidean distance transform
+``InflatedGrid.clearance_m``):
+
+* occupied cell (``d = 0``): :data:`LETHAL` (254);
+* unknown cell: :data:`NO_INFORMATION` (255), whatever its distance;
+* ``0 < d <= inscribed_radius_m``: :data:`INSCRIBED` (253), the robot's centre there
+  puts its footprint into an obstacle;
+* ``inscribed_radius_m < d <= inflation_radius_m``:
+  ``floor(252 * exp(-cost_scaling_factor * (d - inscribed_radius_m)))``, rounded down
+  as Nav2's ``(unsigned char)`` cast does, so at most :data:`MAX_NON_OBSTACLE` (252);
+* ``d > inflation_radius_m`` (and every cell of a map with no obstacle): :data:`FREE` (0).
+
+Only occupied cells inflate; unknown cells keep 255 but spread no cost (Nav2's layer
+also inflates from lethal cells only). Distances are compared with a tolerance of
+``1e-9`` cell so a radius of exactly k cells includes the cells k cells away.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot_nav.errors import MapFormatError, ParameterError
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.occupancy import CellClass, GridSpec
+
+FREE = 0
+"""Cost of a cell farther than the inflation radius from every obstacle."""
+MAX_NON_OBSTACLE = 252
+"""The highest cost a cell outside the inscribed radius can have."""
+INSCRIBED = 253
+"""Cost of a free cell within the inscribed (footprint) radius of an obstacle."""
+LETHAL = 254
+"""Cost of an occupied cell."""
+NO_INFORMATION = 255
+"""Cost of an unknown cell."""
+
+
+@dataclass(frozen=True)
+class InflationParams:
+    """Parameters of the inflation costmap, named after Nav2's inflation layer.
+
+    ``inscribed_radius_m``: the robot's footprint radius (Nav2 derives it from the
+    footprint); it has no default since it belongs to the robot, not the map.
+    ``inflation_radius_m`` (Nav2 ``inflation_radius``): how far cost spreads from an
+    obstacle. ``cost_scaling_factor``: how fast the cost decays beyond the inscribed
+    radius, per metre.
+
+    Defaults, chosen for the bundled robot (footprint radius 0.17 m, planning grid
+    inflated by 0.17 + 0.1 m margin = 0.27 m) and its scenes (0.8-0.9 m doorways):
+    ``inflation_radius_m = 0.6`` and ``cost_scaling_factor = 5.0``, instead of Nav2's
+    0.55 m and 10.0. Every cell the planner may enter is more than 0.27 m from an
+    obstacle, i.e. more than 0.10 m outside the inscribed radius; with Nav2's factor 10 the
+    cost there has already fallen to 92 and to 34 at 0.37 m, so it barely separates a
+    path hugging the inflated wall from one in the middle of a doorway (0.40-0.45 m from
+    each jamb). Factor 5 keeps a usable gradient over the whole band a planner can use:
+    152 at 0.27 m, 79 at 0.40 m, 48 at 0.50 m, 29 at 0.60 m; a 0.6 m radius covers the
+    centre line of every doorway and leaves wide rooms and corridors at cost 0, so paths
+    there stay as short as without the costmap.
+
+    Raises ParameterError when a value is negative or not finite, or when the inflation
+    radius is smaller than the inscribed radius.
+    """
+
+    inscribed_radius_m: float
+    inflation_radius_m: float = 0.6
+    cost_scaling_factor: float = 5.0
+
+    def __post_init__(self) -> None:
+        for label, value in (
+            ("inscribed_radius_m", self.inscribed_radius_m),
+            ("inflation_radius_m", self.inflation_radius_m),
+            ("cost_scaling_factor", self.cost_scaling_factor),
+        ):
+            if not (isinstance(value, int | float) and value >= 0.0 and math.isfinite(value)):
+                raise ParameterError(f"costmap {label} must be a finite number >= 0, got {value!r}")
+        if self.inflation_radius_m < self.inscribed_radius_m:
+            raise ParameterError(
+                f"costmap inflation_radius_m ({self.inflation_radius_m} m) must be at least "
+                f"inscribed_radius_m ({self.inscribed_radius_m} m)"
+            )
+
+
+@dataclass(frozen=True, eq=False)
+class Costmap:
+    """Per-cell costs (``uint8``, ``cost[row, col]``, same layout as the grid) and the
+    parameters they were built with.
+
+    Raises MapFormatError if ``cost`` is not a ``uint8`` array of the spec's shape.
+    """
+
+    spec: GridSpec
+    cost: np.ndarray
+    params: InflationParams
+
+    def __post_init__(self) -> None:
+        if self.cost.shape != self.spec.shape or self.cost.dtype != np.uint8:
+            raise MapFormatError(
+                f"costmap must be a uint8 array of shape {self.spec.shape}, "
+                f"got {self.cost.dtype} of shape {self.cost.shape}"
+            )
+
+    def cost_at(self, row: int, col: int) -> int:
+        """The cost of cell (row, col). Raises IndexError off the grid."""
+        if not self.spec.contains_cell(row, col):
+            raise IndexError(f"cell (row {row}, col {col}) is outside the {self.spec.shape} costmap")
+        return int(self.cost[row, col])
+
+    def cost_at_world(self, x_m: float, y_m: float) -> int:
+        """The cost of the cell containing world point (x_m, y_m).
+
+        Raises OutOfBounds if the point is outside the grid.
+        """
+        return int(self.cost[self.spec.world_to_cell(x_m, y_m)])
+
+    def costs_at_world(self, points_m: np.ndarray) -> np.ndarray:
+        """Vectorised :meth:`cost_at_world` for (N, 2) points of (x, y); points off the
+        grid get :data:`NO_INFORMATION`."""
+        spec = self.spec
+        points = np.asarray(points_m, dtype=np.float64).reshape(-1, 2)
+        cols = np.floor((points[:, 0] - spec.origin_x_m) / spec.resolution_m).astype(np.int64)
+        rows = np.floor((points[:, 1] - spec.origin_y_m) / spec.resolution_m).astype(np.int64)
+        inside = (rows >= 0) & (rows < spec.rows) & (cols >= 0) & (cols < spec.cols)
+        costs = np.full(len(points), NO_INFORMATION, dtype=np.uint8)
+        costs[inside] = self.cost[rows[inside], cols[inside]]
+        return costs
+
+
+def inflation_cost(distance_m: np.ndarray, params: InflationParams, resolution_m: float) -> np.ndarray:
+    """Cost (``uint8``) of free cells at the given distances from the nearest obstacle:
+    :data:`LETHAL` at 0, then :data:`INSCRIBED`, the decaying band and :data:`FREE`, as
+    the module docstring defines them. ``inf`` gives FREE."""
+    distance = np.asarray(distance_m, dtype=np.float64)
+    tolerance_m = 1e-9 * resolution_m
+    excess_m = np.maximum(distance - params.inscribed_radius_m, 0.0)
+    with np.errstate(over="ignore", invalid="ignore"):
+        band = np.floor(MAX_NON_OBSTACLE * np.exp(-params.cost_scaling_factor * excess_m))
+    cost = np.where(distance <= params.inflation_radius_m + tolerance_m, band, FREE)
+    cost = np.where(distance <= params.inscribed_radius_m + tolerance_m, INSCRIBED, cost)
+    cost = np.where(distance <= 0.0, LETHAL, cost)
+    return np.clip(cost, FREE, LETHAL).astype(np.uint8)
+
+
+def inflation_costmap(grid: InflatedGrid, params: InflationParams) -> Costmap:
+    """The inflation costmap of ``grid``, from its distance transform ``clearance_m``:
+    occupied cells LETHAL, unknown cells NO_INFORMATION, every other cell (free or
+    inflated) costed by its distance, see the module docstring."""
+    cost = inflation_cost(grid.clearance_m, params, grid.spec.resolution_m)
+    cost[grid.classes == CellClass.OCCUPIED] = LETHAL
+    cost[grid.classes == CellClass.UNKNOWN] = NO_INFORMATION
+    return Costmap(grid.spec, cost, params)
