@@ -24,17 +24,27 @@ default 20).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import yaml
 
-from robot_nav.control.pure_pursuit import PurePursuitParams
+from robot_nav.control.registry import ControllerConfig, controller_entry, controller_names
+from robot_nav.costmap import InflationParams
 from robot_nav.errors import ParameterError, ScenarioError, UnknownName
 from robot_nav.geometry import Pose2D
 from robot_nav.planning.heuristics import HEURISTIC_KINDS
 from robot_nav.planning.registry import PlannerConfig, make_planner, planner_names
+from robot_nav.planning.smoothing import SmootherParams
+
+DEFAULT_COST_WEIGHT = 3.0
+"""Scenario default of ``planner.cost_weight``: a step through a cell of cost 252 costs
+four times its length, enough to pull the improved A*'s paths (whose line heuristic is
+not admissible) into the middle of doorways."""
+
+DEFAULT_SHORTCUT_MAX_COST = 100
+"""Scenario default of ``planner.shortcut_max_cost``."""
 
 EXPECTABLE = ("reached", "collision", "timeout", "no_path")
 
@@ -49,23 +59,54 @@ class GridSettings:
 
 
 @dataclass(frozen=True)
+class CostmapSettings:
+    """The costmap's inflation, in Nav2's names; None takes
+    :class:`~robot_nav.costmap.InflationParams`' default. The inscribed radius is the
+    robot's footprint radius."""
+
+    inflation_radius_m: float | None = None
+    cost_scaling_factor: float | None = None
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "inflation_radius": "inflation_radius_m",
+        "cost_scaling_factor": "cost_scaling_factor",
+    }
+
+    def params(self, inscribed_radius_m: float) -> InflationParams:
+        """The inflation parameters for a robot of this footprint radius. Raises
+        ParameterError for an inflation radius below the footprint radius."""
+        given = {name: getattr(self, name) for name in self.KEYS.values() if getattr(self, name) is not None}
+        return InflationParams(inscribed_radius_m=inscribed_radius_m, **given)
+
+
+@dataclass(frozen=True)
 class WorldSettings:
     """What a world is built from, once, before any episode: the scene, the robot, the
-    grid and the control rate (the proximity guard's tick). Paths are absolute."""
+    grid, the costmap and the control rate (the proximity guard's tick). Paths are
+    absolute."""
 
     scene: Path
     robot: Path | None = None
     grid: GridSettings = field(default_factory=GridSettings)
+    costmap: CostmapSettings = field(default_factory=CostmapSettings)
     control_rate_hz: float = 20.0
 
 
 @dataclass(frozen=True)
 class EpisodeSettings:
-    """How an episode plans, drives and ends, whatever its start and goal."""
+    """How an episode plans, drives and ends, whatever its start and goal.
 
-    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    ``planner`` searches the world's costmap with its ``cost_weight``; ``smooth`` runs
+    the paper's node optimisation, whose shortcuts never cross a cell dearer than
+    ``shortcut_max_cost`` (None: only lethal and inflated cells stop them); ``smoother``
+    rounds the remaining corners (None: off).
+    """
+
+    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig(cost_weight=DEFAULT_COST_WEIGHT))
     smooth: bool = True
-    controller: PurePursuitParams = field(default_factory=PurePursuitParams)
+    shortcut_max_cost: int | None = DEFAULT_SHORTCUT_MAX_COST
+    smoother: SmootherParams | None = field(default_factory=SmootherParams)
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
     goal_tolerance_m: float = 0.15
     time_limit_s: float = 120.0
     stop_on_collision: bool = True
@@ -92,28 +133,24 @@ _TOP_KEYS = {
     "start",
     "goal",
     "grid",
+    "costmap",
     "planner",
+    "smoother",
     "controller",
     "limits",
     "stop_on_collision",
     "expect",
 }
 _GRID_KEYS = {"resolution": "resolution_m", "margin": "margin_m", "border": "border_m"}
-_PLANNER_KEYS = {"method", "heuristic", "increment_limit", "smooth", "weight", "line_weight", "goal_weight"}
-_CONTROLLER_KEYS = {
-    "lookahead": "lookahead_m",
-    "lookahead_time": "lookahead_time_s",
-    "min_lookahead": "min_lookahead_m",
-    "max_lookahead": "max_lookahead_m",
-    "max_speed": "max_speed_mps",
-    "max_angular_speed": "max_angular_speed_radps",
-    "max_linear_accel": "max_linear_accel_mps2",
-    "max_angular_accel": "max_angular_accel_radps2",
-    "min_turn_radius": "min_turn_radius_m",
-    "approach_distance": "approach_distance_m",
-    "rotate_threshold": "rotate_threshold_rad",
-    "corner_angle": "corner_angle_rad",
+_PLANNER_COMMON_KEYS = {"method", "smooth", "cost_weight", "shortcut_max_cost"}
+_HEURISTIC_KEYS = {"heuristic", "weight", "line_weight", "goal_weight"}
+PLANNER_KEYS: dict[str, set[str]] = {
+    "dijkstra": _PLANNER_COMMON_KEYS,
+    "astar": _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS,
+    "bidirectional_astar": _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS,
+    "improved_astar": _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS | {"increment_limit"},
 }
+"""The planner keys each method takes; a key another method needs is an error."""
 _LIMIT_KEYS = {"time", "control_rate"}
 
 
@@ -166,13 +203,21 @@ class DocumentReader:
         return path
 
 
-def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool]:
-    doc = reader.mapping(raw, "planner", _PLANNER_KEYS)
-    method = doc.get("method", "improved_astar")
+def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool, int | None]:
+    defaults = EpisodeSettings()
+    every_key = set().union(*PLANNER_KEYS.values()) if PLANNER_KEYS else _PLANNER_COMMON_KEYS
+    doc = reader.mapping(raw, "planner", every_key | {"method"})
+    method = doc.get("method", defaults.planner.method)
     if method not in planner_names():
         raise reader.fail(
             "planner.method", f"unknown method {method!r}; choose one of {', '.join(planner_names())}"
         )
+    allowed = PLANNER_KEYS.get(method, _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS)
+    for key in doc:
+        if key not in allowed:
+            raise reader.fail(
+                f"planner.{key}", f"does not apply to method {method}; it takes {', '.join(sorted(allowed))}"
+            )
     heuristic = doc.get("heuristic")
     if heuristic is not None and heuristic not in HEURISTIC_KINDS:
         raise reader.fail(
@@ -180,34 +225,91 @@ def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool]:
             f"unknown heuristic {heuristic!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}",
         )
     options: dict[str, Any] = {}
-    for key in ("increment_limit", "weight", "line_weight", "goal_weight"):
+    for key in ("increment_limit", "weight", "line_weight", "goal_weight", "cost_weight"):
         if key in doc:
             options[key] = reader.number(doc[key], f"planner.{key}", positive=False)
-    smooth = reader.boolean(doc["smooth"], "planner.smooth") if "smooth" in doc else True
-    config = PlannerConfig(method=method, heuristic=heuristic, **options)
+    smooth = reader.boolean(doc["smooth"], "planner.smooth") if "smooth" in doc else defaults.smooth
+    max_cost = defaults.shortcut_max_cost
+    if "shortcut_max_cost" in doc:
+        max_cost = _cost_value(reader, doc["shortcut_max_cost"], "planner.shortcut_max_cost")
+    config = replace(defaults.planner, method=method, heuristic=heuristic, **options)
     try:
         make_planner(config)
     except (UnknownName, ParameterError) as exc:
         raise reader.fail("planner", str(exc)) from None
-    return config, smooth
+    return config, smooth, max_cost
 
 
-def _controller(reader: DocumentReader, raw: Any) -> tuple[PurePursuitParams, float]:
-    doc = reader.mapping(raw, "controller", {*_CONTROLLER_KEYS, "goal_tolerance"})
-    values = {
-        field_name: reader.number(doc[key], f"controller.{key}")
-        for key, field_name in _CONTROLLER_KEYS.items()
-        if key in doc
-    }
+def _cost_value(reader: DocumentReader, value: Any, key: str) -> int | None:
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 252:
+        raise reader.fail(key, f"expected a cost from 0 to 252 (or null for no limit), got {value!r}")
+    return value
+
+
+def _params(
+    reader: DocumentReader, doc: dict[str, Any], section: str, params_type: type, skip: set[str]
+) -> Any:
+    """A parameters dataclass from a section's keys (``params_type.KEYS``): numbers for
+    number fields, true/false for flags, the dataclass's defaults elsewhere."""
+    defaults = params_type()
+    values: dict[str, Any] = {}
+    for key, value in doc.items():
+        if key in skip:
+            continue
+        name = params_type.KEYS[key]
+        if isinstance(getattr(defaults, name), bool):
+            values[name] = reader.boolean(value, f"{section}.{key}")
+        else:
+            values[name] = reader.number(value, f"{section}.{key}", positive=False)
+    try:
+        return params_type(**values)
+    except ParameterError as exc:
+        raise reader.fail(section, str(exc)) from None
+
+
+def _controller(reader: DocumentReader, raw: Any) -> tuple[ControllerConfig, float]:
+    defaults = EpisodeSettings()
+    kind = (raw or {}).get("type", defaults.controller.type) if isinstance(raw, dict) else None
+    if kind is not None and kind not in controller_names():
+        raise reader.fail(
+            "controller.type", f"unknown controller {kind!r}; choose one of {', '.join(controller_names())}"
+        )
+    params_type = controller_entry(kind or defaults.controller.type).params_type
+    doc = reader.mapping(raw, "controller", {*params_type.KEYS, "type", "goal_tolerance"})
     tolerance = (
         reader.number(doc["goal_tolerance"], "controller.goal_tolerance")
         if "goal_tolerance" in doc
-        else EpisodeSettings().goal_tolerance_m
+        else defaults.goal_tolerance_m
     )
+    params = _params(reader, doc, "controller", params_type, {"type", "goal_tolerance"})
+    return ControllerConfig(kind or defaults.controller.type, params), tolerance
+
+
+def _costmap(reader: DocumentReader, raw: Any) -> CostmapSettings:
+    doc = reader.mapping(raw, "costmap", CostmapSettings.KEYS)
+    values = {}
+    for key, value in doc.items():
+        values[CostmapSettings.KEYS[key]] = reader.number(value, f"costmap.{key}", positive=False)
+        if values[CostmapSettings.KEYS[key]] < 0:
+            raise reader.fail(f"costmap.{key}", f"must be >= 0, got {value}")
+    settings = CostmapSettings(**values)
     try:
-        return PurePursuitParams(**values), tolerance
+        settings.params(inscribed_radius_m=0.0)
     except ParameterError as exc:
-        raise reader.fail("controller", str(exc)) from None
+        raise reader.fail("costmap", str(exc)) from None
+    return settings
+
+
+def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
+    doc = reader.mapping(raw, "smoother", {*SmootherParams.KEYS, "enabled"})
+    if "enabled" in doc and not reader.boolean(doc["enabled"], "smoother.enabled"):
+        return None
+    default = EpisodeSettings().smoother
+    if not doc and default is None:
+        return None
+    return _params(reader, doc, "smoother", SmootherParams, {"enabled"})
 
 
 SHARED_KEYS = _TOP_KEYS - {"name", "start", "goal", "expect"}
@@ -227,7 +329,7 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
             )
             if grid_values[field_name] < 0:
                 raise reader.fail(f"grid.{key}", f"must be >= 0, got {grid_values[field_name]}")
-    planner, smooth = _planner(reader, doc.get("planner"))
+    planner, smooth, shortcut_max_cost = _planner(reader, doc.get("planner"))
     controller, tolerance = _controller(reader, doc.get("controller"))
     limits = reader.mapping(doc.get("limits"), "limits", _LIMIT_KEYS)
     world_defaults, episode_defaults = WorldSettings(Path()), EpisodeSettings()
@@ -235,6 +337,7 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
         scene=reader.file(doc["scene"], "scene"),
         robot=reader.file(doc["robot"], "robot") if doc.get("robot") is not None else None,
         grid=GridSettings(**grid_values),
+        costmap=_costmap(reader, doc.get("costmap")),
         control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")
         if "control_rate" in limits
         else world_defaults.control_rate_hz,
@@ -242,6 +345,8 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
     episode = EpisodeSettings(
         planner=planner,
         smooth=smooth,
+        shortcut_max_cost=shortcut_max_cost,
+        smoother=_smoother(reader, doc.get("smoother")),
         controller=controller,
         goal_tolerance_m=tolerance,
         time_limit_s=reader.number(limits["time"], "limits.time")

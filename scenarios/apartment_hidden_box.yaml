@@ -3,6 +3,6 @@
 scene: ../assets/scenes/apartment_hidden_box.xml
 start: [5.3, 3.6, -0.6]
 goal: [8.0, 1.6]
-controller: {lookahead: 0.4, max_speed: 0.4, goal_tolerance: 0.15}
+controller: {lookahead_dist: 0.4, desired_linear_vel: 0.4, goal_tolerance: 0.15}
 limits: {time: 60}
 expect: collision

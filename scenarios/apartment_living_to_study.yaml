@@ -5,6 +5,6 @@ scene: ../assets/scenes/apartment.xml
 start: [1.5, 2.0, 0.0]
 goal: [10.6, 6.2]
 planner: {method: improved_astar, heuristic: line_euclidean, increment_limit: 0.5, smooth: true}
-controller: {lookahead: 0.4, max_speed: 0.5, goal_tolerance: 0.15}
+controller: {lookahead_dist: 0.4, desired_linear_vel: 0.5, goal_tolerance: 0.15}
 limits: {time: 120}
 expect: reached

@@ -2,6 +2,6 @@
 scene: ../assets/scenes/warehouse.xml
 start: [17.0, 12.6, 3.1416]
 goal: [2.0, 10.25]
-controller: {lookahead: 0.6, max_speed: 0.7, goal_tolerance: 0.2}
+controller: {lookahead_dist: 0.6, desired_linear_vel: 0.7, goal_tolerance: 0.2}
 limits: {time: 150}
 expect: reached

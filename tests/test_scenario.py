@@ -48,6 +48,26 @@ def test_defaults_and_relative_paths(tmp_path: Path) -> None:
         ("start: [1, 2, 0]\ngoal: [3, 4]\nexpect: success\n", "expect"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\nstop_on_collision: yes please\n", "stop_on_collision"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\nrobot: nowhere.xml\n", "robot"),
+        (
+            "start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {method: astar, increment_limit: 0.3}\n",
+            "planner.increment_limit",
+        ),
+        (
+            "start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {method: dijkstra, heuristic: octile}\n",
+            "planner.heuristic",
+        ),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {cost_weight: -1}\n", "planner"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {shortcut_max_cost: 300}\n", "planner.shortcut_max_cost"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {type: dwa}\n", "controller.type"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {max_speed: 1.0}\n", "controller.max_speed"),
+        (
+            "start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {use_collision_detection: 1}\n",
+            "controller.use_collision_detection",
+        ),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {desired_linear_vel: 0}\n", "controller"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncostmap: {inflation_radius: -1}\n", "costmap.inflation_radius"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\ncostmap: {radius: 1}\n", "costmap.radius"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nsmoother: {max_turn_radius: 0.1}\n", "smoother"),
     ],
 )
 def test_bad_scenarios_name_file_and_key(tmp_path: Path, body: str, key: str) -> None:
@@ -55,6 +75,33 @@ def test_bad_scenarios_name_file_and_key(tmp_path: Path, body: str, key: str) ->
         load_scenario(write(tmp_path, body))
     message = str(info.value)
     assert "case.yaml" in message and f"'{key}'" in message and "\n" not in message
+
+
+def test_controllers_planner_costmap_and_smoother_keys(tmp_path: Path) -> None:
+    from robot_nav.control import PurePursuitParams, RegulatedPurePursuitParams
+
+    reference = load_scenario(write(tmp_path, "start: [1, 2, 0]\ngoal: [3, 4]\n"))
+    assert reference.episode.controller.type == "regulated_pure_pursuit"
+    assert reference.episode.controller.params == RegulatedPurePursuitParams()
+    assert reference.episode.planner.cost_weight > 0 and reference.episode.smoother is not None
+    body = (
+        "start: [1, 2, 0]\ngoal: [3, 4]\n"
+        "planner: {method: astar, cost_weight: 0, shortcut_max_cost: null}\n"
+        "controller: {type: pure_pursuit, max_speed: 0.7, lookahead: 0.4}\n"
+        "costmap: {inflation_radius: 0.8, cost_scaling_factor: 3.0}\nsmoother: {enabled: false}\n"
+    )
+    first_slice = load_scenario(write(tmp_path, body))
+    assert first_slice.episode.controller.params == PurePursuitParams(max_speed_mps=0.7, lookahead_m=0.4)
+    assert first_slice.episode.planner.cost_weight == 0.0 and first_slice.episode.shortcut_max_cost is None
+    assert first_slice.episode.smoother is None
+    assert first_slice.world.costmap.params(0.17).inflation_radius_m == 0.8
+    flags = load_scenario(
+        write(
+            tmp_path,
+            "start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {use_velocity_scaled_lookahead_dist: true}\n",
+        )
+    )
+    assert flags.episode.controller.params.use_velocity_scaled_lookahead_dist is True
 
 
 def test_missing_scene_file_and_bad_yaml(tmp_path: Path) -> None:

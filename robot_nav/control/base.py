@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
-from robot_nav.errors import UnknownName
 from robot_nav.geometry import Pose2D
 
 
@@ -20,15 +19,25 @@ class VelocityCommand:
 
 
 class Controller(Protocol):
-    """A controller follows a path: reset it with the path, then ask for a command at
-    each control tick."""
+    """A controller follows a path: ``reset`` it for an episode, give it a path with
+    ``set_path`` (again whenever the path changes; its motion state is kept), then ask
+    for a command at each control tick. ``stop_reason`` says why the last command
+    stopped the robot short of the goal (None when it did not)."""
 
-    def reset(self, path_points_m: np.ndarray) -> None:
-        """Start following an (N, 2) world polyline from its beginning."""
+    name: str
+    stop_reason: str | None
+
+    def reset(self) -> None:
+        """Forget the motion state: a new episode begins."""
         ...
 
-    def command(self, pose: Pose2D, dt_s: float) -> VelocityCommand:
-        """The command for the next ``dt_s`` seconds, given the robot's pose."""
+    def set_path(self, path_points_m: np.ndarray) -> None:
+        """Follow an (N, 2) world polyline from its beginning."""
+        ...
+
+    def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:
+        """The command for the next ``dt_s`` seconds, given the robot's pose and its
+        measured body velocity."""
         ...
 
 
@@ -40,12 +49,3 @@ def wheel_speeds(
     left = (command.linear_mps - command.angular_radps * half_track) / wheel_radius_m
     right = (command.linear_mps + command.angular_radps * half_track) / wheel_radius_m
     return (left, right)
-
-
-def make_controller(name: str, params: Any = None) -> Controller:
-    """A controller by name (``pure_pursuit``). Raises UnknownName."""
-    from robot_nav.control.pure_pursuit import PurePursuitController, PurePursuitParams
-
-    if name == "pure_pursuit":
-        return PurePursuitController(params if params is not None else PurePursuitParams())
-    raise UnknownName(f"unknown controller {name!r}; choose pure_pursuit")

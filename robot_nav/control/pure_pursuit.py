@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
@@ -48,6 +49,22 @@ class PurePursuitParams:
     rotate_gain: float = 2.0
     corner_angle_rad: float = 0.35
     min_corner_lookahead_m: float = 0.12
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "lookahead": "lookahead_m",
+        "lookahead_time": "lookahead_time_s",
+        "min_lookahead": "min_lookahead_m",
+        "max_lookahead": "max_lookahead_m",
+        "max_speed": "max_speed_mps",
+        "max_angular_speed": "max_angular_speed_radps",
+        "max_linear_accel": "max_linear_accel_mps2",
+        "max_angular_accel": "max_angular_accel_radps2",
+        "min_turn_radius": "min_turn_radius_m",
+        "approach_distance": "approach_distance_m",
+        "rotate_threshold": "rotate_threshold_rad",
+        "corner_angle": "corner_angle_rad",
+    }
+    """Scenario key -> field."""
 
     def __post_init__(self) -> None:
         positive = (
@@ -194,18 +211,26 @@ def lookahead_distance(params: PurePursuitParams, speed_mps: float) -> float:
 
 
 class PurePursuitController:
-    """Follows a polyline with regulated pure pursuit. See :class:`PurePursuitParams`."""
+    """Follows a polyline with the first slice's pure pursuit (corner-aware lookahead,
+    rotation in place without hysteresis, rate limits on its own last command, no
+    costmap). See :class:`PurePursuitParams`; kept as the baseline the regulated pure
+    pursuit is measured against."""
+
+    name = "pure_pursuit"
 
     def __init__(self, params: PurePursuitParams | None = None) -> None:
         self.params = params or PurePursuitParams()
-        self._points = np.zeros((0, 2))
-        self._coords: list[list[float]] = []
-        self._angles = np.zeros(0)
-        self._segment = 0
+        self.stop_reason: str | None = None
+        self.set_path(np.zeros((1, 2)))
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the last command (a new episode)."""
         self._last = VelocityCommand(0.0, 0.0)
 
-    def reset(self, path_points_m: np.ndarray) -> None:
-        """Start following ``path_points_m`` ((N, 2), N >= 1) from its beginning."""
+    def set_path(self, path_points_m: np.ndarray) -> None:
+        """Follow ``path_points_m`` ((N, 2), N >= 1) from its beginning; the last command
+        (the motion state) is kept."""
         points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
         if len(points) == 1:
             points = np.vstack([points, points])
@@ -213,7 +238,6 @@ class PurePursuitController:
         self._coords = points.tolist()
         self._angles = turn_angles(points)
         self._segment = 0
-        self._last = VelocityCommand(0.0, 0.0)
 
     def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
         window_end = min(len(self._points), self._segment + 8)
@@ -234,8 +258,9 @@ class PurePursuitController:
         goal = self._coords[-1]
         return target, math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
 
-    def command(self, pose: Pose2D, dt_s: float) -> VelocityCommand:
-        """The rate-limited command for the next ``dt_s`` seconds."""
+    def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:
+        """The rate-limited command for the next ``dt_s`` seconds (the limits apply to
+        the last command; ``measured`` is not used)."""
         params = self.params
         target, distance_to_goal = self._target(pose)
         local_x, local_y = to_robot_frame(pose, target)

@@ -323,7 +323,7 @@ class VideoRecorder:
         )
         self._overlay = Overlay(
             grid_path_m=route.plan.world_points(spec) if route is not None else np.zeros((0, 2)),
-            smooth_path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
+            smooth_path_m=episode.path_m,
             goal_xy_m=episode.scenario.goal_xy_m,
             goal_tolerance_m=episode.scenario.episode.goal_tolerance_m,
             hidden_geoms=hidden,

@@ -12,13 +12,14 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Protocol
 
 import mujoco
 import numpy as np
 
-from robot_nav.control.base import VelocityCommand, make_controller, wheel_speeds
+from robot_nav.control.base import VelocityCommand, wheel_speeds
+from robot_nav.control.registry import make_controller
 from robot_nav.errors import (
     GoalOccupied,
     NoPathFound,
@@ -29,8 +30,9 @@ from robot_nav.errors import (
 )
 from robot_nav.geometry import Pose2D, yaw_of
 from robot_nav.grid.inflate import InflatedGrid
-from robot_nav.planning.metrics import clearance_along
+from robot_nav.planning.metrics import clearance_along, path_metrics
 from robot_nav.planning.pipeline import PlannedRoute, plan_route
+from robot_nav.planning.smoothing import smooth_corners
 from robot_nav.scenario import Scenario
 from robot_nav.sim.monitors import (
     CollisionEvent,
@@ -39,7 +41,7 @@ from robot_nav.sim.monitors import (
     ProximityGuard,
     StabilityMonitor,
 )
-from robot_nav.sim.result import PlanSummary, RunResult
+from robot_nav.sim.result import ControllerStop, PlanSummary, RunResult
 from robot_nav.sim.scene import ComposedScene, RobotGeometry
 from robot_nav.sim.world import World
 
@@ -52,6 +54,9 @@ class Episode:
     world: World
     scenario: Scenario
     route: PlannedRoute | None
+    path_m: np.ndarray
+    """The path the controller follows: the route's polyline, corners rounded by the
+    smoother when it is on; (0, 2) without a route."""
 
     @property
     def scene(self) -> ComposedScene:
@@ -126,13 +131,24 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
     goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
     settings = scenario.episode
     try:
-        route = plan_route(world.grid, start_cell, goal_cell, settings.planner, settings.smooth)
+        route = plan_route(
+            world.grid,
+            start_cell,
+            goal_cell,
+            settings.planner,
+            settings.smooth,
+            costmap=world.costmap,
+            max_cost=settings.shortcut_max_cost,
+        )
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
     except NoPathFound:
-        route = None
-    return Episode(world, scenario, route)
+        return Episode(world, scenario, None, np.zeros((0, 2)))
+    path_m = route.path.points_m
+    if settings.smoother is not None:
+        path_m = smooth_corners(world.grid, path_m, settings.smoother).points_m
+    return Episode(world, scenario, route, path_m)
 
 
 def _pose(episode: Episode) -> Pose2D:
@@ -140,7 +156,10 @@ def _pose(episode: Episode) -> Pose2D:
     return Pose2D(float(data.xpos[base, 0]), float(data.xpos[base, 1]), yaw_of(data.xquat[base]))
 
 
-def _plan_summary(route: PlannedRoute) -> PlanSummary:
+def _plan_summary(episode: Episode) -> PlanSummary:
+    route = episode.route
+    assert route is not None
+    followed = path_metrics(episode.grid, episode.path_m)
     return PlanSummary(
         method=route.plan.method,
         heuristic=route.plan.heuristic,
@@ -150,6 +169,8 @@ def _plan_summary(route: PlannedRoute) -> PlanSummary:
         turns=route.grid_metrics.turns,
         smoothed_length_m=route.path.length_m,
         smoothed_turns=route.path_metrics.turns,
+        path_length_m=followed.length_m,
+        path_min_clearance_m=followed.min_clearance_m,
     )
 
 
@@ -164,7 +185,8 @@ class _Driver:
         self.collisions = CollisionMonitor(scene)
         self.goal = GoalMonitor(scene, episode.scenario.goal_xy_m, settings.goal_tolerance_m)
         self.stability = StabilityMonitor()
-        self.controller = make_controller("pure_pursuit", settings.controller)
+        self.controller = make_controller(settings.controller, episode.world.costmap)
+        self.stops: list[ControllerStop] = []
         timestep = float(scene.model.opt.timestep)
         self.steps_per_tick = episode.steps_per_tick
         self.tick_s = self.steps_per_tick * timestep
@@ -185,6 +207,21 @@ class _Driver:
             (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5]))
         )
         return pose
+
+    def _command(self, pose: Pose2D) -> VelocityCommand:
+        """Ask the controller, with the measured body velocity; log the start of each
+        stop it makes for a known obstacle."""
+        data = self.episode.data
+        velocity = data.qvel[self.free_dof : self.free_dof + 6]
+        forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
+        measured = VelocityCommand(float(forward), float(velocity[5]))
+        command = self.controller.command(pose, measured, self.tick_s)
+        reason = self.controller.stop_reason
+        if reason is not None and (not self.stops or self.stops[-1].ended):
+            self.stops.append(ControllerStop(float(data.time), pose.x_m, pose.y_m, reason))
+        elif reason is None and self.stops and not self.stops[-1].ended:
+            self.stops[-1] = replace(self.stops[-1], ended=True)
+        return command
 
     def _apply(self, command: VelocityCommand) -> None:
         robot, scene, data = self.episode.robot, self.episode.scene, self.episode.data
@@ -247,7 +284,8 @@ class _Driver:
     def drive(self) -> str:
         episode = self.episode
         assert episode.route is not None
-        self.controller.reset(episode.route.path.points_m)
+        self.controller.reset()
+        self.controller.set_path(episode.path_m)
         self._log()
         if self.observers:
             self._notify()
@@ -257,7 +295,7 @@ class _Driver:
         steps = 0
         pose = _pose(episode)
         while steps < self.max_steps:
-            self._apply(self.controller.command(pose, self.tick_s))
+            self._apply(self._command(pose))
             count = min(self.steps_per_tick, self.max_steps - steps)
             outcome = self._run_tick(count, pose)
             steps += count
@@ -310,7 +348,7 @@ def run_episode(
         sim_time_s=float(episode.data.time),
         wall_time_s=time.perf_counter() - wall_start,
         collisions=tuple(driver.state.collisions),
-        plan=_plan_summary(route) if route is not None else None,
+        plan=_plan_summary(episode) if route is not None else None,
         distance_travelled_m=_distance(trajectory),
         min_clearance_m=float(clearance.min()) if len(clearance) and np.isfinite(clearance.min()) else None,
         final_pose=final,
@@ -322,6 +360,7 @@ def run_episode(
         inflation_radius_m=episode.grid.radius_m,
         rasterize_time_s=episode.world.rasterize_time_s,
         planned_cells_m=route.plan.world_points(episode.grid.spec) if route is not None else np.zeros((0, 2)),
-        path_m=route.path.points_m if route is not None else np.zeros((0, 2)),
+        path_m=episode.path_m,
+        controller_stops=tuple(driver.stops),
         trajectory=trajectory,
     )

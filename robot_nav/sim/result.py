@@ -29,10 +29,30 @@ class PlanSummary:
     turns: int
     smoothed_length_m: float
     smoothed_turns: int
+    path_length_m: float
+    path_min_clearance_m: float
+    """Length and minimum clearance (cell-centre distance to the nearest mapped obstacle,
+    sampled every half cell) of the path the controller follows."""
 
     def to_dict(self) -> dict[str, object]:
         """A JSON-ready dict."""
         return dict(self.__dict__)
+
+
+@dataclass(frozen=True)
+class ControllerStop:
+    """The controller stopped the robot short of the goal at ``time_s`` (e.g. a collision
+    ahead on the costmap); ``ended`` once it drove on."""
+
+    time_s: float
+    x_m: float
+    y_m: float
+    reason: str
+    ended: bool = False
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return {"time_s": self.time_s, "position": [self.x_m, self.y_m], "reason": self.reason}
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,6 +80,7 @@ class RunResult:
     planned_cells_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     path_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     trajectory: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    controller_stops: tuple[ControllerStop, ...] = ()
 
     @property
     def passed(self) -> bool:
@@ -93,6 +114,7 @@ class RunResult:
             "inflation_radius_m": self.inflation_radius_m,
             "rasterize_time_s": self.rasterize_time_s,
             "path_m": self.path_m.tolist(),
+            "controller_stops": [stop.to_dict() for stop in self.controller_stops],
         }
 
     def write(self, folder: str | Path) -> tuple[Path, Path]:

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.errors import SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
@@ -32,7 +33,9 @@ class World:
     """Everything before an episode's first step that does not depend on its task.
 
     ``data`` is the one MjData every episode of this world steps; ``grid`` is the scene
-    rasterised without the robot and inflated by the footprint radius plus the margin.
+    rasterised without the robot and inflated by the footprint radius plus the margin;
+    ``costmap`` its Nav2-style inflation costs (inscribed radius: the footprint radius
+    plus one cell).
     """
 
     settings: WorldSettings
@@ -40,6 +43,7 @@ class World:
     data: mujoco.MjData
     robot: RobotGeometry
     grid: InflatedGrid
+    costmap: Costmap
     guard: ProximityGuard
     steps_per_tick: int
     rasterize_time_s: float
@@ -100,6 +104,11 @@ def build_world(settings: WorldSettings) -> World:
     )
     rasterize_time_s = time.perf_counter() - raster_begin
     grid = inflate(occupancy, robot.footprint_radius_m + settings.grid.margin_m)
+    # a cell is occupied when its centre is inside an obstacle, so a centre distance can
+    # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
+    # (centre distances at which the footprint may touch) is the footprint plus one cell
+    inscribed_radius_m = robot.footprint_radius_m + settings.grid.resolution_m
+    costmap = inflation_costmap(grid, settings.costmap.params(inscribed_radius_m))
     timestep = float(model.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (settings.control_rate_hz * timestep)))
     guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)
@@ -109,6 +118,7 @@ def build_world(settings: WorldSettings) -> World:
         data=data,
         robot=robot,
         grid=grid,
+        costmap=costmap,
         guard=guard,
         steps_per_tick=steps_per_tick,
         rasterize_time_s=rasterize_time_s,

@@ -119,6 +119,7 @@ def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | No
         if plan is None
         else {"nodes": plan.nodes, "time_s": plan.time_s, "length_m": plan.length_m},
         "error": result.error,
+        "controller_stops": [stop.to_dict() for stop in result.controller_stops],
         "final_pose": [result.final_pose.x_m, result.final_pose.y_m, result.final_pose.yaw_rad],
         "trajectory_xy": decimated_xy(result.trajectory),
     }

@@ -20,6 +20,7 @@ from robot_nav.control.pure_pursuit import (
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
 
+STILL = VelocityCommand(0.0, 0.0)
 L_PATH = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]])
 
 
@@ -89,19 +90,19 @@ def test_wheel_speeds_from_unicycle_command() -> None:
 
 def test_controller_rotates_in_place_when_facing_away() -> None:
     controller = PurePursuitController(PurePursuitParams(max_angular_accel_radps2=100.0))
-    controller.reset(np.array([[0.0, 0.0], [3.0, 0.0]]))
-    command = controller.command(Pose2D(0.0, 0.0, math.pi), 0.05)  # facing -x, path goes +x
+    controller.set_path(np.array([[0.0, 0.0], [3.0, 0.0]]))
+    command = controller.command(Pose2D(0.0, 0.0, math.pi), STILL, 0.05)  # facing -x, path goes +x
     assert command.linear_mps == 0.0 and abs(command.angular_radps) > 0.0
 
 
 def test_controller_drives_straight_and_respects_acceleration() -> None:
     params = PurePursuitParams(max_speed_mps=0.5, max_linear_accel_mps2=1.0)
     controller = PurePursuitController(params)
-    controller.reset(np.array([[0.0, 0.0], [5.0, 0.0]]))
-    first = controller.command(Pose2D(0.0, 0.0, 0.0), 0.05)
+    controller.set_path(np.array([[0.0, 0.0], [5.0, 0.0]]))
+    first = controller.command(Pose2D(0.0, 0.0, 0.0), STILL, 0.05)
     assert first.linear_mps == pytest.approx(0.05) and first.angular_radps == pytest.approx(0.0)
     for _ in range(30):
-        last = controller.command(Pose2D(0.0, 0.0, 0.0), 0.05)
+        last = controller.command(Pose2D(0.0, 0.0, 0.0), STILL, 0.05)
     assert last.linear_mps == pytest.approx(0.5)
 
 

@@ -1,0 +1,462 @@
+"""Regulated pure pursuit at Nav2 parity (nav2_regulated_pure_pursuit_controller), as
+small pure functions strung together by :class:`RegulatedPurePursuitController`.
+
+Per control tick: project the robot onto the path (searching at most
+``max_robot_pose_search_dist_m`` ahead of the last projection), take the carrot
+interpolated on the path at the (optionally velocity-scaled) lookahead distance, rotate
+in place towards it while the heading error is large, otherwise drive the pure-pursuit arc
+at a speed regulated by curvature, by the cost under the robot and by the remaining path
+length; check the projected motion against the costmap and stop rather than drive into a
+known obstacle; finally limit accelerations against the measured velocity.
+
+Beyond Nav2: rotation in place has hysteresis (it starts above
+``rotate_to_heading_min_angle_rad`` and goes on until the error is below
+``rotate_to_heading_done_angle_rad``), so the robot never drives off on an arc towards
+what it faces; and rotation slows down so as to stop at the heading it turns to.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from robot_nav.control.base import VelocityCommand
+from robot_nav.control.pure_pursuit import (
+    curvature,
+    lookahead_point,
+    project_onto_path,
+    to_robot_frame,
+    turn_angles,
+)
+from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, Costmap
+from robot_nav.errors import ParameterError
+from robot_nav.geometry import Pose2D
+
+COLLISION_AHEAD = "collision ahead"
+"""The stop reason when the projected motion meets a lethal or inscribed cell."""
+
+
+@dataclass(frozen=True)
+class RegulatedPurePursuitParams:
+    """Parameters, with Nav2's names (and units in the field names).
+
+    Defaults suit the bundled 0.17 m robot at 0.5 m/s. ``KEYS`` maps each scenario key
+    (Nav2's parameter name) to its field.
+    """
+
+    desired_linear_vel_mps: float = 0.5
+    lookahead_dist_m: float = 0.6
+    min_lookahead_dist_m: float = 0.3
+    max_lookahead_dist_m: float = 0.9
+    lookahead_time_s: float = 1.5
+    use_velocity_scaled_lookahead_dist: bool = False
+    rotate_to_heading_angular_vel_radps: float = 1.8
+    rotate_to_heading_min_angle_rad: float = 0.785
+    rotate_to_heading_done_angle_rad: float = 0.1
+    rotate_to_heading_gain_per_s: float = 3.0
+    use_rotate_to_heading: bool = True
+    max_angular_vel_radps: float = 1.8
+    max_angular_accel_radps2: float = 3.2
+    max_linear_accel_mps2: float = 1.0
+    max_linear_decel_mps2: float = 1.5
+    use_regulated_linear_velocity_scaling: bool = True
+    regulated_linear_scaling_min_radius_m: float = 0.9
+    regulated_linear_scaling_min_speed_mps: float = 0.25
+    use_cost_regulated_linear_velocity_scaling: bool = True
+    cost_scaling_dist_m: float = 0.6
+    cost_scaling_gain: float = 1.0
+    approach_velocity_scaling_dist_m: float = 0.6
+    min_approach_linear_velocity_mps: float = 0.05
+    sharp_corner_angle_rad: float = 0.6
+    use_collision_detection: bool = True
+    max_allowed_time_to_collision_up_to_carrot_s: float = 1.0
+    min_collision_check_dist_m: float = 0.6
+    max_robot_pose_search_dist_m: float = 2.0
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "desired_linear_vel": "desired_linear_vel_mps",
+        "lookahead_dist": "lookahead_dist_m",
+        "min_lookahead_dist": "min_lookahead_dist_m",
+        "max_lookahead_dist": "max_lookahead_dist_m",
+        "lookahead_time": "lookahead_time_s",
+        "use_velocity_scaled_lookahead_dist": "use_velocity_scaled_lookahead_dist",
+        "rotate_to_heading_angular_vel": "rotate_to_heading_angular_vel_radps",
+        "rotate_to_heading_min_angle": "rotate_to_heading_min_angle_rad",
+        "rotate_to_heading_done_angle": "rotate_to_heading_done_angle_rad",
+        "rotate_to_heading_gain": "rotate_to_heading_gain_per_s",
+        "use_rotate_to_heading": "use_rotate_to_heading",
+        "max_angular_vel": "max_angular_vel_radps",
+        "max_angular_accel": "max_angular_accel_radps2",
+        "max_linear_accel": "max_linear_accel_mps2",
+        "max_linear_decel": "max_linear_decel_mps2",
+        "use_regulated_linear_velocity_scaling": "use_regulated_linear_velocity_scaling",
+        "regulated_linear_scaling_min_radius": "regulated_linear_scaling_min_radius_m",
+        "regulated_linear_scaling_min_speed": "regulated_linear_scaling_min_speed_mps",
+        "use_cost_regulated_linear_velocity_scaling": "use_cost_regulated_linear_velocity_scaling",
+        "cost_scaling_dist": "cost_scaling_dist_m",
+        "cost_scaling_gain": "cost_scaling_gain",
+        "approach_velocity_scaling_dist": "approach_velocity_scaling_dist_m",
+        "min_approach_linear_velocity": "min_approach_linear_velocity_mps",
+        "sharp_corner_angle": "sharp_corner_angle_rad",
+        "use_collision_detection": "use_collision_detection",
+        "max_allowed_time_to_collision_up_to_carrot": "max_allowed_time_to_collision_up_to_carrot_s",
+        "min_collision_check_dist": "min_collision_check_dist_m",
+        "max_robot_pose_search_dist": "max_robot_pose_search_dist_m",
+    }
+
+    def __post_init__(self) -> None:
+        for key, name in self.KEYS.items():
+            value = getattr(self, name)
+            if isinstance(value, bool):
+                continue
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ParameterError(f"controller {key} must be a finite number >= 0, got {value}")
+        for key in ("desired_linear_vel", "lookahead_dist", "min_lookahead_dist", "max_angular_vel"):
+            if getattr(self, self.KEYS[key]) <= 0.0:
+                raise ParameterError(f"controller {key} must be positive")
+        if self.min_lookahead_dist_m > self.max_lookahead_dist_m:
+            raise ParameterError("controller min_lookahead_dist must not exceed max_lookahead_dist")
+        if self.rotate_to_heading_done_angle_rad > self.rotate_to_heading_min_angle_rad:
+            raise ParameterError(
+                "controller rotate_to_heading_done_angle must not exceed rotate_to_heading_min_angle"
+            )
+
+
+def lookahead_distance(params: RegulatedPurePursuitParams, speed_mps: float) -> float:
+    """``lookahead_dist``, or with velocity scaling ``|speed| * lookahead_time`` clamped to
+    [min_lookahead_dist, max_lookahead_dist]."""
+    if not params.use_velocity_scaled_lookahead_dist:
+        return params.lookahead_dist_m
+    scaled = abs(speed_mps) * params.lookahead_time_s
+    return min(max(scaled, params.min_lookahead_dist_m), params.max_lookahead_dist_m)
+
+
+def curvature_limited_speed(speed_mps: float, kappa: float, params: RegulatedPurePursuitParams) -> float:
+    """Nav2's curvature regulation: on a turn of radius below
+    ``regulated_linear_scaling_min_radius`` the speed scales by radius / min radius."""
+    if not params.use_regulated_linear_velocity_scaling or abs(kappa) < 1e-9:
+        return speed_mps
+    radius = 1.0 / abs(kappa)
+    if radius < params.regulated_linear_scaling_min_radius_m:
+        return speed_mps * radius / params.regulated_linear_scaling_min_radius_m
+    return speed_mps
+
+
+def obstacle_distance_from_cost(cost: int, costmap: Costmap) -> float:
+    """The distance (m) to the nearest obstacle that a cost stands for, inverting the
+    costmap's own inflation: ``inscribed - ln(cost / 252) / cost_scaling_factor``.
+    ``inf`` for cost 0 (beyond the inflation radius); the inscribed radius for costs at
+    or above INSCRIBED."""
+    params = costmap.params
+    if cost <= 0:
+        return math.inf
+    if cost >= INSCRIBED:
+        return params.inscribed_radius_m
+    if params.cost_scaling_factor == 0.0:
+        return params.inscribed_radius_m
+    return params.inscribed_radius_m - math.log(cost / MAX_NON_OBSTACLE) / params.cost_scaling_factor
+
+
+def cost_limited_speed(
+    speed_mps: float, obstacle_distance_m: float, params: RegulatedPurePursuitParams
+) -> float:
+    """Nav2's cost regulation: closer than ``cost_scaling_dist`` to an obstacle, the speed
+    scales by ``cost_scaling_gain * distance / cost_scaling_dist``."""
+    if not params.use_cost_regulated_linear_velocity_scaling:
+        return speed_mps
+    if obstacle_distance_m < params.cost_scaling_dist_m:
+        return speed_mps * params.cost_scaling_gain * obstacle_distance_m / params.cost_scaling_dist_m
+    return speed_mps
+
+
+def approach_limited_speed(speed_mps: float, remaining_m: float, params: RegulatedPurePursuitParams) -> float:
+    """Nav2's approach scaling on the remaining path length: within
+    ``approach_velocity_scaling_dist`` of the end the speed scales by remaining / that
+    distance, never below ``min_approach_linear_velocity``."""
+    if remaining_m >= params.approach_velocity_scaling_dist_m:
+        return speed_mps
+    scaled = speed_mps * remaining_m / params.approach_velocity_scaling_dist_m
+    return min(speed_mps, max(scaled, params.min_approach_linear_velocity_mps))
+
+
+def regulated_linear_speed(
+    kappa: float, obstacle_distance_m: float, remaining_m: float, params: RegulatedPurePursuitParams
+) -> float:
+    """The desired speed after the curvature and cost regulations (their minimum, not
+    below ``regulated_linear_scaling_min_speed``) and the approach scaling."""
+    desired = params.desired_linear_vel_mps
+    regulated = min(
+        curvature_limited_speed(desired, kappa, params),
+        cost_limited_speed(desired, obstacle_distance_m, params),
+    )
+    if regulated < desired:
+        regulated = max(regulated, min(params.regulated_linear_scaling_min_speed_mps, desired))
+    return approach_limited_speed(regulated, remaining_m, params)
+
+
+def should_rotate(
+    heading_error_rad: float, rotating: bool, params: RegulatedPurePursuitParams, crossed: bool = False
+) -> bool:
+    """Rotate in place when the heading error exceeds ``rotate_to_heading_min_angle``;
+    once rotating, go on until it is below ``rotate_to_heading_done_angle`` or the turn
+    ``crossed`` the heading (the error changed sign) within the min angle."""
+    if not params.use_rotate_to_heading:
+        return False
+    if not rotating:
+        return abs(heading_error_rad) > params.rotate_to_heading_min_angle_rad
+    if crossed and abs(heading_error_rad) <= params.rotate_to_heading_min_angle_rad:
+        return False
+    return abs(heading_error_rad) > params.rotate_to_heading_done_angle_rad
+
+
+def rotation_speed(heading_error_rad: float, params: RegulatedPurePursuitParams) -> float:
+    """The in-place turn rate towards a heading error: ``rotate_to_heading_angular_vel``,
+    slowed near the target so that at ``max_angular_accel`` it could stop there
+    (``sqrt(2 a |error|)``) and, closer still, proportional to the error
+    (``rotate_to_heading_gain * |error|``), so it settles instead of overshooting."""
+    error = abs(heading_error_rad)
+    braking = math.sqrt(2.0 * params.max_angular_accel_radps2 * error)
+    settling = params.rotate_to_heading_gain_per_s * error
+    return math.copysign(
+        min(params.rotate_to_heading_angular_vel_radps, braking, settling), heading_error_rad
+    )
+
+
+def rate_limited(
+    target: float, measured: float, max_increase: float, max_decrease: float, dt_s: float
+) -> float:
+    """``target``, moved from the ``measured`` value by at most ``max_increase * dt``
+    away from zero and ``max_decrease * dt`` towards zero."""
+    if abs(target) >= abs(measured) and target * measured >= 0.0:
+        step = max_increase * dt_s
+    else:
+        step = max_decrease * dt_s
+    return measured + min(max(target - measured, -step), step)
+
+
+def projected_poses(
+    pose: Pose2D, linear_mps: float, angular_radps: float, horizon_s: float, step_m: float
+) -> np.ndarray:
+    """(N, 2) positions of the robot driving the arc (linear, angular) from ``pose`` for
+    ``horizon_s``, about ``step_m`` apart (in travel or in swept angle times 0.2 m),
+    the first after one step, the last at the horizon."""
+    travel_m = abs(linear_mps) * horizon_s
+    turn_rad = abs(angular_radps) * horizon_s
+    count = max(1, math.ceil(max(travel_m, turn_rad * 0.2) / step_m))
+    times = np.arange(1, count + 1) * (horizon_s / count)
+    headings = pose.yaw_rad + angular_radps * times
+    if abs(angular_radps) < 1e-9:
+        xs = pose.x_m + linear_mps * times * math.cos(pose.yaw_rad)
+        ys = pose.y_m + linear_mps * times * math.sin(pose.yaw_rad)
+    else:
+        radius = linear_mps / angular_radps
+        xs = pose.x_m + radius * (np.sin(headings) - math.sin(pose.yaw_rad))
+        ys = pose.y_m - radius * (np.cos(headings) - math.cos(pose.yaw_rad))
+    return np.column_stack([xs, ys])
+
+
+def collision_imminent(costmap: Costmap, points_m: np.ndarray, current_cost: int = 0) -> bool:
+    """True when any projected robot centre lies on a cell whose cost is INSCRIBED or
+    more (the round footprint may overlap an obstacle there) or off the map. A robot
+    already at ``current_cost`` >= INSCRIBED may cross inscribed cells on a motion that
+    gets it out (its last point below INSCRIBED), never a lethal or unknown cell."""
+    costs = costmap.costs_at_world(points_m)
+    if current_cost < INSCRIBED:
+        return bool(np.any(costs >= INSCRIBED))
+    return bool(np.any(costs >= LETHAL) or costs[-1] >= INSCRIBED)
+
+
+def sharp_corner_ahead(
+    points: np.ndarray,
+    turn_angles_rad: np.ndarray,
+    segment: int,
+    x_m: float,
+    y_m: float,
+    lookahead_m: float,
+    params: RegulatedPurePursuitParams,
+) -> float:
+    """The lookahead, shortened to the distance to the first vertex after the robot's
+    segment that turns by more than ``sharp_corner_angle`` and lies within the lookahead,
+    so the robot drives to a corner the smoother could not round instead of cutting it;
+    once within ``min_lookahead_dist`` of that vertex, the full lookahead (past it)."""
+    for vertex in range(segment + 1, len(points) - 1):
+        distance_m = math.hypot(points[vertex, 0] - x_m, points[vertex, 1] - y_m)
+        if distance_m > lookahead_m:
+            break
+        if turn_angles_rad[vertex] > params.sharp_corner_angle_rad:
+            return lookahead_m if distance_m < params.min_lookahead_dist_m else distance_m
+    return lookahead_m
+
+
+def remaining_length(cumulative_m: np.ndarray, segment: int, fraction: float) -> float:
+    """Path length from the projection (segment, fraction) to the end, given the
+    cumulative length at every vertex."""
+    at = cumulative_m[segment] + fraction * (cumulative_m[segment + 1] - cumulative_m[segment])
+    return float(cumulative_m[-1] - at)
+
+
+class RegulatedPurePursuitController:
+    """Regulated pure pursuit on a costmap. See the module docstring."""
+
+    name = "regulated_pure_pursuit"
+
+    def __init__(self, params: RegulatedPurePursuitParams, costmap: Costmap | None = None) -> None:
+        if costmap is None and (
+            params.use_collision_detection or params.use_cost_regulated_linear_velocity_scaling
+        ):
+            raise ParameterError(
+                "regulated_pure_pursuit needs a costmap for collision detection and cost regulation"
+            )
+        self.params = params
+        self.costmap = costmap
+        self.stop_reason: str | None = None
+        self.set_path(np.zeros((1, 2)))
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the motion state (a new episode): the robot first turns to the path's
+        heading (until within ``rotate_to_heading_done_angle``) before driving off."""
+        self._rotating = self.params.use_rotate_to_heading
+        self._last_error_rad = 0.0
+        self._candidate_error_rad = 0.0
+        self.stop_reason = None
+
+    def set_path(self, path_points_m: np.ndarray) -> None:
+        """Follow a new (N, 2) polyline from its beginning; the motion state is kept."""
+        points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
+        if len(points) == 1:
+            points = np.vstack([points, points])
+        self._points = points
+        self._coords = points.tolist()
+        lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
+        self._cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        self._turns = turn_angles(points)
+        self._segment = 0
+
+    def _project(self, pose: Pose2D) -> tuple[int, float]:
+        limit = self._cumulative[self._segment] + self.params.max_robot_pose_search_dist_m
+        window_end = int(np.searchsorted(self._cumulative, limit, side="right"))
+        window_end = min(len(self._points) - 1, max(window_end, self._segment + 1))
+        segment, fraction = project_onto_path(
+            self._coords[: window_end + 1], pose.x_m, pose.y_m, self._segment
+        )
+        self._segment = min(segment, len(self._points) - 2)
+        return self._segment, fraction
+
+    def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:
+        """The command for the next ``dt_s`` seconds, from the pose and the measured
+        body velocity.
+
+        When the motion towards the carrot would meet a known obstacle, the carrot is
+        taken closer (half, then a quarter of the lookahead), which steers back onto the
+        path; when every one collides the robot stops driving (``stop_reason`` says why)
+        and turns in place towards the nearest of them, to drive on once it faces it.
+        """
+        params = self.params
+        segment, fraction = self._project(pose)
+        lookahead_m = sharp_corner_ahead(
+            self._points,
+            self._turns,
+            segment,
+            pose.x_m,
+            pose.y_m,
+            lookahead_distance(params, measured.linear_mps),
+            params,
+        )
+        tries = (
+            (lookahead_m, lookahead_m / 2.0, lookahead_m / 4.0)
+            if params.use_collision_detection
+            else (lookahead_m,)
+        )
+        for distance_m in tries:
+            command, rotating, carrot_m = self._pursue(pose, measured, dt_s, segment, fraction, distance_m)
+            if not params.use_collision_detection or not self._collision_ahead(pose, command, carrot_m):
+                self._rotating = rotating
+                self._last_error_rad = self._candidate_error_rad
+                self.stop_reason = None
+                return command
+        # every arc meets an obstacle: stop driving and turn in place (which sweeps
+        # nothing for a round robot) towards the nearest carrot, then drive straight to it
+        self.stop_reason = COLLISION_AHEAD
+        self._rotating = params.use_rotate_to_heading
+        if not self._rotating:
+            return VelocityCommand(0.0, 0.0)
+        carrot = lookahead_point(self._coords, segment, fraction, pose.x_m, pose.y_m, tries[-1])
+        local_x, local_y = to_robot_frame(pose, carrot)
+        self._last_error_rad = math.atan2(local_y, local_x) if abs(local_x) + abs(local_y) > 1e-9 else 0.0
+        angular = rate_limited(
+            rotation_speed(self._last_error_rad, params),
+            measured.angular_radps,
+            params.max_angular_accel_radps2,
+            params.max_angular_accel_radps2,
+            dt_s,
+        )
+        return VelocityCommand(0.0, float(angular))
+
+    def _pursue(
+        self,
+        pose: Pose2D,
+        measured: VelocityCommand,
+        dt_s: float,
+        segment: int,
+        fraction: float,
+        lookahead_m: float,
+    ) -> tuple[VelocityCommand, bool, float]:
+        """The rate-limited command towards the carrot ``lookahead_m`` ahead, whether it
+        turns in place, and the carrot's distance."""
+        params = self.params
+        carrot = lookahead_point(self._coords, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
+        local_x, local_y = to_robot_frame(pose, carrot)
+        carrot_m = math.hypot(local_x, local_y)
+        heading_error = math.atan2(local_y, local_x) if carrot_m > 1e-9 else 0.0
+        crossed = heading_error * self._last_error_rad < 0.0
+        rotating = should_rotate(heading_error, self._rotating, params, crossed)
+        if rotating:
+            linear, angular = 0.0, rotation_speed(heading_error, params)
+        else:
+            kappa = curvature(local_x, local_y)
+            obstacle_m = math.inf
+            if self.costmap is not None:
+                obstacle_m = obstacle_distance_from_cost(self._cost_under(pose), self.costmap)
+            remaining = remaining_length(self._cumulative, segment, fraction)
+            linear = regulated_linear_speed(kappa, obstacle_m, remaining, params)
+            angular = linear * kappa
+            if abs(angular) > params.max_angular_vel_radps:
+                scale = params.max_angular_vel_radps / abs(angular)
+                linear, angular = linear * scale, angular * scale
+        linear = rate_limited(
+            linear, measured.linear_mps, params.max_linear_accel_mps2, params.max_linear_decel_mps2, dt_s
+        )
+        angular = rate_limited(
+            angular,
+            measured.angular_radps,
+            params.max_angular_accel_radps2,
+            params.max_angular_accel_radps2,
+            dt_s,
+        )
+        self._candidate_error_rad = heading_error
+        return VelocityCommand(float(linear), float(angular)), rotating, carrot_m
+
+    def _cost_under(self, pose: Pose2D) -> int:
+        assert self.costmap is not None
+        return int(self.costmap.costs_at_world(np.array([[pose.x_m, pose.y_m]]))[0])
+
+    def _collision_ahead(self, pose: Pose2D, command: VelocityCommand, carrot_m: float) -> bool:
+        """Nav2's check: the motion projected for ``max_allowed_time_to_collision_up_to_carrot``
+        seconds, but at least ``min_collision_check_dist`` metres (so a slow robot cannot
+        creep towards an obstacle) and no farther than the carrot, meets a lethal or
+        inscribed cell."""
+        assert self.costmap is not None
+        params = self.params
+        linear = command.linear_mps
+        if abs(linear) < 1e-6 or carrot_m < 1e-6:
+            return False  # turning in place sweeps nothing for a round robot
+        distance_m = abs(linear) * params.max_allowed_time_to_collision_up_to_carrot_s
+        distance_m = min(carrot_m, max(distance_m, params.min_collision_check_dist_m))
+        horizon_s = distance_m / abs(linear)
+        step_m = self.costmap.spec.resolution_m
+        poses = projected_poses(pose, linear, command.angular_radps, horizon_s, step_m)
+        return collision_imminent(self.costmap, poses, self._cost_under(pose))

@@ -1,0 +1,77 @@
+"""Safe navigation in a known world: the costmap is built with the world, followed paths
+keep off lethal and inscribed cells with the clearance they report, and the regulated
+pure pursuit stops before a known obstacle that a bad path leads into."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from robot_nav.control import ControllerConfig, PurePursuitParams
+from robot_nav.costmap import INSCRIBED
+from robot_nav.geometry import Pose2D
+from robot_nav.planning.metrics import path_metrics, sample_polyline
+from robot_nav.scenario import EpisodeSettings, Scenario, WorldSettings
+from robot_nav.sim.episode import Episode, run_episode, start_episode
+from robot_nav.sim.world import build_world
+from robot_nav.sweep.sampling import TaskSampler
+from robot_nav.sweep.spec import TaskParams
+from tests.conftest import REPO_ROOT
+
+CORRIDOR = """
+<mujoco model="corridor">
+  <option timestep="0.002" integrator="implicitfast"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="4 2 0.1"/>
+    <geom name="north" type="box" size="3.1 0.05 0.3" pos="0 1.05 0.3"/>
+    <geom name="south" type="box" size="3.1 0.05 0.3" pos="0 -1.05 0.3"/>
+    <geom name="east" type="box" size="0.05 1.1 0.3" pos="3.05 0 0.3"/>
+    <geom name="west" type="box" size="0.05 1.1 0.3" pos="-3.05 0 0.3"/>
+    <geom name="block" type="box" size="0.2 0.3 0.3" pos="1.0 0 0.3"/>
+  </worldbody>
+</mujoco>
+"""
+
+
+def test_followed_paths_keep_off_inscribed_cells_and_report_their_clearance() -> None:
+    world = build_world(WorldSettings((REPO_ROOT / "assets" / "scenes" / "apartment.xml").resolve()))
+    tasks = TaskSampler(world.grid, TaskParams(count=12, seed=11, min_distance_m=3.0)).tasks()
+    for task in tasks:
+        scenario = Scenario(f"t{task.index}", None, world.settings, task.start, task.goal_xy_m)
+        episode = start_episode(world, scenario)
+        assert episode.route is not None
+        samples = sample_polyline(episode.path_m, world.grid.spec.resolution_m / 2.0)
+        assert np.all(world.costmap.costs_at_world(samples) < INSCRIBED)
+        rows, cols = np.array([world.grid.spec.world_to_cell(x, y) for x, y in samples]).T
+        assert np.all(world.grid.traversable[rows, cols])
+        result = run_episode(episode)
+        claimed = result.plan.path_min_clearance_m
+        assert claimed == pytest.approx(path_metrics(world.grid, episode.path_m).min_clearance_m)
+        assert claimed > world.grid.radius_m  # every cell it crosses is free of the inflation
+        # smoothing never brought the path closer to an obstacle than the node-optimised plan
+        assert claimed >= episode.route.path_metrics.min_clearance_m - 1e-9
+
+
+def _into_the_block(tmp_path: Path, controller: ControllerConfig) -> Episode:
+    (tmp_path / "corridor.xml").write_text(CORRIDOR)
+    world = build_world(WorldSettings((tmp_path / "corridor.xml").resolve()))
+    settings = EpisodeSettings(controller=controller, time_limit_s=15.0)
+    scenario = Scenario("bad_path", None, world.settings, Pose2D(-1.5, 0.0, 0.0), (2.5, 0.0), settings)
+    episode = start_episode(world, scenario)
+    # a path straight through the block, as a wrong plan (or a map error) would give
+    return replace(episode, path_m=np.array([[-1.5, 0.0], [2.5, 0.0]]))
+
+
+def test_regulated_pure_pursuit_stops_before_a_known_obstacle(tmp_path: Path) -> None:
+    stopped = run_episode(_into_the_block(tmp_path, ControllerConfig()))
+    assert stopped.outcome == "timeout" and not stopped.collisions
+    assert stopped.controller_stops and stopped.controller_stops[0].reason == "collision ahead"
+    block_face_x = 1.0 - 0.2
+    assert stopped.final_pose.x_m < block_face_x - stopped.footprint_radius_m
+    blind = run_episode(
+        _into_the_block(tmp_path, ControllerConfig("pure_pursuit", PurePursuitParams(max_speed_mps=0.5)))
+    )
+    assert blind.outcome == "collision" and blind.collisions[0].other_geom == "block"
