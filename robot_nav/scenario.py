@@ -7,18 +7,25 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
     robot: ../assets/robots/diffbot.xml   # default: the built-in diffbot
     start: [1.0, 1.5, 0.0]                # x, y (m), yaw (rad)
     goal: [8.0, 6.5]                      # x, y (m)
-    grid: {resolution: 0.05, margin: 0.1}  # m per cell; m added to the footprint radius
-    planner: {method: improved_astar, heuristic: line_euclidean, increment_limit: 0.5, smooth: true}
-    controller: {lookahead: 0.5, max_speed: 0.5, goal_tolerance: 0.15}
-    limits: {time: 120}                   # sim seconds
+    grid: {resolution: 0.05, margin: 0.1, border: 0.5}  # m per cell; m added to the footprint
+    costmap: {inflation_radius: 0.6, cost_scaling_factor: 5.0}
+    planner: {method: improved_astar, heuristic: line_euclidean, increment_limit: 0.5,
+              cost_weight: 3.0, smooth: true, shortcut_max_cost: 100}
+    smoother: {min_turn_radius: 0.4, max_turn_radius: 1.5}  # or {enabled: false}
+    controller: {type: regulated_pure_pursuit, desired_linear_vel: 0.5, goal_tolerance: 0.15}
+    limits: {time: 120, control_rate: 20}  # sim seconds, Hz
     stop_on_collision: true
     expect: reached                       # reached | collision | timeout | no_path
 
-Further optional keys: ``planner`` takes ``weight``, ``line_weight``, ``goal_weight``;
-``controller`` takes ``lookahead_time``, ``min_lookahead``, ``max_lookahead``,
-``max_angular_speed``, ``max_linear_accel``, ``max_angular_accel``, ``min_turn_radius``,
-``approach_distance``, ``rotate_threshold``, ``corner_angle``; ``limits`` takes ``control_rate`` (Hz,
-default 20).
+Every default has one home: the ``...Params`` and ``...Settings`` dataclasses (and
+:data:`DEFAULT_COST_WEIGHT`, :data:`DEFAULT_SHORTCUT_MAX_COST`). ``planner`` takes the
+keys in :data:`PLANNER_KEYS` for its method (``weight``, ``line_weight`` and
+``goal_weight`` tune the heuristic); ``controller`` takes ``type`` (a registered
+controller, :func:`robot_nav.control.controller_names`) and that controller's parameters
+by the names in its params class's ``KEYS`` (Nav2's names for
+``regulated_pure_pursuit``, see
+:class:`~robot_nav.control.RegulatedPurePursuitParams`); ``smoother`` the keys of
+:class:`~robot_nav.planning.smoothing.SmootherParams` plus ``enabled``.
 """
 
 from __future__ import annotations
@@ -205,14 +212,13 @@ class DocumentReader:
 
 def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool, int | None]:
     defaults = EpisodeSettings()
-    every_key = set().union(*PLANNER_KEYS.values()) if PLANNER_KEYS else _PLANNER_COMMON_KEYS
-    doc = reader.mapping(raw, "planner", every_key | {"method"})
+    doc = reader.mapping(raw, "planner", set().union(*PLANNER_KEYS.values()))
     method = doc.get("method", defaults.planner.method)
     if method not in planner_names():
         raise reader.fail(
             "planner.method", f"unknown method {method!r}; choose one of {', '.join(planner_names())}"
         )
-    allowed = PLANNER_KEYS.get(method, _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS)
+    allowed = PLANNER_KEYS.get(method, _PLANNER_COMMON_KEYS | _HEURISTIC_KEYS)  # a planner registered later
     for key in doc:
         if key not in allowed:
             raise reader.fail(

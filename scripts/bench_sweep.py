@@ -22,6 +22,7 @@ from pathlib import Path
 import mujoco
 import yaml
 from _results import REPO_ROOT, machine_line, replace_section
+from compare_stacks import first_slice
 
 from robot_nav.sim.batch import run_batch
 from robot_nav.sim.world import build_world
@@ -32,13 +33,23 @@ from robot_nav.sweep.spec import Sweep, load_sweep
 DEFAULT_SWEEP = REPO_ROOT / "scenarios" / "sweeps" / "office_random.yaml"
 
 
-def write_scenarios(sweep: Sweep, folder: Path) -> list[Path]:
-    """The sweep's tasks as scenario files (same scene and settings, defaults elsewhere)."""
+FIRST_SLICE_KEYS = {
+    "planner": {"cost_weight": 0, "shortcut_max_cost": None},
+    "smoother": {"enabled": False},
+}
+
+
+def write_scenarios(sweep: Sweep, folder: Path, first: bool) -> list[Path]:
+    """The sweep's tasks as scenario files (same scene and settings, defaults elsewhere;
+    with ``first``, the first slice's planning and controller, as :func:`first_slice`)."""
     source = yaml.safe_load(sweep.source.read_text()) if sweep.source else {}
     tasks = sample_tasks(sweep, build_world(sweep.world))
     paths = []
     for task in tasks:
         doc = {k: v for k, v in source.items() if k not in ("tasks", "expect", "name")}
+        if first:
+            speed = sweep.episode.controller.params.max_speed_mps
+            doc |= {**FIRST_SLICE_KEYS, "controller": {"type": "pure_pursuit", "max_speed": speed}}
         doc |= {
             "name": sweep.task_name(task.index),
             "scene": str(sweep.world.scene),
@@ -77,13 +88,18 @@ def main() -> int:
     parser.add_argument("--sweep", type=Path, default=DEFAULT_SWEEP)
     parser.add_argument("--tasks", type=int, default=60)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument(
+        "--first-slice", action="store_true", help="with the first slice's planning and controller"
+    )
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
     sweep = load_sweep(args.sweep).with_overrides(count=args.tasks)
+    if args.first_slice:
+        sweep = first_slice(sweep)
     batch_s, serial_s, pair_s, bare_ratio = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
-        files = write_scenarios(sweep, root)
+        files = write_scenarios(sweep, root, args.first_slice)
         for repeat in range(args.repeats):
             begin = time.perf_counter()
             run_batch(files, root / f"batch{repeat}")
@@ -102,8 +118,9 @@ def main() -> int:
     ratios_run = [b / s for b, s in zip(batch_s, serial_s, strict=True)]
     ratios_pair = [s / p for s, p in zip(serial_s, pair_s, strict=True)]
     rel = args.sweep.resolve().relative_to(REPO_ROOT)
+    flag = " --first-slice" if args.first_slice else ""
     lines = [
-        f"`python scripts/bench_sweep.py --sweep {rel} --tasks {n} --repeats {args.repeats}`; "
+        f"`python scripts/bench_sweep.py --sweep {rel} --tasks {n} --repeats {args.repeats}{flag}`; "
         f"{machine_line()}; medians of {args.repeats} repeats, each measuring all four in turn.",
         "",
         "| what | wall s | episodes / s | ratio (median of per-repeat ratios) | target |",
@@ -121,7 +138,7 @@ def main() -> int:
     ]
     print("\n".join(lines))
     if args.write:
-        replace_section("sweep-speed", "\n".join(lines))
+        replace_section("sweep-speed-first-slice" if args.first_slice else "sweep-speed", "\n".join(lines))
     return 0
 
 

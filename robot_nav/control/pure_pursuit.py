@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 from typing import ClassVar
 
+import numba
 import numpy as np
 
 from robot_nav.control.base import VelocityCommand
@@ -90,19 +91,31 @@ class PurePursuitParams:
 
 
 def project_onto_path(
-    points: np.ndarray | list[list[float]], x_m: float, y_m: float, first_segment: int = 0
+    points: np.ndarray | list[list[float]],
+    x_m: float,
+    y_m: float,
+    first_segment: int = 0,
+    last_vertex: int | None = None,
 ) -> tuple[int, float]:
-    """The segment index and fraction (0..1) of the point of ``points[first_segment:]``
-    nearest to (x, y). Ties go to the earliest segment."""
+    """The segment index and fraction (0..1) of the point of ``points[first_segment :
+    last_vertex + 1]`` (to the end by default) nearest to (x, y). Ties go to the earliest
+    segment."""
+    coords = np.asarray(points, dtype=np.float64)
+    end = len(coords) - 1 if last_vertex is None else min(last_vertex, len(coords) - 1)
+    segment, fraction = _project(coords, x_m, y_m, first_segment, end)
+    return int(segment), float(fraction)
+
+
+@numba.njit(cache=True)
+def _project(coords, x_m, y_m, first_segment, last_vertex):  # type: ignore[no-untyped-def]
     best_segment, best_fraction, best_distance_sq = first_segment, 0.0, math.inf
-    coords = points.tolist() if isinstance(points, np.ndarray) else points
-    for index in range(first_segment, len(coords) - 1):
-        (x0, y0), (x1, y1) = coords[index], coords[index + 1]
-        dx, dy = x1 - x0, y1 - y0
+    for index in range(first_segment, last_vertex):
+        x0, y0 = coords[index, 0], coords[index, 1]
+        dx, dy = coords[index + 1, 0] - x0, coords[index + 1, 1] - y0
         length_sq = dx * dx + dy * dy
-        fraction = (
-            0.0 if length_sq < 1e-18 else min(1.0, max(0.0, ((x_m - x0) * dx + (y_m - y0) * dy) / length_sq))
-        )
+        fraction = 0.0
+        if length_sq >= 1e-18:
+            fraction = min(1.0, max(0.0, ((x_m - x0) * dx + (y_m - y0) * dy) / length_sq))
         near_x, near_y = x0 + fraction * dx - x_m, y0 + fraction * dy - y_m
         distance_sq = near_x * near_x + near_y * near_y
         if distance_sq < best_distance_sq:
@@ -120,14 +133,20 @@ def lookahead_point(
 ) -> np.ndarray:
     """The first point on the path after the projection (segment, fraction) that lies
     ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
-    coords = points.tolist() if isinstance(points, np.ndarray) else points
-    (x0, y0), (x1, y1) = coords[segment], coords[segment + 1]
+    coords = np.asarray(points, dtype=np.float64)
+    point_x, point_y = _lookahead(coords, segment, fraction, x_m, y_m, lookahead_m)
+    return np.array([point_x, point_y])
+
+
+@numba.njit(cache=True)
+def _lookahead(coords, segment, fraction, x_m, y_m, lookahead_m):  # type: ignore[no-untyped-def]
+    x0, y0, x1, y1 = coords[segment, 0], coords[segment, 1], coords[segment + 1, 0], coords[segment + 1, 1]
     begin_x, begin_y = x0 + fraction * (x1 - x0), y0 + fraction * (y1 - y0)
     radius_sq = lookahead_m * lookahead_m
     for index in range(segment, len(coords) - 1):
         if index > segment:
-            begin_x, begin_y = coords[index]
-        end_x, end_y = coords[index + 1]
+            begin_x, begin_y = coords[index, 0], coords[index, 1]
+        end_x, end_y = coords[index + 1, 0], coords[index + 1, 1]
         dx, dy = end_x - begin_x, end_y - begin_y
         a = dx * dx + dy * dy
         if a < 1e-18:
@@ -140,8 +159,8 @@ def lookahead_point(
             continue
         t = (-b + math.sqrt(disc)) / (2.0 * a)  # where the segment leaves the circle
         if 0.0 <= t <= 1.0:
-            return np.array([begin_x + t * dx, begin_y + t * dy])
-    return np.array(coords[-1])
+            return begin_x + t * dx, begin_y + t * dy
+    return coords[-1, 0], coords[-1, 1]
 
 
 def turn_angles(points: np.ndarray) -> np.ndarray:
@@ -241,9 +260,7 @@ class PurePursuitController:
 
     def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
         window_end = min(len(self._points), self._segment + 8)
-        segment, fraction = project_onto_path(
-            self._coords[: window_end + 1], pose.x_m, pose.y_m, self._segment
-        )
+        segment, fraction = project_onto_path(self._points, pose.x_m, pose.y_m, self._segment, window_end)
         self._segment = min(segment, len(self._points) - 2)
         lookahead = corner_limited_lookahead(
             self._points,
@@ -254,7 +271,7 @@ class PurePursuitController:
             lookahead_distance(self.params, self._last.linear_mps),
             self.params,
         )
-        target = lookahead_point(self._coords, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
+        target = lookahead_point(self._points, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
         goal = self._coords[-1]
         return target, math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
 

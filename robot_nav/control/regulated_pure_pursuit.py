@@ -21,6 +21,7 @@ import math
 from dataclasses import dataclass
 from typing import ClassVar
 
+import numba
 import numpy as np
 
 from robot_nav.control.base import VelocityCommand
@@ -31,7 +32,7 @@ from robot_nav.control.pure_pursuit import (
     to_robot_frame,
     turn_angles,
 )
-from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, Costmap
+from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
 
@@ -291,6 +292,45 @@ def sharp_corner_ahead(
     return lookahead_m
 
 
+@numba.njit(cache=True)
+def arc_collides(  # type: ignore[no-untyped-def]
+    cost,
+    origin_x_m,
+    origin_y_m,
+    resolution_m,
+    x_m,
+    y_m,
+    yaw_rad,
+    linear_mps,
+    angular_radps,
+    horizon_s,
+    step_m,
+    current_cost,
+):
+    """Compiled ``collision_imminent(costmap, projected_poses(...), current_cost)``: the
+    same points, the same verdict, without building arrays (the controller asks every
+    tick). ``cost`` is the costmap's (rows, cols) array."""
+    count = max(1, math.ceil(max(abs(linear_mps) * horizon_s, abs(angular_radps) * horizon_s * 0.2) / step_m))
+    rows, cols = cost.shape
+    last = 0
+    for index in range(1, count + 1):
+        time_s = index * (horizon_s / count)
+        if abs(angular_radps) < 1e-9:
+            px = x_m + linear_mps * time_s * math.cos(yaw_rad)
+            py = y_m + linear_mps * time_s * math.sin(yaw_rad)
+        else:
+            radius = linear_mps / angular_radps
+            heading = yaw_rad + angular_radps * time_s
+            px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
+            py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
+        col = math.floor((px - origin_x_m) / resolution_m)
+        row = math.floor((py - origin_y_m) / resolution_m)
+        last = int(cost[row, col]) if 0 <= row < rows and 0 <= col < cols else NO_INFORMATION
+        if last >= (INSCRIBED if current_cost < INSCRIBED else LETHAL):
+            return True
+    return current_cost >= INSCRIBED and last >= INSCRIBED
+
+
 def remaining_length(cumulative_m: np.ndarray, segment: int, fraction: float) -> float:
     """Path length from the projection (segment, fraction) to the end, given the
     cumulative length at every vertex."""
@@ -330,7 +370,6 @@ class RegulatedPurePursuitController:
         if len(points) == 1:
             points = np.vstack([points, points])
         self._points = points
-        self._coords = points.tolist()
         lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
         self._cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
         self._turns = turn_angles(points)
@@ -340,9 +379,7 @@ class RegulatedPurePursuitController:
         limit = self._cumulative[self._segment] + self.params.max_robot_pose_search_dist_m
         window_end = int(np.searchsorted(self._cumulative, limit, side="right"))
         window_end = min(len(self._points) - 1, max(window_end, self._segment + 1))
-        segment, fraction = project_onto_path(
-            self._coords[: window_end + 1], pose.x_m, pose.y_m, self._segment
-        )
+        segment, fraction = project_onto_path(self._points, pose.x_m, pose.y_m, self._segment, window_end)
         self._segment = min(segment, len(self._points) - 2)
         return self._segment, fraction
 
@@ -384,7 +421,7 @@ class RegulatedPurePursuitController:
         self._rotating = params.use_rotate_to_heading
         if not self._rotating:
             return VelocityCommand(0.0, 0.0)
-        carrot = lookahead_point(self._coords, segment, fraction, pose.x_m, pose.y_m, tries[-1])
+        carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, tries[-1])
         local_x, local_y = to_robot_frame(pose, carrot)
         self._last_error_rad = math.atan2(local_y, local_x) if abs(local_x) + abs(local_y) > 1e-9 else 0.0
         angular = rate_limited(
@@ -408,7 +445,7 @@ class RegulatedPurePursuitController:
         """The rate-limited command towards the carrot ``lookahead_m`` ahead, whether it
         turns in place, and the carrot's distance."""
         params = self.params
-        carrot = lookahead_point(self._coords, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
+        carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
         local_x, local_y = to_robot_frame(pose, carrot)
         carrot_m = math.hypot(local_x, local_y)
         heading_error = math.atan2(local_y, local_x) if carrot_m > 1e-9 else 0.0
@@ -442,7 +479,19 @@ class RegulatedPurePursuitController:
 
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
-        return int(self.costmap.costs_at_world(np.array([[pose.x_m, pose.y_m]]))[0])
+        return int(self.costmap.cell_value(self.costmap.cost, pose.x_m, pose.y_m, NO_INFORMATION))
+
+    def _surely_clear(self, pose: Pose2D, distance_m: float) -> bool:
+        """True when the costmap's distance transform shows no inscribed cell within
+        ``distance_m`` of the robot (with a cell and a half to spare for the cells the
+        points fall in), so the projection need not be looked up."""
+        assert self.costmap is not None
+        distances = self.costmap.obstacle_distance_m
+        if distances is None:
+            return False
+        here_m = self.costmap.cell_value(distances, pose.x_m, pose.y_m, 0.0)
+        slack_m = 1.5 * self.costmap.spec.resolution_m
+        return here_m - distance_m > self.costmap.params.inscribed_radius_m + slack_m
 
     def _collision_ahead(self, pose: Pose2D, command: VelocityCommand, carrot_m: float) -> bool:
         """Nav2's check: the motion projected for ``max_allowed_time_to_collision_up_to_carrot``
@@ -456,7 +505,24 @@ class RegulatedPurePursuitController:
             return False  # turning in place sweeps nothing for a round robot
         distance_m = abs(linear) * params.max_allowed_time_to_collision_up_to_carrot_s
         distance_m = min(carrot_m, max(distance_m, params.min_collision_check_dist_m))
+        if self._surely_clear(pose, distance_m):
+            return False
         horizon_s = distance_m / abs(linear)
         step_m = self.costmap.spec.resolution_m
-        poses = projected_poses(pose, linear, command.angular_radps, horizon_s, step_m)
-        return collision_imminent(self.costmap, poses, self._cost_under(pose))
+        spec = self.costmap.spec
+        return bool(
+            arc_collides(
+                self.costmap.cost,
+                spec.origin_x_m,
+                spec.origin_y_m,
+                spec.resolution_m,
+                pose.x_m,
+                pose.y_m,
+                pose.yaw_rad,
+                linear,
+                command.angular_radps,
+                horizon_s,
+                step_m,
+                self._cost_under(pose),
+            )
+        )

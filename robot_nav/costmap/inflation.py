@@ -97,6 +97,10 @@ class Costmap:
     spec: GridSpec
     cost: np.ndarray
     params: InflationParams
+    obstacle_distance_m: np.ndarray | None = None
+    """The distance transform the costs came from (cell centre to the nearest occupied
+    cell centre, metres), where known: lets a caller skip cost look-ups far from
+    obstacles."""
 
     def __post_init__(self) -> None:
         if self.cost.shape != self.spec.shape or self.cost.dtype != np.uint8:
@@ -110,6 +114,16 @@ class Costmap:
         if not self.spec.contains_cell(row, col):
             raise IndexError(f"cell (row {row}, col {col}) is outside the {self.spec.shape} costmap")
         return int(self.cost[row, col])
+
+    def cell_value(self, values: np.ndarray, x_m: float, y_m: float, outside: float) -> float:
+        """``values[row, col]`` of the cell containing (x_m, y_m) (an array of the grid's
+        shape, e.g. ``cost`` or ``obstacle_distance_m``), or ``outside`` off the grid."""
+        spec = self.spec
+        col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
+        row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
+        if 0 <= row < spec.rows and 0 <= col < spec.cols:
+            return float(values[row, col])
+        return outside
 
     def cost_at_world(self, x_m: float, y_m: float) -> int:
         """The cost of the cell containing world point (x_m, y_m).
@@ -153,4 +167,4 @@ def inflation_costmap(grid: InflatedGrid, params: InflationParams) -> Costmap:
     cost = inflation_cost(grid.clearance_m, params, grid.spec.resolution_m)
     cost[grid.classes == CellClass.OCCUPIED] = LETHAL
     cost[grid.classes == CellClass.UNKNOWN] = NO_INFORMATION
-    return Costmap(grid.spec, cost, params)
+    return Costmap(grid.spec, cost, params, grid.clearance_m)

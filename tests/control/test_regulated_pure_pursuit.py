@@ -17,6 +17,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from robot_nav.control import RegulatedPurePursuitController, RegulatedPurePursuitParams, VelocityCommand
 from robot_nav.control.regulated_pure_pursuit import (
@@ -838,3 +840,47 @@ def test_inconsistent_pairs_name_both_keys() -> None:
         RegulatedPurePursuitParams(rotate_to_heading_done_angle_rad=1.0, rotate_to_heading_min_angle_rad=0.5)
     # zero is fine where it only switches a regulation off
     RegulatedPurePursuitParams(approach_velocity_scaling_dist_m=0.0, cost_scaling_dist_m=0.0)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    x_m=st.floats(-0.2, 1.2),
+    y_m=st.floats(-0.2, 1.2),
+    yaw_rad=st.floats(-math.pi, math.pi),
+    linear_mps=st.floats(-1.0, 1.0),
+    angular_radps=st.sampled_from([0.0, 1e-12]) | st.floats(-2.0, 2.0),
+    horizon_s=st.floats(0.05, 2.0),
+    current_cost=st.sampled_from([0, 131, INSCRIBED, LETHAL, 255]),
+)
+def test_compiled_arc_check_equals_the_numpy_functions(
+    x_m: float,
+    y_m: float,
+    yaw_rad: float,
+    linear_mps: float,
+    angular_radps: float,
+    horizon_s: float,
+    current_cost: int,
+) -> None:
+    from robot_nav.control.regulated_pure_pursuit import arc_collides
+
+    costmap = _costmap(["....#....?"] * 3 + ["...#......"] * 7, resolution_m=0.1)
+    pose = Pose2D(x_m, y_m, yaw_rad)
+    expected = collision_imminent(
+        costmap, projected_poses(pose, linear_mps, angular_radps, horizon_s, 0.05), current_cost
+    )
+    spec = costmap.spec
+    compiled = arc_collides(
+        costmap.cost,
+        spec.origin_x_m,
+        spec.origin_y_m,
+        spec.resolution_m,
+        x_m,
+        y_m,
+        yaw_rad,
+        linear_mps,
+        angular_radps,
+        horizon_s,
+        0.05,
+        current_cost,
+    )
+    assert compiled == expected
