@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from robot_nav.cli_run import EXIT_FAILED, EXIT_OK
+from robot_nav.sweep import BACKENDS
 
 OUTPUT_FILES = ("results.jsonl", "summary.json", "summary.md", "trajectories.png", "outcomes.png")
 
@@ -31,7 +32,7 @@ def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
     sweep.add_argument("--tasks", type=int, default=None, help="task count (overrides tasks.count)")
     sweep.add_argument("--seed", type=int, default=None, help="task seed (overrides tasks.seed)")
     sweep.add_argument("--workers", type=int, default=None, help="worker processes (default: the cores)")
-    sweep.add_argument("--backend", choices=("local", "ray"), default="local", help="where tasks run")
+    sweep.add_argument("--backend", choices=BACKENDS, default="local", help="where tasks run")
     sweep.add_argument("--ray-address", default=None, help="a Ray cluster to join (--backend ray)")
     sweep.add_argument(
         "--out",

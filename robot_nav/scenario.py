@@ -214,7 +214,7 @@ def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool, int
     defaults = EpisodeSettings()
     doc = reader.mapping(raw, "planner", set().union(*PLANNER_KEYS.values()))
     method = doc.get("method", defaults.planner.method)
-    if method not in planner_names():
+    if not isinstance(method, str) or method not in planner_names():
         raise reader.fail(
             "planner.method", f"unknown method {method!r}; choose one of {', '.join(planner_names())}"
         )
@@ -225,7 +225,7 @@ def _planner(reader: DocumentReader, raw: Any) -> tuple[PlannerConfig, bool, int
                 f"planner.{key}", f"does not apply to method {method}; it takes {', '.join(sorted(allowed))}"
             )
     heuristic = doc.get("heuristic")
-    if heuristic is not None and heuristic not in HEURISTIC_KINDS:
+    if heuristic is not None and (not isinstance(heuristic, str) or heuristic not in HEURISTIC_KINDS):
         raise reader.fail(
             "planner.heuristic",
             f"unknown heuristic {heuristic!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}",
@@ -278,7 +278,7 @@ def _params(
 def _controller(reader: DocumentReader, raw: Any) -> tuple[ControllerConfig, float]:
     defaults = EpisodeSettings()
     kind = (raw or {}).get("type", defaults.controller.type) if isinstance(raw, dict) else None
-    if kind is not None and kind not in controller_names():
+    if kind is not None and (not isinstance(kind, str) or kind not in controller_names()):
         raise reader.fail(
             "controller.type", f"unknown controller {kind!r}; choose one of {', '.join(controller_names())}"
         )

@@ -59,6 +59,8 @@ def test_defaults_and_relative_paths(tmp_path: Path) -> None:
         ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {cost_weight: -1}\n", "planner"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {shortcut_max_cost: 300}\n", "planner.shortcut_max_cost"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {type: dwa}\n", "controller.type"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {heuristic: [octile]}\n", "planner.heuristic"),
+        ("start: [1, 2, 0]\ngoal: [3, 4]\nplanner: {method: [astar]}\n", "planner.method"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {max_speed: 1.0}\n", "controller.max_speed"),
         (
             "start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {use_collision_detection: 1}\n",

@@ -64,6 +64,9 @@ class PurePursuitParams:
         "approach_distance": "approach_distance_m",
         "rotate_threshold": "rotate_threshold_rad",
         "corner_angle": "corner_angle_rad",
+        "min_approach_speed": "min_approach_speed_mps",
+        "rotate_gain": "rotate_gain",
+        "min_corner_lookahead": "min_corner_lookahead_m",
     }
     """Scenario key -> field."""
 
@@ -100,10 +103,19 @@ def project_onto_path(
     """The segment index and fraction (0..1) of the point of ``points[first_segment :
     last_vertex + 1]`` (to the end by default) nearest to (x, y). Ties go to the earliest
     segment."""
-    coords = np.asarray(points, dtype=np.float64)
+    coords = _path_array(points)
+    if not 0 <= first_segment < len(coords) - 1:
+        raise ParameterError(f"first_segment {first_segment} is not a segment of a {len(coords)}-point path")
     end = len(coords) - 1 if last_vertex is None else min(last_vertex, len(coords) - 1)
     segment, fraction = _project(coords, x_m, y_m, first_segment, end)
     return int(segment), float(fraction)
+
+
+def _path_array(points: np.ndarray | list[list[float]]) -> np.ndarray:
+    coords = np.asarray(points, dtype=np.float64)
+    if coords.ndim != 2 or coords.shape[1] != 2 or len(coords) < 2:
+        raise ParameterError(f"a path needs (N >= 2, 2) points, got shape {coords.shape}")
+    return coords
 
 
 @numba.njit(cache=True)
@@ -133,7 +145,9 @@ def lookahead_point(
 ) -> np.ndarray:
     """The first point on the path after the projection (segment, fraction) that lies
     ``lookahead_m`` from (x, y); the path's end if the whole rest is closer."""
-    coords = np.asarray(points, dtype=np.float64)
+    coords = _path_array(points)
+    if not 0 <= segment < len(coords) - 1:
+        raise ParameterError(f"segment {segment} is not a segment of a {len(coords)}-point path")
     point_x, point_y = _lookahead(coords, segment, fraction, x_m, y_m, lookahead_m)
     return np.array([point_x, point_y])
 

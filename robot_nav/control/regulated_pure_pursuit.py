@@ -44,7 +44,7 @@ COLLISION_AHEAD = "collision ahead"
 class RegulatedPurePursuitParams:
     """Parameters, with Nav2's names (and units in the field names).
 
-    Defaults suit the bundled 0.17 m robot at 0.5 m/s. ``KEYS`` maps each scenario key
+    Defaults suit the bundled robot (footprint radius 0.19 m) at 0.5 m/s. ``KEYS`` maps each scenario key
     (Nav2's parameter name) to its field.
     """
 
@@ -352,6 +352,7 @@ class RegulatedPurePursuitController:
             )
         self.params = params
         self.costmap = costmap
+        self._has_unknown = costmap is not None and bool(np.any(costmap.cost == NO_INFORMATION))
         self.stop_reason: str | None = None
         self.set_path(np.zeros((1, 2)))
         self.reset()
@@ -487,11 +488,17 @@ class RegulatedPurePursuitController:
         points fall in), so the projection need not be looked up."""
         assert self.costmap is not None
         distances = self.costmap.obstacle_distance_m
-        if distances is None:
-            return False
+        if distances is None or self._has_unknown:
+            return False  # the distance transform does not see unknown cells
+        spec = self.costmap.spec
+        slack_m = 1.5 * spec.resolution_m
+        reach_m = distance_m + slack_m
+        inside = (
+            spec.origin_x_m + reach_m <= pose.x_m <= spec.origin_x_m + spec.width_m - reach_m
+            and spec.origin_y_m + reach_m <= pose.y_m <= spec.origin_y_m + spec.height_m - reach_m
+        )
         here_m = self.costmap.cell_value(distances, pose.x_m, pose.y_m, 0.0)
-        slack_m = 1.5 * self.costmap.spec.resolution_m
-        return here_m - distance_m > self.costmap.params.inscribed_radius_m + slack_m
+        return inside and here_m - distance_m > self.costmap.params.inscribed_radius_m + slack_m
 
     def _collision_ahead(self, pose: Pose2D, command: VelocityCommand, carrot_m: float) -> bool:
         """Nav2's check: the motion projected for ``max_allowed_time_to_collision_up_to_carrot``

@@ -51,17 +51,16 @@ class InflationParams:
     obstacle. ``cost_scaling_factor``: how fast the cost decays beyond the inscribed
     radius, per metre.
 
-    Defaults, chosen for the bundled robot (footprint radius 0.17 m, planning grid
-    inflated by 0.17 + 0.1 m margin = 0.27 m) and its scenes (0.8-0.9 m doorways):
-    ``inflation_radius_m = 0.6`` and ``cost_scaling_factor = 5.0``, instead of Nav2's
-    0.55 m and 10.0. Every cell the planner may enter is more than 0.27 m from an
-    obstacle, i.e. more than 0.10 m outside the inscribed radius; with Nav2's factor 10 the
-    cost there has already fallen to 92 and to 34 at 0.37 m, so it barely separates a
-    path hugging the inflated wall from one in the middle of a doorway (0.40-0.45 m from
-    each jamb). Factor 5 keeps a usable gradient over the whole band a planner can use:
-    152 at 0.27 m, 79 at 0.40 m, 48 at 0.50 m, 29 at 0.60 m; a 0.6 m radius covers the
-    centre line of every doorway and leaves wide rooms and corridors at cost 0, so paths
-    there stay as short as without the costmap.
+    Defaults, chosen for the bundled robot and its scenes (0.8-0.9 m doorways): the
+    world uses an inscribed radius of the footprint radius (0.19 m) plus one cell, 0.24 m,
+    and the planner may only enter cells more than 0.29 m (footprint + 0.1 m margin) from
+    an obstacle. ``inflation_radius_m = 0.6`` and ``cost_scaling_factor = 5.0``, instead of
+    Nav2's 0.55 m and 10.0: with factor 10 the cost is already down to 152 at 0.29 m and
+    to 38 at 0.43 m, so it barely separates a path hugging the inflated wall from one in
+    the middle of a doorway (0.40-0.45 m from each jamb); factor 5 keeps a gradient over
+    the whole band a planner can use (196 at 0.29 m, 114 at 0.40 m, 69 at 0.50 m, 42 at
+    0.60 m), and a 0.6 m radius covers the centre line of every doorway while leaving wide
+    rooms and corridors at cost 0, so paths there stay as short as without the costmap.
 
     Raises ParameterError when a value is negative or not finite, or when the inflation
     radius is smaller than the inscribed radius.

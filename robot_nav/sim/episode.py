@@ -189,7 +189,7 @@ class _Driver:
         self.stops: list[ControllerStop] = []
         timestep = float(scene.model.opt.timestep)
         self.steps_per_tick = episode.steps_per_tick
-        self.tick_s = self.steps_per_tick * timestep
+        self.tick_s = episode.world.tick_s
         self.max_steps = math.ceil(settings.time_limit_s / timestep - 1e-9)
         dof = int(scene.model.jnt_dofadr[int(scene.model.body_jntadr[scene.base_body_id])])
         self.free_dof = dof
@@ -323,6 +323,7 @@ def run_episode(
     ``time.perf_counter()`` reading) is when its wall time began, by default now."""
     wall_start = time.perf_counter() if wall_start is None else wall_start
     scenario = episode.scenario
+    episode.world.reset(scenario.start)  # the world may have run another episode since
     driver = _Driver(episode, observers)
     if episode.route is None:
         outcome = "no_path"

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 
 from robot_nav.costmap import Costmap, inflation_costmap
-from robot_nav.errors import SceneError
+from robot_nav.errors import ParameterError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
@@ -83,7 +83,8 @@ class World:
 def build_world(settings: WorldSettings) -> World:
     """Compose, compile, rasterise and inflate a scene with its robot.
 
-    Raises SceneError for a bad scene or robot, or when the robot's
+    Raises ParameterError for a costmap inflation radius below the robot's inscribed
+    radius, SceneError for a bad scene or robot, or when the robot's
     base has no free joint (a world resets its pose through that joint).
     """
     begin = time.perf_counter()
@@ -108,7 +109,14 @@ def build_world(settings: WorldSettings) -> World:
     # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
     # (centre distances at which the footprint may touch) is the footprint plus one cell
     inscribed_radius_m = robot.footprint_radius_m + settings.grid.resolution_m
-    costmap = inflation_costmap(grid, settings.costmap.params(inscribed_radius_m))
+    try:
+        inflation = settings.costmap.params(inscribed_radius_m)
+    except ParameterError:
+        raise ParameterError(
+            f"key 'costmap.inflation_radius': must be at least the robot's inscribed radius "
+            f"{inscribed_radius_m:.3f} m (footprint {robot.footprint_radius_m:.3f} m plus one cell)"
+        ) from None
+    costmap = inflation_costmap(grid, inflation)
     timestep = float(model.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (settings.control_rate_hz * timestep)))
     guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)

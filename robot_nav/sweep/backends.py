@@ -17,9 +17,8 @@ from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
 from robot_nav.sim.world import World
+from robot_nav.sweep import BACKENDS
 from robot_nav.sweep.worker import TaskRequest, TaskRunner, run_in_worker
-
-BACKENDS = ("local", "ray")
 
 
 class Backend(Protocol):
@@ -142,7 +141,13 @@ class RayBackend(_Closing):
         try:
             while pending:
                 done, pending = ray.wait(pending, num_returns=1)
-                yield ray.get(done[0])
+                try:
+                    row = ray.get(done[0])
+                except ray.exceptions.RayTaskError as exc:
+                    if isinstance(exc.cause, RobotNavError):
+                        raise exc.cause from None  # one line, as from the other backends
+                    raise
+                yield row
         finally:
             for ref in pending:
                 ray.cancel(ref)

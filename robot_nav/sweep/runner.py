@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from robot_nav.errors import ScenarioError
+from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.render.video import VideoSpec
 from robot_nav.sim.world import World, build_world
 from robot_nav.sweep.backends import Backend
@@ -58,11 +58,16 @@ def _same_task(row: dict[str, Any], task: Task) -> bool:
     return row.get("start") == start and row.get("goal") == list(task.goal_xy_m)
 
 
-def read_finished(path: Path, tasks: Sequence[Task]) -> dict[int, dict[str, Any]]:
-    """The rows already in a results file, by task, for ``--resume``.
+_ROW_KEYS = ("task", "start", "goal", "outcome", "config", "spl", "collisions")
+
+
+def read_finished(path: Path, tasks: Sequence[Task], config: str) -> dict[int, dict[str, Any]]:
+    """The rows already in a results file, by task, for ``--resume`` (tasks beyond this
+    sweep's count included: they are kept in the file, not counted).
 
     A last line cut short by a crash is ignored. Raises ScenarioError when a row does
-    not belong to this sweep (another seed, scene or task recipe).
+    not belong to this sweep: another seed, scene or task recipe, or other settings
+    (``config``, the fingerprint of the world and episode settings).
     """
     if not path.is_file():
         return {}
@@ -79,12 +84,15 @@ def read_finished(path: Path, tasks: Sequence[Task]) -> dict[int, dict[str, Any]
             raise ScenarioError(
                 f"{path}: line {number} is not JSON; remove the file or drop --resume"
             ) from None
-        index = row.get("task")
-        if not isinstance(index, int) or index < 0:
-            raise ScenarioError(f"{path}: line {number} has no task number; remove the file or drop --resume")
-        if index >= len(tasks):
-            continue
-        if not _same_task(row, tasks[index]):
+        index = row.get("task") if isinstance(row, dict) else None
+        if not isinstance(index, int) or index < 0 or any(key not in row for key in _ROW_KEYS):
+            raise ScenarioError(f"{path}: line {number} is not a sweep row; remove the file or drop --resume")
+        if row["config"] != config:
+            raise ScenarioError(
+                f"{path}: task {index} ran with other settings (the sweep file changed); "
+                "remove the folder or drop --resume"
+            )
+        if index < len(tasks) and not _same_task(row, tasks[index]):
             raise ScenarioError(
                 f"{path}: task {index} was drawn differently (another seed, scene or tasks recipe); "
                 "remove the folder or drop --resume"
@@ -146,10 +154,14 @@ def run_sweep(
     """
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
-    world = build_world(sweep.world)
+    try:
+        world = build_world(sweep.world)
+    except ParameterError as exc:
+        raise ScenarioError(f"{sweep.source or sweep.name}: {exc}") from None
     tasks = sample_tasks(sweep, world)
     results_path = folder / RESULTS_FILE
-    finished = read_finished(results_path, tasks) if resume else {}
+    config = sweep.fingerprint()
+    finished = read_finished(results_path, tasks, config) if resume else {}
     _write_sorted(results_path, [finished[i] for i in sorted(finished)])
     requests = [
         TaskRequest(
@@ -161,9 +173,9 @@ def run_sweep(
         for task in tasks
         if task.index not in finished
     ]
-    reached = sum(row["outcome"] == "reached" for row in finished.values())
+    reached = sum(row["outcome"] == "reached" for i, row in finished.items() if i < len(tasks))
     if progress is not None:
-        progress(len(finished), len(tasks), reached)
+        progress(sum(i < len(tasks) for i in finished), len(tasks), reached)
     begin = time.perf_counter()
     with results_path.open("a") as handle:
         for row in backend.run(requests, world):
@@ -172,10 +184,10 @@ def run_sweep(
             finished[row["task"]] = row
             reached += row["outcome"] == "reached"
             if progress is not None:
-                progress(len(finished), len(tasks), reached)
+                progress(sum(i < len(tasks) for i in finished), len(tasks), reached)
     wall_time_s = time.perf_counter() - begin
-    rows = [finished[i] for i in sorted(finished)]
-    _write_sorted(results_path, rows)
+    _write_sorted(results_path, [finished[i] for i in sorted(finished)])
+    rows = [finished[i] for i in sorted(finished) if i < len(tasks)]
     summary = summarise(sweep, rows, backend, wall_time_s, len(requests))
     write_reports(sweep, world, rows, summary, folder)
     return SweepRun(sweep, folder, rows, summary)

@@ -6,7 +6,7 @@ recipe for drawing random start/goal pairs, and an optional verdict over all of 
     name: office_random
     scene: ../assets/scenes/office.xml
     tasks: {count: 200, seed: 1, min_distance: 3.0, clearance: 0.3}  # metres
-    controller: {max_speed: 0.5}
+    controller: {desired_linear_vel: 0.5}
     limits: {time: 120}
     expect: {min_success: 0.99, max_collisions: 0}                  # optional
 
@@ -15,7 +15,7 @@ Every other key is a scenario key, validated by the same code with the same defa
 
 from __future__ import annotations
 
-import math
+import hashlib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -103,6 +103,11 @@ class Sweep:
         )
         return replace(self, tasks=tasks)
 
+    def fingerprint(self) -> str:
+        """A short digest of the world and episode settings: rows of one sweep file share
+        it, so ``--resume`` can tell rows run with other settings."""
+        return hashlib.sha256(repr((self.world, self.episode)).encode()).hexdigest()[:16]
+
     def task_name(self, index: int) -> str:
         """The scenario name of task ``index`` (its result and video file names)."""
         return f"{self.name}-{index:04d}"
@@ -164,15 +169,10 @@ def sweep_from_dict(doc: Any, source: Path | None = None) -> Sweep:
     doc = reader.mapping(doc, "", SHARED_KEYS | {"name", "tasks", "expect"})
     name = read_name(reader, doc, source, "sweep")
     tasks = _tasks(reader, doc.get("tasks"))
-    if tasks.min_distance_m < 0 or tasks.clearance_m < 0 or not math.isfinite(tasks.min_distance_m):
+    if tasks.min_distance_m < 0 or tasks.clearance_m < 0:
         raise reader.fail("tasks", "min_distance and clearance must be >= 0 metres")
     world, episode = read_settings(reader, doc)
     return Sweep(name, source, world, tasks, episode, _expect(reader, doc.get("expect")))
-
-
-def is_sweep_document(doc: Any) -> bool:
-    """True for a parsed YAML document that is a sweep (it has ``tasks``)."""
-    return isinstance(doc, dict) and "tasks" in doc
 
 
 def load_sweep(path: str | Path) -> Sweep:

@@ -102,6 +102,7 @@ def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | No
     return {
         "task": task.index,
         "seed": sweep.tasks.seed,
+        "config": sweep.fingerprint(),
         "scenario": result.scenario,
         "start": [task.start.x_m, task.start.y_m, task.start.yaw_rad],
         "goal": list(task.goal_xy_m),

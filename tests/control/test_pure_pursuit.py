@@ -111,3 +111,12 @@ def test_bad_parameters_raise() -> None:
         PurePursuitParams(max_speed_mps=0.0)
     with pytest.raises(ParameterError, match="min_lookahead_m"):
         PurePursuitParams(min_lookahead_m=1.0, max_lookahead_m=0.5)
+
+
+def test_path_helpers_reject_segments_outside_the_path() -> None:
+    with pytest.raises(ParameterError, match="segment 5"):
+        lookahead_point(L_PATH, 5, 0.0, 0.0, 0.0, 0.5)
+    with pytest.raises(ParameterError, match="N >= 2"):
+        lookahead_point(np.array([[0.0, 0.0]]), 0, 0.0, 0.0, 0.0, 0.5)
+    with pytest.raises(ParameterError, match="first_segment 2"):
+        project_onto_path(L_PATH, 0.0, 0.0, first_segment=2)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import sys
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -211,3 +212,24 @@ def test_ray_missing_or_bad_workers_is_one_line(
     assert "pip install -e '.[ray]'" in capsys.readouterr().err
     assert main(["sweep", str(room_sweep), "--workers", "0", "--out", str(tmp_path)]) == 2
     assert "--workers must be at least 1" in capsys.readouterr().err
+
+
+def test_resume_keeps_rows_beyond_the_count_and_refuses_other_settings(
+    room_sweep: Path, tmp_path: Path
+) -> None:
+    sweep = load_sweep(room_sweep)
+    backend = LocalBackend(1)
+    full = run_sweep(sweep, tmp_path, backend)
+    fewer = run_sweep(sweep.with_overrides(count=2), tmp_path, backend, resume=True)
+    assert fewer.summary["episodes_run"] == 0 and [r["task"] for r in fewer.rows] == [0, 1]
+    kept = [json.loads(line)["task"] for line in (tmp_path / "results.jsonl").read_text().splitlines()]
+    assert kept == [row["task"] for row in full.rows]  # tasks 2 and 3 are still in the file
+    slower = replace(sweep, episode=replace(sweep.episode, time_limit_s=5.0))
+    with pytest.raises(ScenarioError, match="other settings"):
+        run_sweep(slower, tmp_path, backend, resume=True)
+
+
+def test_too_small_inflation_radius_names_the_file_and_key(tmp_path: Path) -> None:
+    path = write_room_sweep(tmp_path, "costmap: {inflation_radius: 0.1}\n", name="tight")
+    with pytest.raises(ScenarioError, match=r"tight\.yaml: key 'costmap\.inflation_radius'"):
+        run_sweep(load_sweep(path), tmp_path / "out", LocalBackend(1))
