@@ -89,10 +89,11 @@ def main() -> int:
             lines.append(_line(f"{sweep.name}: first slice", old, common))
             lines.append(_line(f"{sweep.name}: reference", new, common))
             ratio = statistics.mean(_arrivals(new, common)) / statistics.mean(_arrivals(old, common))
+            ratio_all = statistics.mean(_arrivals(new)) / statistics.mean(_arrivals(old))
             notes.append(
                 f"- {sweep.name}: mean arrival over the {len(common)} tasks both reached is "
-                f"{ratio:.3f}x the first slice's; SPL {old.summary['spl_mean']:.3f} -> "
-                f"{new.summary['spl_mean']:.3f}."
+                f"{ratio:.3f}x the first slice's ({ratio_all:.3f}x over every reached task); SPL "
+                f"{old.summary['spl_mean']:.3f} -> {new.summary['spl_mean']:.3f}."
             )
             for row in new.rows:
                 if row["outcome"] != "reached":

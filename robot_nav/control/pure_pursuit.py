@@ -268,7 +268,6 @@ class PurePursuitController:
         if len(points) == 1:
             points = np.vstack([points, points])
         self._points = points
-        self._coords = points.tolist()
         self._angles = turn_angles(points)
         self._segment = 0
 
@@ -286,8 +285,8 @@ class PurePursuitController:
             self.params,
         )
         target = lookahead_point(self._points, self._segment, fraction, pose.x_m, pose.y_m, lookahead)
-        goal = self._coords[-1]
-        return target, math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
+        goal_x, goal_y = self._points[-1]
+        return target, math.hypot(goal_x - pose.x_m, goal_y - pose.y_m)
 
     def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:
         """The rate-limited command for the next ``dt_s`` seconds (the limits apply to

@@ -338,6 +338,15 @@ def remaining_length(cumulative_m: np.ndarray, segment: int, fraction: float) ->
     return float(cumulative_m[-1] - at)
 
 
+@dataclass(frozen=True)
+class _Regulation:
+    """What the speed regulation needs that does not depend on the carrot: the obstacle
+    distance the cost under the robot stands for and the remaining path length."""
+
+    obstacle_m: float
+    remaining_m: float
+
+
 class RegulatedPurePursuitController:
     """Regulated pure pursuit on a costmap. See the module docstring."""
 
@@ -362,7 +371,6 @@ class RegulatedPurePursuitController:
         heading (until within ``rotate_to_heading_done_angle``) before driving off."""
         self._rotating = self.params.use_rotate_to_heading
         self._last_error_rad = 0.0
-        self._candidate_error_rad = 0.0
         self.stop_reason = None
 
     def set_path(self, path_points_m: np.ndarray) -> None:
@@ -409,11 +417,20 @@ class RegulatedPurePursuitController:
             if params.use_collision_detection
             else (lookahead_m,)
         )
+        cost_here = self._cost_under(pose) if self.costmap is not None else 0
+        regulation = _Regulation(
+            obstacle_distance_from_cost(cost_here, self.costmap) if self.costmap is not None else math.inf,
+            remaining_length(self._cumulative, segment, fraction),
+        )
         for distance_m in tries:
-            command, rotating, carrot_m = self._pursue(pose, measured, dt_s, segment, fraction, distance_m)
-            if not params.use_collision_detection or not self._collision_ahead(pose, command, carrot_m):
+            command, rotating, carrot_m, error_rad = self._pursue(
+                pose, measured, dt_s, segment, fraction, distance_m, regulation
+            )
+            if not params.use_collision_detection or not self._collision_ahead(
+                pose, command, carrot_m, cost_here
+            ):
                 self._rotating = rotating
-                self._last_error_rad = self._candidate_error_rad
+                self._last_error_rad = error_rad
                 self.stop_reason = None
                 return command
         # every arc meets an obstacle: stop driving and turn in place (which sweeps
@@ -442,9 +459,10 @@ class RegulatedPurePursuitController:
         segment: int,
         fraction: float,
         lookahead_m: float,
-    ) -> tuple[VelocityCommand, bool, float]:
+        regulation: _Regulation,
+    ) -> tuple[VelocityCommand, bool, float, float]:
         """The rate-limited command towards the carrot ``lookahead_m`` ahead, whether it
-        turns in place, and the carrot's distance."""
+        turns in place, the carrot's distance and the heading error to it."""
         params = self.params
         carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
         local_x, local_y = to_robot_frame(pose, carrot)
@@ -456,11 +474,7 @@ class RegulatedPurePursuitController:
             linear, angular = 0.0, rotation_speed(heading_error, params)
         else:
             kappa = curvature(local_x, local_y)
-            obstacle_m = math.inf
-            if self.costmap is not None:
-                obstacle_m = obstacle_distance_from_cost(self._cost_under(pose), self.costmap)
-            remaining = remaining_length(self._cumulative, segment, fraction)
-            linear = regulated_linear_speed(kappa, obstacle_m, remaining, params)
+            linear = regulated_linear_speed(kappa, regulation.obstacle_m, regulation.remaining_m, params)
             angular = linear * kappa
             if abs(angular) > params.max_angular_vel_radps:
                 scale = params.max_angular_vel_radps / abs(angular)
@@ -475,8 +489,7 @@ class RegulatedPurePursuitController:
             params.max_angular_accel_radps2,
             dt_s,
         )
-        self._candidate_error_rad = heading_error
-        return VelocityCommand(float(linear), float(angular)), rotating, carrot_m
+        return VelocityCommand(float(linear), float(angular)), rotating, carrot_m, heading_error
 
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
@@ -500,7 +513,9 @@ class RegulatedPurePursuitController:
         here_m = self.costmap.cell_value(distances, pose.x_m, pose.y_m, 0.0)
         return inside and here_m - distance_m > self.costmap.params.inscribed_radius_m + slack_m
 
-    def _collision_ahead(self, pose: Pose2D, command: VelocityCommand, carrot_m: float) -> bool:
+    def _collision_ahead(
+        self, pose: Pose2D, command: VelocityCommand, carrot_m: float, cost_here: int
+    ) -> bool:
         """Nav2's check: the motion projected for ``max_allowed_time_to_collision_up_to_carrot``
         seconds, but at least ``min_collision_check_dist`` metres (so a slow robot cannot
         creep towards an obstacle) and no farther than the carrot, meets a lethal or
@@ -530,6 +545,6 @@ class RegulatedPurePursuitController:
                 command.angular_radps,
                 horizon_s,
                 step_m,
-                self._cost_under(pose),
+                cost_here,
             )
         )

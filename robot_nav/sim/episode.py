@@ -48,8 +48,8 @@ from robot_nav.sim.world import World
 
 @dataclass(frozen=True, eq=False)
 class Episode:
-    """A world reset to a scenario's start, with the plan: everything before the first
-    step of one episode. The properties read through to the world."""
+    """A scenario's episode in a world, with its plan: everything before the first step.
+    The properties read through to the world."""
 
     world: World
     scenario: Scenario
@@ -118,7 +118,8 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
 
 
 def start_episode(world: World, scenario: Scenario) -> Episode:
-    """Reset ``world`` to the scenario's start pose and plan to its goal.
+    """Plan the scenario's episode in ``world`` (:func:`run_episode` resets the world to the
+    start pose before the first step).
 
     Raises ParameterError when the scenario asks for another world than ``world``, and
     ScenarioError for a start or goal off the map or inside an (inflated) obstacle. An
@@ -126,7 +127,6 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
     """
     if scenario.world != world.settings:
         raise ParameterError(f"scenario {scenario.name!r} needs world {scenario.world}, not {world.settings}")
-    world.reset(scenario.start)
     start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
     goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
     settings = scenario.episode
@@ -194,6 +194,8 @@ class _Driver:
         dof = int(scene.model.jnt_dofadr[int(scene.model.body_jntadr[scene.base_body_id])])
         self.free_dof = dof
         self.rows: list[tuple[float, ...]] = []
+        self.measured = VelocityCommand(0.0, 0.0)
+        """Body velocity at the last logged row (what the controller is given)."""
         self.arrival_time_s: float | None = None
         self.error: str | None = None
 
@@ -203,19 +205,18 @@ class _Driver:
         pose = _pose(self.episode) if pose is None else pose
         velocity = data.qvel[self.free_dof : self.free_dof + 6]
         forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
+        self.measured = VelocityCommand(float(forward), float(velocity[5]))
+        measured = self.measured
         self.rows.append(
-            (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, float(forward), float(velocity[5]))
+            (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, measured.linear_mps, measured.angular_radps)
         )
         return pose
 
     def _command(self, pose: Pose2D) -> VelocityCommand:
-        """Ask the controller, with the measured body velocity; log the start of each
-        stop it makes for a known obstacle."""
+        """Ask the controller, with the body velocity measured when ``pose`` was logged;
+        log the start of each stop it makes for a known obstacle."""
         data = self.episode.data
-        velocity = data.qvel[self.free_dof : self.free_dof + 6]
-        forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
-        measured = VelocityCommand(float(forward), float(velocity[5]))
-        command = self.controller.command(pose, measured, self.tick_s)
+        command = self.controller.command(pose, self.measured, self.tick_s)
         reason = self.controller.stop_reason
         if reason is not None and (not self.stops or self.stops[-1].ended):
             self.stops.append(ControllerStop(float(data.time), pose.x_m, pose.y_m, reason))
@@ -323,7 +324,7 @@ def run_episode(
     ``time.perf_counter()`` reading) is when its wall time began, by default now."""
     wall_start = time.perf_counter() if wall_start is None else wall_start
     scenario = episode.scenario
-    episode.world.reset(scenario.start)  # the world may have run another episode since
+    episode.world.reset(scenario.start)
     driver = _Driver(episode, observers)
     if episode.route is None:
         outcome = "no_path"
