@@ -13,6 +13,10 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
               cost_weight: 3.0, smooth: true, shortcut_max_cost: 100}
     smoother: {min_turn_radius: 0.4, max_turn_radius: 1.5}  # or {enabled: false}
     controller: {type: regulated_pure_pursuit, desired_linear_vel: 0.5, goal_tolerance: 0.15}
+    navigation: {mode: replanning, replan_rate: 1.0, max_recoveries: 6}  # or {mode: static}
+    sensors: {lidar: {rays: 360, fov: 6.283, range_min: 0.12, range_max: 12.0, rate: 10,
+                      noise_std: 0.01, seed: 0, site: lidar}}  # or {lidar: {enabled: false}}
+    unmapped: {count: 5, size: [0.3, 0.6], seed: 3}  # boxes left off the map
     limits: {time: 120, control_rate: 20}  # sim seconds, Hz
     stop_on_collision: true
     expect: reached                       # reached | collision | timeout | no_path
@@ -39,11 +43,14 @@ import yaml
 
 from robot_nav.control.registry import ControllerConfig, controller_entry, controller_names
 from robot_nav.costmap import InflationParams
+from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.errors import ParameterError, ScenarioError, UnknownName
 from robot_nav.geometry import Pose2D
+from robot_nav.navigation.params import MODES, NavigationParams
 from robot_nav.planning.heuristics import HEURISTIC_KINDS
 from robot_nav.planning.registry import PlannerConfig, make_planner, planner_names
 from robot_nav.planning.smoothing import SmootherParams
+from robot_nav.sensors.lidar import LidarParams
 
 DEFAULT_COST_WEIGHT = 3.0
 """Scenario default of ``planner.cost_weight``: a step through a cell of cost 252 costs
@@ -66,13 +73,25 @@ class GridSettings:
 
 
 @dataclass(frozen=True)
+class UnmappedSettings:
+    """Boxes scattered in free space and left off the map (geom group 3): ``count`` boxes
+    whose sides and height are drawn uniformly from ``size_m`` (metres), placed from a
+    generator seeded with ``seed``."""
+
+    count: int
+    size_m: tuple[float, float] = (0.3, 0.6)
+    seed: int = 0
+
+
+@dataclass(frozen=True)
 class CostmapSettings:
-    """The costmap's inflation, in Nav2's names; None takes
-    :class:`~robot_nav.costmap.InflationParams`' default. The inscribed radius is the
-    robot's footprint radius."""
+    """The costmap's inflation, in Nav2's names (None takes
+    :class:`~robot_nav.costmap.InflationParams`' default; the inscribed radius comes from
+    the robot), and the live costmap's obstacle layer."""
 
     inflation_radius_m: float | None = None
     cost_scaling_factor: float | None = None
+    obstacle_layer: ObstacleLayerParams = field(default_factory=ObstacleLayerParams)
 
     KEYS: ClassVar[dict[str, str]] = {
         "inflation_radius": "inflation_radius_m",
@@ -97,6 +116,8 @@ class WorldSettings:
     grid: GridSettings = field(default_factory=GridSettings)
     costmap: CostmapSettings = field(default_factory=CostmapSettings)
     control_rate_hz: float = 20.0
+    lidar: LidarParams = field(default_factory=LidarParams)
+    unmapped: UnmappedSettings | None = None
 
 
 @dataclass(frozen=True)
@@ -117,6 +138,7 @@ class EpisodeSettings:
     goal_tolerance_m: float = 0.15
     time_limit_s: float = 120.0
     stop_on_collision: bool = True
+    navigation: NavigationParams = field(default_factory=NavigationParams)
 
 
 @dataclass(frozen=True)
@@ -146,6 +168,9 @@ _TOP_KEYS = {
     "controller",
     "limits",
     "stop_on_collision",
+    "navigation",
+    "sensors",
+    "unmapped",
     "expect",
 }
 _GRID_KEYS = {"resolution": "resolution_m", "margin": "margin_m", "border": "border_m"}
@@ -294,12 +319,16 @@ def _controller(reader: DocumentReader, raw: Any) -> tuple[ControllerConfig, flo
 
 
 def _costmap(reader: DocumentReader, raw: Any) -> CostmapSettings:
-    doc = reader.mapping(raw, "costmap", CostmapSettings.KEYS)
-    values = {}
+    doc = reader.mapping(raw, "costmap", {**CostmapSettings.KEYS, **ObstacleLayerParams.KEYS})
+    values: dict[str, Any] = {}
     for key, value in doc.items():
+        if key not in CostmapSettings.KEYS:
+            continue
         values[CostmapSettings.KEYS[key]] = reader.number(value, f"costmap.{key}", positive=False)
         if values[CostmapSettings.KEYS[key]] < 0:
             raise reader.fail(f"costmap.{key}", f"must be >= 0, got {value}")
+    layer = {key: value for key, value in doc.items() if key in ObstacleLayerParams.KEYS}
+    values["obstacle_layer"] = _params(reader, layer, "costmap", ObstacleLayerParams, set())
     settings = CostmapSettings(**values)
     try:
         settings.params(inscribed_radius_m=0.0)
@@ -316,6 +345,68 @@ def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
     if not doc and default is None:
         return None
     return _params(reader, doc, "smoother", SmootherParams, {"enabled"})
+
+
+def _whole(reader: DocumentReader, value: Any, key: str, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+        raise reader.fail(key, f"expected a whole number >= {minimum}, got {value!r}")
+    return value
+
+
+def _lidar(reader: DocumentReader, raw: Any) -> LidarParams:
+    sensors = reader.mapping(raw, "sensors", {"lidar"})
+    doc = reader.mapping(sensors.get("lidar"), "sensors.lidar", LidarParams.KEYS)
+    values: dict[str, Any] = {}
+    for key, value in doc.items():
+        name, label = LidarParams.KEYS[key], f"sensors.lidar.{key}"
+        if key == "enabled":
+            values[name] = reader.boolean(value, label)
+        elif key == "site":
+            if not isinstance(value, str) or not value:
+                raise reader.fail(label, f"expected the name of a site on the robot, got {value!r}")
+            values[name] = value
+        elif key in ("rays", "seed"):
+            values[name] = _whole(reader, value, label, 1 if key == "rays" else 0)
+        else:
+            values[name] = reader.number(value, label, positive=key not in ("range_min", "noise_std"))
+    try:
+        return LidarParams(**values)
+    except ParameterError as exc:
+        raise reader.fail("sensors.lidar", str(exc)) from None
+
+
+def _navigation(reader: DocumentReader, raw: Any) -> NavigationParams:
+    doc = reader.mapping(raw, "navigation", {*NavigationParams.KEYS, "mode"})
+    mode = doc.get("mode", NavigationParams().mode)
+    if mode not in MODES:
+        raise reader.fail("navigation.mode", f"expected one of {', '.join(MODES)}, got {mode!r}")
+    values: dict[str, Any] = {"mode": mode}
+    for key, value in doc.items():
+        if key == "max_recoveries":
+            values[NavigationParams.KEYS[key]] = _whole(reader, value, "navigation.max_recoveries", 0)
+        elif key != "mode":
+            values[NavigationParams.KEYS[key]] = reader.number(value, f"navigation.{key}", positive=False)
+    try:
+        return NavigationParams(**values)
+    except ParameterError as exc:
+        raise reader.fail("navigation", str(exc)) from None
+
+
+def _unmapped(reader: DocumentReader, raw: Any) -> UnmappedSettings | None:
+    if raw is None:
+        return None
+    doc = reader.mapping(raw, "unmapped", {"count", "size", "seed"})
+    if "count" not in doc:
+        raise reader.fail("unmapped.count", "missing; say how many boxes to scatter")
+    count = _whole(reader, doc["count"], "unmapped.count", 0)
+    size = UnmappedSettings(count).size_m
+    if "size" in doc:
+        low, high = reader.vector(doc["size"], "unmapped.size", 2, "smallest, largest side in metres")
+        if not 0 < low <= high:
+            raise reader.fail("unmapped.size", f"expected 0 < smallest <= largest, got [{low}, {high}]")
+        size = (low, high)
+    seed = _whole(reader, doc["seed"], "unmapped.seed", 0) if "seed" in doc else UnmappedSettings(count).seed
+    return UnmappedSettings(count, size, seed)
 
 
 SHARED_KEYS = _TOP_KEYS - {"name", "start", "goal", "expect"}
@@ -347,6 +438,8 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
         control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")
         if "control_rate" in limits
         else world_defaults.control_rate_hz,
+        lidar=_lidar(reader, doc.get("sensors")),
+        unmapped=_unmapped(reader, doc.get("unmapped")),
     )
     episode = EpisodeSettings(
         planner=planner,
@@ -361,6 +454,7 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
         stop_on_collision=reader.boolean(doc["stop_on_collision"], "stop_on_collision")
         if "stop_on_collision" in doc
         else episode_defaults.stop_on_collision,
+        navigation=_navigation(reader, doc.get("navigation")),
     )
     return world, episode
 

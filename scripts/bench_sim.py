@@ -1,7 +1,9 @@
 """Simulation speed per scene: rasterisation time and the runner's real-time factor beside
-a bare mj_step loop on the same compiled model, in the same run.
+a bare mj_step loop on the same compiled model, in the same run; then the cost of sensing
+and replanning: the wall time of the same episodes in replanning and in static mode, and
+the lidar's cost per scan beside one bare mj_multiRay call.
 
-    python scripts/bench_sim.py [--repeats N] [--write]
+    python scripts/bench_sim.py [--repeats N] [--tasks N] [--write]
 """
 
 from __future__ import annotations
@@ -10,6 +12,7 @@ import argparse
 import statistics
 import sys
 import time
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -17,8 +20,11 @@ from _results import REPO_ROOT, machine_line, replace_section
 
 from robot_nav.grid.rasterize import HeightBand, RasterParams, rasterize_model
 from robot_nav.scenario import load_scenario
-from robot_nav.sim.episode import run_episode
+from robot_nav.sim.episode import run_episode, start_episode
 from robot_nav.sim.runner import prepare_run
+from robot_nav.sim.world import build_world
+from robot_nav.sweep.runner import sample_tasks
+from robot_nav.sweep.spec import load_sweep
 
 SCENARIOS = ["apartment_living_to_study", "office_west_to_meeting", "warehouse_aisle_to_dock"]
 
@@ -49,9 +55,137 @@ def _synthetic_scene(size_m: float = 20.0, objects: int = 400, seed: int = 0) ->
     return "<mujoco><compiler angle='radian'/><worldbody>" + "".join(parts) + "</worldbody></mujoco>"
 
 
+def _with_mode(scenario, mode: str):
+    navigation = replace(scenario.episode.navigation, mode=mode)
+    return replace(scenario, episode=replace(scenario.episode, navigation=navigation))
+
+
+def _mode_times(sweep_name: str, tasks: int, repeats: int) -> dict[str, list[float]]:
+    """Per task: the median over ``repeats`` of the replanning / static wall-time ratio
+    (the two modes run in turn), and each mode's wall and sim seconds."""
+    sweep = load_sweep(REPO_ROOT / "scenarios" / "sweeps" / f"{sweep_name}.yaml").with_overrides(count=tasks)
+    world = build_world(sweep.world)
+    figures: dict[str, list[float]] = {
+        "ratio": [],
+        "static_wall": [],
+        "replanning_wall": [],
+        "static_sim": [],
+        "replanning_sim": [],
+        "plans": [],
+        "scans": [],
+    }
+    for task in sample_tasks(sweep, world):
+        scenario = sweep.scenario(task)
+        ratios, walls = [], {"static": [], "replanning": []}
+        for repeat in range(repeats):
+            for mode in ("static", "replanning"):
+                begin = time.perf_counter()
+                result = run_episode(start_episode(world, _with_mode(scenario, mode)))
+                walls[mode].append(time.perf_counter() - begin)
+                if repeat == 0:  # every repeat drives the same episode
+                    figures[f"{mode}_sim"].append(result.sim_time_s)
+                    if mode == "replanning":
+                        figures["plans"].append(len(result.navigation.plans))
+                        figures["scans"].append(len(result.scans))
+            ratios.append(walls["replanning"][-1] / walls["static"][-1])
+        figures["ratio"].append(statistics.median(ratios))
+        figures["static_wall"].append(statistics.median(walls["static"]))
+        figures["replanning_wall"].append(statistics.median(walls["replanning"]))
+    return figures
+
+
+def _lidar_cost(repeats: int) -> tuple[float, float, float]:
+    """Median microseconds of one scan, one bare mj_multiRay call with the same rays, and
+    one live-costmap update with that scan, in the apartment with its hidden box in view."""
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml")
+    world = build_world(scenario.world)
+    world.reset(scenario.start)
+    lidar, model, data = world.lidar, world.scene.model, world.data
+    assert lidar is not None
+    rays = lidar.params.rays
+    directions = np.zeros((rays, 3))
+    geom_ids, distances = np.zeros(rays, np.int32), np.zeros(rays)
+    scan_us, bare_us, update_us = [], [], []
+    calls = 200
+    for _ in range(repeats):
+        begin = time.perf_counter()
+        for _ in range(calls):
+            scan = lidar.scan(data)
+        scan_us.append((time.perf_counter() - begin) / calls * 1e6)
+        directions[:, 0], directions[:, 1] = np.cos(scan.angles_rad), np.sin(scan.angles_rad)
+        flat = directions.ravel()
+        site = data.site_xpos[lidar.site_id]
+        begin = time.perf_counter()
+        for _ in range(calls):
+            mujoco.mj_multiRay(
+                model,
+                data,
+                site,
+                flat,
+                None,
+                1,
+                world.scene.base_body_id,
+                geom_ids,
+                distances,
+                None,
+                rays,
+                lidar.params.range_max_m,
+            )
+        bare_us.append((time.perf_counter() - begin) / calls * 1e6)
+        scans = [lidar.scan(data) for _ in range(calls)]
+        begin = time.perf_counter()
+        for one in scans:
+            world.live_costmap.update((one.x_m, one.y_m), one.angles_rad, one.ranges_m)
+        update_us.append((time.perf_counter() - begin) / calls * 1e6)
+    return statistics.median(scan_us), statistics.median(bare_us), statistics.median(update_us)
+
+
+def _sensing_lines(tasks: int, repeats: int) -> list[str]:
+    lines = [
+        "",
+        f"Sensing and replanning (`--tasks {tasks}`): the first {tasks} tasks of each bundled sweep, every "
+        f"episode run in replanning mode (10 Hz lidar, live costmap, 1 Hz replanning, recoveries) and in "
+        f"static mode in turn, {repeats} times; ratio = median over tasks of the per-task median of "
+        "replanning / static wall time. On the mapped sweeps both modes drive the same episode (nothing "
+        "unmapped is marked); on the clutter sweeps the static robot hits a box early, so the per-sim-second "
+        "cost is the figure to compare there.",
+        "",
+        "| sweep | tasks | replanning / static wall (median) | static ms per sim s | replanning ms per sim s "
+        "| plans per episode (mean) | scans per episode (mean) |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name in (
+        "apartment_random",
+        "office_random",
+        "warehouse_random",
+        "apartment_clutter",
+        "office_clutter",
+        "warehouse_clutter",
+    ):
+        figures = _mode_times(name, tasks, repeats)
+        static_rate = sum(figures["static_wall"]) / sum(figures["static_sim"]) * 1e3
+        replanning_rate = sum(figures["replanning_wall"]) / sum(figures["replanning_sim"]) * 1e3
+        lines.append(
+            f"| {name} | {len(figures['ratio'])} | {statistics.median(figures['ratio']):.2f}x | "
+            f"{static_rate:.1f} | {replanning_rate:.1f} | {statistics.mean(figures['plans']):.1f} | "
+            f"{statistics.mean(figures['scans']):.0f} |"
+        )
+        print(lines[-1], flush=True)
+    scan_us, bare_us, update_us = _lidar_cost(repeats)
+    lines += [
+        "",
+        f"Lidar (360 rays, 12 m, apartment): one scan {scan_us:.0f} us beside {bare_us:.0f} us for one bare "
+        f"`mj_multiRay` call with the same rays ({scan_us / bare_us:.2f}x); one live-costmap update with a scan "
+        f"(clearing, marking and re-inflation) {update_us:.0f} us (medians of {repeats} x 200 calls).",
+    ]
+    print(lines[-1])
+    return lines
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=9)
+    parser.add_argument("--tasks", type=int, default=20, help="tasks per sweep for the sensing figures")
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
     lines = [
@@ -96,6 +230,7 @@ def main() -> int:
         f"{statistics.median(times) * 1e3:.0f} ms (median).",
     ]
     print(lines[-1])
+    lines += _sensing_lines(args.tasks, max(1, args.repeats // 3))
     if args.write:
         replace_section("sim-speed", "\n".join(lines))
     return 0

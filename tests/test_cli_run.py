@@ -11,7 +11,7 @@ SCENE = REPO_ROOT / "assets" / "scenes" / "apartment_hidden_box.xml"
 
 def _write(folder: Path, name: str, body: str) -> Path:
     path = folder / name
-    path.write_text(f"scene: {SCENE}\n" + body)
+    path.write_text(f"scene: {SCENE}\nnavigation: {{mode: static}}\n" + body)
     return path
 
 

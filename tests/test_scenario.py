@@ -124,3 +124,36 @@ def test_bundled_scenarios_are_valid_and_cover_three_scenes() -> None:
     assert len(scenarios) >= 6
     assert {s.world.scene.stem.split("_")[0] for s in scenarios} >= {"apartment", "office", "warehouse"}
     assert any(s.expect == "collision" for s in scenarios)
+
+
+def test_unmapped_clutter_key(tmp_path: Path) -> None:
+    task = "start: [1, 2, 0]\ngoal: [3, 4]\n"
+    world = load_scenario(write(tmp_path, task + "unmapped: {count: 5, size: [0.3, 0.6], seed: 3}\n")).world
+    assert world.unmapped is not None
+    assert (world.unmapped.count, world.unmapped.size_m, world.unmapped.seed) == (5, (0.3, 0.6), 3)
+    defaults = load_scenario(write(tmp_path, task + "unmapped: {count: 2}\n")).world.unmapped
+    assert defaults is not None and defaults.size_m == (0.3, 0.6) and defaults.seed == 0
+    assert load_scenario(write(tmp_path, task)).world.unmapped is None
+
+
+@pytest.mark.parametrize(
+    ("unmapped", "key"),
+    [
+        ("{size: [0.3, 0.6], seed: 3}", "unmapped.count"),
+        ("{count: -1}", "unmapped.count"),
+        ("{count: 2.5}", "unmapped.count"),
+        ("{count: 2, size: [0.6, 0.3]}", "unmapped.size"),
+        ("{count: 2, size: [0, 0.3]}", "unmapped.size"),
+        ("{count: 2, size: [0.3]}", "unmapped.size"),
+        ("{count: 2, size: big}", "unmapped.size"),
+        ("{count: 2, seed: -1}", "unmapped.seed"),
+        ("{count: 2, seed: 1.5}", "unmapped.seed"),
+        ("{count: 2, colour: red}", "unmapped.colour"),
+        ("5", "unmapped"),
+    ],
+)
+def test_bad_unmapped_clutter_names_file_and_key(tmp_path: Path, unmapped: str, key: str) -> None:
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(write(tmp_path, f"start: [1, 2, 0]\ngoal: [3, 4]\nunmapped: {unmapped}\n"))
+    message = str(info.value)
+    assert "case.yaml" in message and f"'{key}'" in message and "\n" not in message

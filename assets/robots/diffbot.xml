@@ -44,6 +44,8 @@
       <geom name="caster_front" class="caster" pos="0.13 0 0.015"/>
       <geom name="caster_back" class="caster" pos="-0.13 0 0.015"/>
       <site name="base_centre" pos="0 0 0.01" size="0.01" rgba="1 0 0 0"/>
+      <!-- the laser scanner's optical centre, inside the lidar housing (robot_nav's sensors.lidar.site) -->
+      <site name="lidar" pos="0.03 0 0.175" size="0.01" rgba="0 1 0 0"/>
       <body name="left_wheel_link" pos="0 0.115 0.035">
         <joint name="left_wheel" class="wheel"/>
         <geom name="left_tyre" class="wheel"/>

@@ -496,22 +496,12 @@ class RegulatedPurePursuitController:
         return int(self.costmap.cell_value(self.costmap.cost, pose.x_m, pose.y_m, NO_INFORMATION))
 
     def _surely_clear(self, pose: Pose2D, distance_m: float) -> bool:
-        """True when the costmap's distance transform shows no inscribed cell within
-        ``distance_m`` of the robot (with a cell and a half to spare for the cells the
-        points fall in), so the projection need not be looked up."""
+        """True when the costmap proves no inscribed cell within ``distance_m`` of the
+        robot, so the projection need not be looked up."""
         assert self.costmap is not None
-        distances = self.costmap.obstacle_distance_m
-        if distances is None or self._has_unknown:
+        if self._has_unknown:
             return False  # the distance transform does not see unknown cells
-        spec = self.costmap.spec
-        slack_m = 1.5 * spec.resolution_m
-        reach_m = distance_m + slack_m
-        inside = (
-            spec.origin_x_m + reach_m <= pose.x_m <= spec.origin_x_m + spec.width_m - reach_m
-            and spec.origin_y_m + reach_m <= pose.y_m <= spec.origin_y_m + spec.height_m - reach_m
-        )
-        here_m = self.costmap.cell_value(distances, pose.x_m, pose.y_m, 0.0)
-        return inside and here_m - distance_m > self.costmap.params.inscribed_radius_m + slack_m
+        return self.costmap.clear_within(pose.x_m, pose.y_m, distance_m)
 
     def _collision_ahead(
         self, pose: Pose2D, command: VelocityCommand, carrot_m: float, cost_here: int

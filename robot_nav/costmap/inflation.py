@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from robot_nav.errors import MapFormatError, ParameterError
@@ -97,9 +98,12 @@ class Costmap:
     cost: np.ndarray
     params: InflationParams
     obstacle_distance_m: np.ndarray | None = None
-    """The distance transform the costs came from (cell centre to the nearest occupied
+    """The distance transform of the map's obstacles (cell centre to the nearest occupied
     cell centre, metres), where known: lets a caller skip cost look-ups far from
     obstacles."""
+    marks: np.ndarray | None = None
+    """Cells a sensor marked as obstacles (a live costmap's obstacle layer, boolean), which
+    ``obstacle_distance_m`` does not see; None when nothing but the map is in the costs."""
 
     def __post_init__(self) -> None:
         if self.cost.shape != self.spec.shape or self.cost.dtype != np.uint8:
@@ -107,6 +111,8 @@ class Costmap:
                 f"costmap must be a uint8 array of shape {self.spec.shape}, "
                 f"got {self.cost.dtype} of shape {self.cost.shape}"
             )
+        if self.marks is not None and (self.marks.shape != self.spec.shape or self.marks.dtype != np.bool_):
+            raise MapFormatError(f"costmap marks must be a boolean array of shape {self.spec.shape}")
 
     def cost_at(self, row: int, col: int) -> int:
         """The cost of cell (row, col). Raises IndexError off the grid."""
@@ -123,6 +129,34 @@ class Costmap:
         if 0 <= row < spec.rows and 0 <= col < spec.cols:
             return float(values[row, col])
         return outside
+
+    def clear_within(self, x_m: float, y_m: float, radius_m: float) -> bool:
+        """True when no cell within ``radius_m`` of (x_m, y_m) can be lethal or inscribed,
+        as far as the distance transform and the marks prove it (False when they cannot:
+        no distance transform, unknown cells, or near the grid's edge). The proof allows
+        a cell and a half for the cells that points fall in."""
+        distances = self.obstacle_distance_m
+        if distances is None:
+            return False
+        spec = self.spec
+        slack_m = 1.5 * spec.resolution_m
+        reach_m = radius_m + slack_m
+        inside = (
+            spec.origin_x_m + reach_m <= x_m <= spec.origin_x_m + spec.width_m - reach_m
+            and spec.origin_y_m + reach_m <= y_m <= spec.origin_y_m + spec.height_m - reach_m
+        )
+        if (
+            not inside
+            or self.cell_value(distances, x_m, y_m, 0.0) - radius_m
+            <= self.params.inscribed_radius_m + slack_m
+        ):
+            return False
+        if self.marks is None:
+            return True
+        col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
+        row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
+        cells = math.ceil((reach_m + self.params.inscribed_radius_m) / spec.resolution_m) + 1
+        return not _any_marked_within(self.marks, row, col, cells)
 
     def cost_at_world(self, x_m: float, y_m: float) -> int:
         """The cost of the cell containing world point (x_m, y_m).
@@ -142,6 +176,16 @@ class Costmap:
         costs = np.full(len(points), NO_INFORMATION, dtype=np.uint8)
         costs[inside] = self.cost[rows[inside], cols[inside]]
         return costs
+
+
+@numba.njit(cache=True)
+def _any_marked_within(marks, row, col, radius_cells):  # type: ignore[no-untyped-def]
+    rows, cols = marks.shape
+    for near_row in range(max(0, row - radius_cells), min(rows - 1, row + radius_cells) + 1):
+        for near_col in range(max(0, col - radius_cells), min(cols - 1, col + radius_cells) + 1):
+            if marks[near_row, near_col]:
+                return True
+    return False
 
 
 def inflation_cost(distance_m: np.ndarray, params: InflationParams, resolution_m: float) -> np.ndarray:

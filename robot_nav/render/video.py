@@ -13,8 +13,7 @@ import math
 import os
 import queue
 import threading
-from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -26,8 +25,8 @@ from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
 
 if TYPE_CHECKING:
+    from robot_nav.sensors.lidar import LidarScan
     from robot_nav.sim.episode import Episode, RunState
-    from robot_nav.sim.monitors import CollisionEvent
 
 CAMERAS = ("overview", "follow", "both")
 _RGBA_GRID_PATH = (0.1, 0.35, 1.0, 1.0)
@@ -36,9 +35,18 @@ _RGBA_TRAIL = (1.0, 0.5, 0.0, 1.0)
 _RGBA_GOAL = (0.0, 1.0, 0.3, 1.0)
 _RGBA_COLLISION = (1.0, 0.0, 0.0, 0.9)
 _RGBA_HIDDEN = (1.0, 0.0, 1.0, 0.3)
+_RGBA_SCAN = (1.0, 0.15, 0.15, 0.5)
+_RGBA_MARKED = (1.0, 0.9, 0.0, 0.9)
 OVERLAY_EMISSION = 0.7
-"""Overlays glow so their colours read the same under any lighting (cyan optimised path,
-blue grid path, orange trail, green goal, red collisions, magenta hidden obstacles)."""
+"""Overlays glow so their colours read the same under any lighting (cyan path being
+followed, blue first grid path, orange trail, green goal, red collisions and lidar rays,
+yellow cells the obstacle layer marked, magenta hidden obstacles)."""
+MAX_DRAWN_RAYS = 120
+"""Lidar rays drawn per frame (every k-th ray of a denser scan)."""
+MAX_DRAWN_MARKS = 600
+"""Marked cells drawn per frame (every k-th of more)."""
+MARKS_Z_M = 0.2
+"""Marked cells are drawn as cubes this high: the scan plane, where the lidar saw them."""
 
 
 @dataclass(frozen=True)
@@ -194,6 +202,29 @@ def draw_overlay(
         )
 
 
+def draw_sensing(
+    scene: mujoco.MjvScene, scan: LidarScan | None, marked_xy_m: np.ndarray, cell_m: float
+) -> None:
+    """Add the latest scan (a ray from the sensor to each return) and the obstacle layer's
+    marked cells (small cubes at :data:`MARKS_Z_M`) to ``scene``."""
+    if scan is not None and len(scan.ranges_m):
+        step = max(1, math.ceil(len(scan.ranges_m) / MAX_DRAWN_RAYS))
+        for angle, distance in zip(scan.angles_rad[::step], scan.ranges_m[::step], strict=True):
+            if not math.isfinite(distance):
+                continue
+            end = np.array([scan.x_m + distance * math.cos(angle), scan.y_m + distance * math.sin(angle)])
+            _add_polyline(scene, np.array([[scan.x_m, scan.y_m], end]), 0.18, 1.0, _RGBA_SCAN)
+    step = max(1, math.ceil(len(marked_xy_m) / MAX_DRAWN_MARKS))
+    for x_m, y_m in marked_xy_m[::step]:
+        _add_geom(
+            scene,
+            mujoco.mjtGeom.mjGEOM_BOX,
+            [cell_m / 2.0, cell_m / 2.0, 0.01],
+            [x_m, y_m, 0.02],
+            _RGBA_MARKED,
+        )
+
+
 def overview_camera(extent: tuple[float, float, float, float], aspect: float) -> mujoco.MjvCamera:
     """A fixed high camera framing the rectangle (x0, y0, x1, y1)."""
     camera = mujoco.MjvCamera()
@@ -333,19 +364,25 @@ class VideoRecorder:
         self.still_path = self.out_dir / f"{name}.png"
         self._encoder = _Encoder(self.video_path, params.fps, params.quality)
 
-    def _view(
-        self, episode: Episode, camera: mujoco.MjvCamera, collisions: Sequence[CollisionEvent]
-    ) -> np.ndarray:
+    def _view(self, episode: Episode, camera: mujoco.MjvCamera, state: RunState) -> np.ndarray:
         assert self._renderer is not None
         self._renderer.update_scene(episode.data, camera, self._option)
+        overlay = self._overlay
+        if len(state.path_m):
+            overlay = replace(overlay, smooth_path_m=state.path_m)
         draw_overlay(
             self._renderer.scene,
             episode.scene.model,
             episode.data,
-            self._overlay,
+            overlay,
             np.array(self._trail).reshape(-1, 2),
-            [(c.x_m, c.y_m) for c in collisions],
+            [(c.x_m, c.y_m) for c in state.collisions],
         )
+        live = episode.world.live_costmap
+        marked = (
+            live.grid.spec.cells_to_world(np.argwhere(live.marked)) if live.marked_cells else np.zeros((0, 2))
+        )
+        draw_sensing(self._renderer.scene, state.scan, marked, live.grid.spec.resolution_m)
         return self._renderer.render()
 
     def _frame(self, episode: Episode, state: RunState, outcome: str | None) -> np.ndarray:
@@ -356,7 +393,7 @@ class VideoRecorder:
             cameras.append(overview_camera(self._extent, self._view_width / self.params.height))
         if self.params.camera in ("follow", "both"):
             cameras.append(follow_camera(x_m, y_m, yaw_of(data.xquat[base])))
-        views = [self._view(episode, camera, state.collisions) for camera in cameras]
+        views = [self._view(episode, camera, state) for camera in cameras]
         frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
         lines = [
             f"{episode.scenario.name}",
@@ -368,6 +405,8 @@ class VideoRecorder:
             lines.append(f"outcome: {outcome}")
         if self._overlay.hidden_geoms:
             lines.append("magenta: hidden from map")
+        if state.scan is not None:
+            lines.append("red: lidar rays, yellow: cells seen as obstacles")
         return caption(frame, lines)
 
     def on_step(self, episode: Episode, state: RunState) -> None:
@@ -403,7 +442,7 @@ class VideoRecorder:
         from robot_nav.render.plan_image import write_png
 
         aspect = self._view_width / self.params.height
-        still = self._view(episode, overview_camera(self._extent, aspect), state.collisions)
+        still = self._view(episode, overview_camera(self._extent, aspect), state)
         lines = [episode.scenario.name, f"outcome: {state.outcome}   t = {episode.data.time:.2f} s"]
         assert self.still_path is not None
         write_png(self.still_path, caption(still, lines))

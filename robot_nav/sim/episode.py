@@ -30,10 +30,13 @@ from robot_nav.errors import (
 )
 from robot_nav.geometry import Pose2D, yaw_of
 from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.occupancy import CellClass
+from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
+from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord
 from robot_nav.planning.metrics import clearance_along, path_metrics
-from robot_nav.planning.pipeline import PlannedRoute, plan_route
-from robot_nav.planning.smoothing import smooth_corners
-from robot_nav.scenario import Scenario
+from robot_nav.planning.pipeline import PlannedRoute
+from robot_nav.scenario import EpisodeSettings, Scenario
+from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.monitors import (
     CollisionEvent,
     CollisionMonitor,
@@ -41,7 +44,7 @@ from robot_nav.sim.monitors import (
     ProximityGuard,
     StabilityMonitor,
 )
-from robot_nav.sim.result import ControllerStop, PlanSummary, RunResult
+from robot_nav.sim.result import ControllerStop, NavigationSummary, PlanSummary, RunResult
 from robot_nav.sim.scene import ComposedScene, RobotGeometry
 from robot_nav.sim.world import World
 
@@ -55,8 +58,10 @@ class Episode:
     scenario: Scenario
     route: PlannedRoute | None
     path_m: np.ndarray
-    """The path the controller follows: the route's polyline, corners rounded by the
+    """The first path the controller follows: the route's polyline, corners rounded by the
     smoother when it is on; (0, 2) without a route."""
+    planning_time_s: float = 0.0
+    """Wall time of the first plan, smoothing included."""
 
     @property
     def scene(self) -> ComposedScene:
@@ -91,11 +96,15 @@ class Episode:
 
 @dataclass
 class RunState:
-    """What observers see at each physics step (mutable, updated in place)."""
+    """What observers see at each physics step (mutable, updated in place): the outcome
+    once known, the last command, the collisions so far, the path being followed and
+    the latest scan."""
 
     outcome: str | None = None
     command: VelocityCommand = field(default_factory=lambda: VelocityCommand(0.0, 0.0))
     collisions: list[CollisionEvent] = field(default_factory=list)
+    path_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    scan: LidarScan | None = None
 
 
 class StepObserver(Protocol):
@@ -117,6 +126,11 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
 
 
+def global_planner(settings: EpisodeSettings) -> GlobalPlanner:
+    """The episode settings' global planner (method, node optimisation, smoother)."""
+    return GlobalPlanner(settings.planner, settings.smooth, settings.shortcut_max_cost, settings.smoother)
+
+
 def start_episode(world: World, scenario: Scenario) -> Episode:
     """Plan the scenario's episode in ``world`` (:func:`run_episode` resets the world to the
     start pose before the first step).
@@ -129,26 +143,20 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
         raise ParameterError(f"scenario {scenario.name!r} needs world {scenario.world}, not {world.settings}")
     start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
     goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
-    settings = scenario.episode
+    for key, cell in (("start", start_cell), ("goal", goal_cell)):
+        if world.known_grid is not world.grid and world.known_grid.classes[cell] == CellClass.OCCUPIED:
+            raise ScenarioError(
+                f"{scenario.source}: key '{key}': it lies inside an obstacle left off the map "
+                "(geom group 3); move it, or draw the boxes elsewhere with another unmapped.seed"
+            )
     try:
-        route = plan_route(
-            world.grid,
-            start_cell,
-            goal_cell,
-            settings.planner,
-            settings.smooth,
-            costmap=world.costmap,
-            max_cost=settings.shortcut_max_cost,
-        )
+        path = global_planner(scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
     except NoPathFound:
         return Episode(world, scenario, None, np.zeros((0, 2)))
-    path_m = route.path.points_m
-    if settings.smoother is not None:
-        path_m = smooth_corners(world.grid, path_m, settings.smoother).points_m
-    return Episode(world, scenario, route, path_m)
+    return Episode(world, scenario, path.route, path.path_m, path.planning_time_s)
 
 
 def _pose(episode: Episode) -> Pose2D:
@@ -185,7 +193,19 @@ class _Driver:
         self.collisions = CollisionMonitor(scene)
         self.goal = GoalMonitor(scene, episode.scenario.goal_xy_m, settings.goal_tolerance_m)
         self.stability = StabilityMonitor()
-        self.controller = make_controller(settings.controller, episode.world.costmap)
+        world = episode.world
+        replanning = settings.navigation.replanning
+        costmap = world.live_costmap.costmap if replanning else world.costmap
+        self.controller = make_controller(settings.controller, costmap)
+        self.navigator = Navigator(
+            settings.navigation,
+            global_planner(settings),
+            self.controller,
+            world.cell_of(*episode.scenario.goal_xy_m),
+            world.live_costmap if replanning else None,
+            world.lidar if replanning else None,
+        )
+        self.end_reason: str | None = None
         self.stops: list[ControllerStop] = []
         timestep = float(scene.model.opt.timestep)
         self.steps_per_tick = episode.steps_per_tick
@@ -212,11 +232,15 @@ class _Driver:
         )
         return pose
 
-    def _command(self, pose: Pose2D) -> VelocityCommand:
-        """Ask the controller, with the body velocity measured when ``pose`` was logged;
-        log the start of each stop it makes for a known obstacle."""
+    def _command(self, pose: Pose2D) -> VelocityCommand | NavigationEnd:
+        """Ask the navigator, with the body velocity measured when ``pose`` was logged;
+        log the start of each stop the controller makes for a known obstacle."""
         data = self.episode.data
-        command = self.controller.command(pose, self.measured, self.tick_s)
+        command = self.navigator.command(float(data.time), pose, self.measured, self.tick_s, data)
+        self.state.path_m = self.navigator.path_m
+        self.state.scan = self.navigator.last_scan
+        if isinstance(command, NavigationEnd):
+            return command
         reason = self.controller.stop_reason
         if reason is not None and (not self.stops or self.stops[-1].ended):
             self.stops.append(ControllerStop(float(data.time), pose.x_m, pose.y_m, reason))
@@ -286,7 +310,10 @@ class _Driver:
         episode = self.episode
         assert episode.route is not None
         self.controller.reset()
-        self.controller.set_path(episode.path_m)
+        pose = _pose(episode)
+        first = GlobalPath(episode.route, episode.path_m, episode.planning_time_s)
+        self.navigator.start(float(episode.data.time), pose, first)
+        self.state.path_m = self.navigator.path_m
         self._log()
         if self.observers:
             self._notify()
@@ -296,7 +323,11 @@ class _Driver:
         steps = 0
         pose = _pose(episode)
         while steps < self.max_steps:
-            self._apply(self._command(pose))
+            command = self._command(pose)
+            if isinstance(command, NavigationEnd):
+                self.end_reason = command.reason
+                return command.outcome
+            self._apply(command)
             count = min(self.steps_per_tick, self.max_steps - steps)
             outcome = self._run_tick(count, pose)
             steps += count
@@ -328,6 +359,8 @@ def run_episode(
     driver = _Driver(episode, observers)
     if episode.route is None:
         outcome = "no_path"
+        driver.end_reason = "no path from the start to the goal on the map"
+        driver.navigator.plans.append(PlanRecord(0.0, "initial", False, 0, 0.0, 0.0, driver.end_reason))
         driver._log()
     else:
         with driver.stability.capturing():
@@ -365,4 +398,11 @@ def run_episode(
         path_m=episode.path_m,
         controller_stops=tuple(driver.stops),
         trajectory=trajectory,
+        navigation=NavigationSummary(
+            mode=scenario.episode.navigation.mode,
+            plans=tuple(driver.navigator.plans),
+            recoveries=tuple(driver.navigator.recoveries),
+            end_reason=driver.end_reason,
+        ),
+        scans=tuple(driver.navigator.scans),
     )

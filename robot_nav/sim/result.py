@@ -10,11 +10,14 @@ from pathlib import Path
 import numpy as np
 
 from robot_nav.geometry import Pose2D
+from robot_nav.navigation.navigator import PlanRecord, RecoveryRecord
+from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.monitors import CollisionEvent
 
 TRAJECTORY_COLUMNS = ("time_s", "x_m", "y_m", "yaw_rad", "v_mps", "omega_radps")
-WALL_CLOCK_FIELDS = ("wall_time_s", "plan.time_s", "rasterize_time_s")
-"""Fields that measure wall time; everything else in a result is deterministic."""
+WALL_CLOCK_FIELDS = ("wall_time_s", "plan.time_s", "rasterize_time_s", "navigation.plans[].planning_time_s")
+"""Fields that measure wall time (``[]``: in every item of a list); everything else in a
+result is deterministic."""
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,33 @@ class ControllerStop:
         return {"time_s": self.time_s, "position": [self.x_m, self.y_m], "reason": self.reason}
 
 
+@dataclass(frozen=True)
+class NavigationSummary:
+    """How the run navigated: its mode, every plan (the first one included), every
+    recovery behaviour, and why the navigator ended the run (None when it did not)."""
+
+    mode: str = "static"
+    plans: tuple[PlanRecord, ...] = ()
+    recoveries: tuple[RecoveryRecord, ...] = ()
+    end_reason: str | None = None
+
+    @property
+    def replans(self) -> int:
+        """Plans after the first one."""
+        return max(0, len(self.plans) - 1)
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return {
+            "mode": self.mode,
+            "replans": self.replans,
+            "recovery_count": len(self.recoveries),
+            "end_reason": self.end_reason,
+            "plans": [plan.to_dict() for plan in self.plans],
+            "recoveries": [recovery.to_dict() for recovery in self.recoveries],
+        }
+
+
 @dataclass(frozen=True, eq=False)
 class RunResult:
     """Everything a run produced. ``trajectory`` is (N, 6) with TRAJECTORY_COLUMNS."""
@@ -81,6 +111,10 @@ class RunResult:
     path_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     trajectory: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
     controller_stops: tuple[ControllerStop, ...] = ()
+    navigation: NavigationSummary = field(default_factory=NavigationSummary)
+    scans: tuple[LidarScan, ...] = ()
+    """The lidar scans the navigator took, at the lidar's rate (written to
+    ``<scenario>.scans.npz``)."""
 
     @property
     def passed(self) -> bool:
@@ -115,10 +149,13 @@ class RunResult:
             "rasterize_time_s": self.rasterize_time_s,
             "path_m": self.path_m.tolist(),
             "controller_stops": [stop.to_dict() for stop in self.controller_stops],
+            "navigation": self.navigation.to_dict(),
+            "scans": len(self.scans),
         }
 
     def write(self, folder: str | Path) -> tuple[Path, Path]:
-        """Write ``<scenario>.json`` and ``<scenario>.trajectory.csv`` into ``folder``."""
+        """Write ``<scenario>.json`` and ``<scenario>.trajectory.csv`` into ``folder``, and
+        ``<scenario>.scans.npz`` when the run took scans (see :func:`scans_arrays`)."""
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
         json_path = folder / f"{self.scenario}.json"
@@ -128,17 +165,41 @@ class RunResult:
             writer = csv.writer(handle)
             writer.writerow(TRAJECTORY_COLUMNS)
             writer.writerows([[f"{value:.6f}" for value in row] for row in self.trajectory])
+        if self.scans:
+            np.savez_compressed(folder / f"{self.scenario}.scans.npz", **scans_arrays(self.scans))
         return json_path, csv_path
+
+
+def scans_arrays(scans: tuple[LidarScan, ...]) -> dict[str, np.ndarray]:
+    """The scans as arrays: ``time_s`` (N,), ``pose`` (N, 3) of the sensor's x, y (m) and
+    yaw (rad), ``angles_rad`` (N, rays) world ray angles and ``ranges_m`` (N, rays)
+    (``inf``: no return, ``nan``: closer than the scanner's minimum range)."""
+    return {
+        "time_s": np.array([scan.time_s for scan in scans]),
+        "pose": np.array([[scan.x_m, scan.y_m, scan.yaw_rad] for scan in scans]).reshape(-1, 3),
+        "angles_rad": np.array([scan.angles_rad for scan in scans]),
+        "ranges_m": np.array([scan.ranges_m for scan in scans]),
+    }
 
 
 def without_wall_clock(result: dict[str, object]) -> dict[str, object]:
     """A result dict with the wall-clock fields removed, for comparing runs."""
     copy = json.loads(json.dumps(result))
     for dotted in WALL_CLOCK_FIELDS:
-        *parents, leaf = dotted.split(".")
-        holder = copy
-        for key in parents:
-            holder = holder.get(key) if isinstance(holder, dict) else None
-        if isinstance(holder, dict):
-            holder.pop(leaf, None)
+        _drop(copy, dotted.split("."))
     return copy
+
+
+def _drop(holder: object, keys: list[str]) -> None:
+    """Remove the field at ``keys`` (a ``[]`` suffix descends into every list item)."""
+    if not isinstance(holder, dict) or not keys:
+        return
+    key, rest = keys[0], keys[1:]
+    if not rest:
+        holder.pop(key, None)
+        return
+    if key.endswith("[]"):
+        for item in holder.get(key[:-2]) or []:
+            _drop(item, rest)
+    else:
+        _drop(holder.get(key), rest)

@@ -10,6 +10,7 @@ gets the prefix ``robot/``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -88,11 +89,18 @@ def _named_id(model: mujoco.MjModel, kind: mujoco.mjtObj, name: str, path: Path)
     return index
 
 
-def compose_scene(scene_path: str | Path, robot_path: str | Path | None, start: Pose2D) -> ComposedScene:
+def compose_scene(
+    scene_path: str | Path,
+    robot_path: str | Path | None,
+    start: Pose2D,
+    edit_scene: Callable[[mujoco.MjSpec], None] | None = None,
+) -> ComposedScene:
     """Attach the robot's ``base`` body to the scene's world at the start pose and compile.
 
-    The scene's options (timestep, integrator) apply. Raises SceneError for a missing
-    or invalid file, a robot without the conventional names, or a compile error.
+    ``edit_scene``, when given, is called with the scene's MjSpec before the robot is
+    attached (to add geoms such as unmapped clutter). The scene's options (timestep,
+    integrator) apply. Raises SceneError for a missing or invalid file, a robot without
+    the conventional names, or a compile error.
     """
     scene_path = Path(scene_path)
     if robot_path is None and not BUILTIN_ROBOT.is_file():
@@ -106,6 +114,8 @@ def compose_scene(scene_path: str | Path, robot_path: str | Path | None, start: 
     base = robot.body("base")
     if base is None:
         raise SceneError(f"{robot_path}: the robot's root body must be named 'base'")
+    if edit_scene is not None:
+        edit_scene(scene)
     half_yaw = start.yaw_rad / 2.0
     frame = scene.worldbody.add_frame(
         pos=[start.x_m, start.y_m, 0.0], quat=[math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw)]

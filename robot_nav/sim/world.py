@@ -17,13 +17,16 @@ import mujoco
 import numpy as np
 
 from robot_nav.costmap import Costmap, inflation_costmap
+from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.errors import ParameterError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
 from robot_nav.scenario import WorldSettings
+from robot_nav.sensors.lidar import Lidar, find_lidar_site
+from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
 from robot_nav.sim.monitors import ProximityGuard
-from robot_nav.sim.scene import ComposedScene, RobotGeometry, compose_scene, robot_geometry
+from robot_nav.sim.scene import ROBOT_PREFIX, ComposedScene, RobotGeometry, compose_scene, robot_geometry
 
 Cell = tuple[int, int]
 
@@ -35,7 +38,11 @@ class World:
     ``data`` is the one MjData every episode of this world steps; ``grid`` is the scene
     rasterised without the robot and inflated by the footprint radius plus the margin;
     ``costmap`` its Nav2-style inflation costs (inscribed radius: the footprint radius
-    plus one cell).
+    plus one cell). ``live_costmap`` layers the obstacles a sensor sees over them (reset
+    with the world) and ``lidar`` is the robot's scanner (None when switched off).
+    ``boxes`` are the unmapped clutter boxes in the scene (group 3, off ``grid``) and
+    ``known_grid`` the map with every unmapped geom on it, boxes included, inflated like
+    ``grid`` (``grid`` itself when the scene has no unmapped geom); sweeps sample on it.
     """
 
     settings: WorldSettings
@@ -43,12 +50,16 @@ class World:
     data: mujoco.MjData
     robot: RobotGeometry
     grid: InflatedGrid
+    known_grid: InflatedGrid
+    boxes: tuple[UnmappedBox, ...]
     costmap: Costmap
     guard: ProximityGuard
     steps_per_tick: int
     rasterize_time_s: float
     build_time_s: float
     base_qpos_address: int
+    live_costmap: LiveCostmap
+    lidar: Lidar | None
 
     @property
     def tick_s(self) -> float:
@@ -74,6 +85,9 @@ class World:
         mujoco.mju_mulQuat(quat, turn, model.qpos0[address + 3 : address + 7])
         data.qpos[address + 3 : address + 7] = quat
         mujoco.mj_forward(model, data)
+        self.live_costmap.reset()
+        if self.lidar is not None:
+            self.lidar.reset()
 
     def cell_of(self, x_m: float, y_m: float) -> Cell:
         """The grid cell under a world point. Raises OutOfBounds off the grid."""
@@ -84,8 +98,10 @@ def build_world(settings: WorldSettings) -> World:
     """Compose, compile, rasterise and inflate a scene with its robot.
 
     Raises ParameterError for a costmap inflation radius below the robot's inscribed
-    radius, SceneError for a bad scene or robot, or when the robot's
-    base has no free joint (a world resets its pose through that joint).
+    radius, SceneError for a bad scene or robot, when the robot's base has no free joint
+    (a world resets its pose through that joint), or when the lidar is on and the robot
+    has no site of the lidar's name; ParameterError naming ``unmapped.count`` when the
+    unmapped boxes do not fit.
     """
     begin = time.perf_counter()
     scene = compose_scene(settings.scene, settings.robot, Pose2D(0.0, 0.0, 0.0))
@@ -105,6 +121,8 @@ def build_world(settings: WorldSettings) -> World:
     )
     rasterize_time_s = time.perf_counter() - raster_begin
     grid = inflate(occupancy, robot.footprint_radius_m + settings.grid.margin_m)
+    clutter = scatter_clutter(settings, scene, data, robot.height_band, occupancy, grid)
+    scene, data, model = clutter.scene, clutter.data, clutter.scene.model
     # a cell is occupied when its centre is inside an obstacle, so a centre distance can
     # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
     # (centre distances at which the footprint may touch) is the footprint plus one cell
@@ -126,10 +144,27 @@ def build_world(settings: WorldSettings) -> World:
         data=data,
         robot=robot,
         grid=grid,
+        known_grid=clutter.known_grid,
+        boxes=clutter.boxes,
         costmap=costmap,
         guard=guard,
         steps_per_tick=steps_per_tick,
         rasterize_time_s=rasterize_time_s,
         build_time_s=time.perf_counter() - begin,
         base_qpos_address=int(model.jnt_qposadr[joint]),
+        live_costmap=LiveCostmap(grid, costmap, settings.costmap.obstacle_layer),
+        lidar=_lidar(scene, settings),
     )
+
+
+def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
+    params = settings.lidar
+    if not params.enabled:
+        return None
+    site = find_lidar_site(scene.model, params.site, ROBOT_PREFIX)
+    if site < 0:
+        raise SceneError(
+            f"{scene.robot_path}: key 'sensors.lidar.site': the robot has no site named {params.site!r}; "
+            "add one where the scanner sits, or set sensors: {lidar: {enabled: false}}"
+        )
+    return Lidar(scene.model, site, scene.robot_body_ids, params)

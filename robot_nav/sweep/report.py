@@ -106,6 +106,18 @@ def _met(summary: Mapping[str, Any]) -> str:
     return "yes" if summary.get("expect_met") else "NO"
 
 
+def _navigation_rows(navigation: Any) -> list[tuple[str, str]]:
+    if not isinstance(navigation, dict) or navigation.get("replans_mean") is None:
+        return []
+    return [
+        ("replans per task (mean)", _num(navigation["replans_mean"], 1)),
+        (
+            "recoveries (tasks with one)",
+            f"{navigation['recoveries']} ({navigation['tasks_with_recoveries']})",
+        ),
+    ]
+
+
 def _outcome_names(outcomes: Mapping[str, Any]) -> list[str]:
     return [*OUTCOMES, *(name for name in outcomes if name not in OUTCOMES)]
 
@@ -138,6 +150,7 @@ def summary_table(name: str, summary: Mapping[str, Any]) -> str:
         ("collision rate", collisions),
         ("mean SPL", _num(summary.get("spl_mean"), 3)),
         ("arrival mean / median / p95", f"{arrival_text} s"),
+        *_navigation_rows(summary.get("navigation")),
         ("episodes/s", _num(summary.get("episodes_per_s"), 2)),
         ("wall time", f"{_num(summary.get('wall_time_s'), 1)} s"),
         ("workers", str(summary.get("workers", _NONE))),
@@ -154,8 +167,9 @@ def summary_table(name: str, summary: Mapping[str, Any]) -> str:
 def sweeps_table(summaries: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
     """A Markdown table with one row per ``(name, summary)``: sweep, tasks, success %,
     CI95 (percent), collisions (tasks with a collision), timeouts, no_path, SPL, arrival
-    median in seconds, episodes per second and whether the expectation was met (``–``
-    when the sweep had none).
+    median in seconds, mean replans per task and recoveries in all (``–`` for rows run
+    before navigation was logged), episodes per second and whether the expectation was
+    met (``–`` when the sweep had none).
 
     Raises KeyError if a summary lacks ``tasks`` or ``outcomes``.
     """
@@ -169,6 +183,8 @@ def sweeps_table(summaries: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
         "no_path",
         "SPL",
         "arrival median s",
+        "replans/task",
+        "recoveries",
         "eps/s",
         "expect met",
     )
@@ -177,6 +193,7 @@ def sweeps_table(summaries: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
         outcomes = summary["outcomes"]
         collided = summary.get("collided_tasks", outcomes.get("collision", 0))
         arrival = summary.get("arrival_time_s") or {}
+        navigation = summary.get("navigation") or {}
         rows.append(
             (
                 name,
@@ -188,6 +205,8 @@ def sweeps_table(summaries: Sequence[tuple[str, Mapping[str, Any]]]) -> str:
                 str(int(outcomes.get("no_path", 0))),
                 _num(summary.get("spl_mean"), 3),
                 _num(arrival.get("median"), 2),
+                _num(navigation.get("replans_mean"), 1),
+                str(navigation.get("recoveries", _NONE)),
                 _num(summary.get("episodes_per_s"), 2),
                 _met(summary),
             )

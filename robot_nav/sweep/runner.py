@@ -49,8 +49,9 @@ class SweepRun:
 
 
 def sample_tasks(sweep: Sweep, world: World) -> list[Task]:
-    """The sweep's tasks, drawn on ``world``'s grid. Raises ScenarioError."""
-    return TaskSampler(world.grid, sweep.tasks, str(sweep.source or sweep.name)).tasks()
+    """The sweep's tasks, drawn on ``world``'s known grid (the map with its unmapped
+    boxes on it), so every task is solvable around the boxes. Raises ScenarioError."""
+    return TaskSampler(world.known_grid, sweep.tasks, str(sweep.source or sweep.name)).tasks()
 
 
 def _same_task(row: dict[str, Any], task: Task) -> bool:
@@ -107,6 +108,19 @@ def _write_sorted(path: Path, rows: Sequence[dict[str, Any]]) -> None:
     partial.replace(path)
 
 
+def navigation_stats(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """Replanning figures of a sweep's rows: the mean replans per task, the recoveries in
+    all, the tasks that needed one, and the tasks that ended because no path was left."""
+    navigations = [row["navigation"] for row in rows if isinstance(row.get("navigation"), dict)]
+    if not navigations:
+        return {"replans_mean": None, "recoveries": 0, "tasks_with_recoveries": 0}
+    return {
+        "replans_mean": sum(n["replans"] for n in navigations) / len(navigations),
+        "recoveries": sum(n["recovery_count"] for n in navigations),
+        "tasks_with_recoveries": sum(1 for n in navigations if n["recovery_count"] > 0),
+    }
+
+
 def summarise(
     sweep: Sweep,
     rows: Sequence[dict[str, Any]],
@@ -128,6 +142,7 @@ def summarise(
             "clearance_m": sweep.tasks.clearance_m,
         },
         **stats,
+        "navigation": navigation_stats(rows),
         "wall_time_s": wall_time_s,
         "episodes_run": episodes_run,
         "episodes_per_s": episodes_run / wall_time_s if episodes_run and wall_time_s > 0 else None,

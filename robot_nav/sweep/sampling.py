@@ -11,11 +11,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
 
 from robot_nav.errors import ScenarioError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.regions import free_region_labels
 from robot_nav.sweep.spec import Task, TaskParams
 
 MAX_DRAWS_PER_TASK = 200
@@ -46,10 +46,7 @@ class FreeRegions:
 
 def free_regions(grid: InflatedGrid, clearance_m: float) -> FreeRegions:
     """The candidate cells of ``grid`` for tasks at least ``clearance_m`` from obstacles."""
-    traversable = grid.traversable
-    labels, _ = ndimage.label(traversable)
-    edge = np.unique(np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]]))
-    inside = traversable & ~np.isin(labels, edge[edge > 0])
+    labels, inside = free_region_labels(grid)
     candidate = inside & (grid.clearance_m >= clearance_m)
     rows, cols = np.nonzero(candidate)
     cells = np.column_stack([rows, cols]).astype(np.int64)

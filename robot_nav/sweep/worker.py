@@ -71,12 +71,13 @@ class TaskRunner:
 
 
 def shortest_path_m(world: World, task: Task) -> float | None:
-    """Length of the shortest 8-connected path on the world's inflated grid from the
-    task's start cell to its goal cell (None when there is none)."""
+    """Length of the shortest 8-connected path from the task's start cell to its goal cell
+    on the world's inflated grid with every unmapped obstacle on it (what a robot that
+    knew the whole world could drive; None when there is none)."""
     start = world.cell_of(task.start.x_m, task.start.y_m)
     goal = world.cell_of(*task.goal_xy_m)
     try:
-        return make_planner(YARDSTICK_PLANNER).plan(world.grid, start, goal).length_m
+        return make_planner(YARDSTICK_PLANNER).plan(world.known_grid, start, goal).length_m
     except NoPathFound:
         return None
 
@@ -121,6 +122,7 @@ def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | No
         else {"nodes": plan.nodes, "time_s": plan.time_s, "length_m": plan.length_m},
         "error": result.error,
         "controller_stops": [stop.to_dict() for stop in result.controller_stops],
+        "navigation": result.navigation.to_dict(),
         "final_pose": [result.final_pose.x_m, result.final_pose.y_m, result.final_pose.yaw_rad],
         "trajectory_xy": decimated_xy(result.trajectory),
     }

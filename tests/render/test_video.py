@@ -13,14 +13,15 @@ import mujoco
 import numpy as np
 import pytest
 
-from robot_nav.render.video import VideoParams, VideoRecorder, make_renderer, overview_camera
+from robot_nav.render.video import VideoParams, VideoRecorder, draw_sensing, make_renderer, overview_camera
 from robot_nav.scenario import load_scenario
+from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import prepare_run
 from tests.conftest import REPO_ROOT
 
-SCENARIO = REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml"
+SCENARIO = REPO_ROOT / "scenarios" / "apartment_hidden_box_static.yaml"
 WIDTH, HEIGHT, FPS = 320, 240, 10.0
 
 
@@ -75,19 +76,19 @@ def recorded(tmp_path_factory):
 
 def test_clip_decodes_with_expected_frames_and_size(recorded) -> None:
     out, recorder, _, result = recorded
-    reader = imageio.get_reader(out / "apartment_hidden_box.mp4")
+    reader = imageio.get_reader(out / "apartment_hidden_box_static.mp4")
     frames = [frame for frame in reader]
     meta = reader.get_meta_data()
     assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p")
     assert len(frames) == int(np.floor(result.sim_time_s * FPS + 1e-9)) + 1 == recorder.frames_written
     assert abs(len(frames) / FPS - result.sim_time_s) <= 1.0 / FPS
     assert frames[0].shape == (HEIGHT, WIDTH, 3)
-    assert (out / "apartment_hidden_box.png").is_file()
+    assert (out / "apartment_hidden_box_static.png").is_file()
 
 
 def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
     out, _, masks, _ = recorded
-    frames = [frame for frame in imageio.get_reader(out / "apartment_hidden_box.mp4")]
+    frames = [frame for frame in imageio.get_reader(out / "apartment_hidden_box_static.mp4")]
     first, last = frames[0].astype(int), frames[-1].astype(int)
     start_mask, end_mask = masks.masks
     assert start_mask.sum() > 5 and end_mask.sum() > 5
@@ -113,6 +114,37 @@ def test_both_cameras_side_by_side(tmp_path: Path) -> None:
     run_episode(prepare_run(scenario), [recorder])
     frames = [frame for frame in imageio.get_reader(tmp_path / f"{scenario.name}.mp4")]
     assert frames[0].shape == (120, 320, 3) and len(frames) == 3
+
+
+def test_video_draws_the_scan_and_the_live_path(tmp_path: Path) -> None:
+    # the replanning copy of the scenario: the box is in view from the start
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml")
+    scenario = replace(scenario, episode=replace(scenario.episode, time_limit_s=1.0))
+    recorder = VideoRecorder(VideoParams(width=320, height=240, fps=4.0), tmp_path)
+    result = run_episode(prepare_run(scenario), [recorder])
+    assert len(result.scans) >= 10 and result.navigation.replans >= 1
+    still = imageio.imread(tmp_path / f"{scenario.name}.png").astype(int)
+    red, green, blue = still[..., 0], still[..., 1], still[..., 2]
+    assert ((red > 200) & (green < 120) & (blue < 120)).sum() > 20, "lidar rays are drawn red"
+    cyan = (red < 80) & (green > 200) & (blue > 200)
+    # the live path goes round through the bedroom (the upper half of the picture)
+    assert cyan[: still.shape[0] // 2].sum() > 20
+
+
+def test_sensing_overlay_adds_a_ray_per_return_and_a_cube_per_marked_cell() -> None:
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><geom size='1' type='sphere'/></worldbody></mujoco>"
+    )
+    scene = mujoco.MjvScene(model, maxgeom=1000)
+    angles = np.linspace(-np.pi, np.pi, 8, endpoint=False)
+    ranges = np.array([1.0, 2.0, np.inf, np.nan, 1.5, 1.5, 1.5, 1.5])
+    scan = LidarScan(0.0, 0.5, 0.5, 0.0, angles, ranges)
+    marked = np.array([[1.0, 1.0], [1.05, 1.0], [2.0, 3.0]])
+    draw_sensing(scene, scan, marked, 0.05)
+    assert scene.ngeom == 6 + 3, "one ray per finite return, one cube per marked cell"
+    cubes = [scene.geoms[i] for i in range(6, 9)]
+    assert all(int(geom.type) == int(mujoco.mjtGeom.mjGEOM_BOX) for geom in cubes)
+    np.testing.assert_allclose([geom.pos[:2] for geom in cubes], marked)
 
 
 def _cli(env_overrides: dict[str, str], out: Path) -> subprocess.CompletedProcess:
@@ -168,6 +200,6 @@ def test_unavailable_backend_is_one_line_and_exit_2(tmp_path: Path) -> None:
 def test_cli_video_writes_mp4_beside_the_result(tmp_path: Path) -> None:
     completed = _cli({}, tmp_path)
     assert completed.returncode == 0, completed.stderr
-    assert (tmp_path / "apartment_hidden_box.mp4").stat().st_size > 1000
+    assert (tmp_path / "apartment_hidden_box_static.mp4").stat().st_size > 1000
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["passed"] == 1

@@ -66,7 +66,7 @@ def test_runs_are_deterministic() -> None:
 
 
 def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
-    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml")
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box_static.yaml")
     stopped = run_scenario(scenario)
     assert [c.other_geom for c in stopped.collisions] == ["hidden_moving_box"]
     event = stopped.collisions[0]

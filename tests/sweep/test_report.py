@@ -22,6 +22,7 @@ SUMMARY = {
     "collided_tasks": 3,
     "spl_mean": 0.9123,
     "arrival_time_s": {"mean": 12.345, "median": 11.8, "p95": 20.125},
+    "navigation": {"replans_mean": 2.5, "recoveries": 4, "tasks_with_recoveries": 3},
     "wall_time_s": 12.34,
     "episodes_per_s": 16.21,
     "workers": 8,
@@ -104,7 +105,9 @@ def test_summary_table_escapes_pipes():
 
 
 def test_sweeps_table_one_row_per_sweep():
-    other = dict(SUMMARY, expect=None, tasks=10, success_rate=1.0, success_ci95=[0.7225, 1.0])
+    other = dict(
+        SUMMARY, expect=None, tasks=10, success_rate=1.0, success_ci95=[0.7225, 1.0], navigation=None
+    )
     table = sweeps_table([("first", SUMMARY), ("second", other)])
     lines = table.splitlines()
     assert len(lines) == 4
@@ -119,11 +122,27 @@ def test_sweeps_table_one_row_per_sweep():
         "no_path",
         "SPL",
         "arrival median s",
+        "replans/task",
+        "recoveries",
         "eps/s",
         "expect met",
     ]
     first = [c.strip() for c in lines[2].strip("|").split("|")]
-    assert first == ["first", "200", "97.5", "[94.3, 98.9]", "3", "1", "1", "0.912", "11.80", "16.21", "NO"]
+    assert first == [
+        "first",
+        "200",
+        "97.5",
+        "[94.3, 98.9]",
+        "3",
+        "1",
+        "1",
+        "0.912",
+        "11.80",
+        "2.5",
+        "4",
+        "16.21",
+        "NO",
+    ]
     second = [c.strip() for c in lines[3].strip("|").split("|")]
     assert second[:4] == ["second", "10", "100.0", "[72.2, 100.0]"] or second[:4] == [
         "second",

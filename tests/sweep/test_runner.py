@@ -233,3 +233,29 @@ def test_too_small_inflation_radius_names_the_file_and_key(tmp_path: Path) -> No
     path = write_room_sweep(tmp_path, "costmap: {inflation_radius: 0.1}\n", name="tight")
     with pytest.raises(ScenarioError, match=r"tight\.yaml: key 'costmap\.inflation_radius'"):
         run_sweep(load_sweep(path), tmp_path / "out", LocalBackend(1))
+
+
+def test_a_cluttered_sweep_task_equals_the_same_task_as_a_scenario(tmp_path: Path) -> None:
+    clutter = {"count": 3, "size": [0.3, 0.5], "seed": 2}
+    sweep_path = write_room_sweep(
+        tmp_path,
+        "tasks: {count: 2, seed: 3, min_distance: 1.5, clearance: 0.3}\nunmapped: " + json.dumps(clutter),
+    )
+    rows = run_sweep(load_sweep(sweep_path), tmp_path / "sweep", LocalBackend(1)).rows
+    row = rows[1]
+    scenario = {
+        "name": "cluttered1",
+        "scene": str(tmp_path / "room.xml"),
+        "start": row["start"],
+        "goal": row["goal"],
+        "limits": {"time": 30},
+        "unmapped": clutter,
+    }
+    path = tmp_path / "cluttered1.yaml"
+    path.write_text(yaml.safe_dump(scenario))
+    main(["run", str(path), "--out", str(tmp_path / "out")])
+    result = json.loads((tmp_path / "out" / "cluttered1.json").read_text())
+    for key in ("outcome", "arrival_time_s", "sim_time_s", "distance_travelled_m", "min_clearance_m"):
+        assert result[key] == row[key], key
+    assert result["collisions"] == row["collisions"]
+    assert [result["final_pose"][k] for k in ("x_m", "y_m", "yaw_rad")] == row["final_pose"]

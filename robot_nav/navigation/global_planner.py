@@ -1,0 +1,56 @@
+"""The global path: plan on a grid and costmap, post-process, round the corners. What the
+first plan of an episode and every replan share."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot_nav.costmap.inflation import Costmap
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.planning.pipeline import PlannedRoute, plan_route
+from robot_nav.planning.registry import PlannerConfig
+from robot_nav.planning.smoothing import SmootherParams, smooth_corners
+
+Cell = tuple[int, int]
+
+
+@dataclass(frozen=True, eq=False)
+class GlobalPath:
+    """A planned route and the path a controller follows along it (the route's polyline,
+    corners rounded when a smoother is set); ``planning_time_s`` is wall time."""
+
+    route: PlannedRoute
+    path_m: np.ndarray
+    planning_time_s: float
+
+
+@dataclass(frozen=True)
+class GlobalPlanner:
+    """The planner configuration of an episode: method and costs, node optimisation and
+    its shortcut cost bound, and the corner smoother (None: off)."""
+
+    config: PlannerConfig
+    smooth: bool
+    shortcut_max_cost: int | None
+    smoother: SmootherParams | None
+
+    def plan(self, grid: InflatedGrid, costmap: Costmap, start_cell: Cell, goal_cell: Cell) -> GlobalPath:
+        """Plan from ``start_cell`` to ``goal_cell``. Raises the planner's errors
+        (StartOccupied, GoalOccupied, NoPathFound, OutOfBounds)."""
+        begin = time.perf_counter()
+        route = plan_route(
+            grid,
+            start_cell,
+            goal_cell,
+            self.config,
+            self.smooth,
+            costmap=costmap,
+            max_cost=self.shortcut_max_cost,
+        )
+        path_m = route.path.points_m
+        if self.smoother is not None:
+            path_m = smooth_corners(grid, path_m, self.smoother).points_m
+        return GlobalPath(route, path_m, time.perf_counter() - begin)

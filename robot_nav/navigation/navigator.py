@@ -1,0 +1,280 @@
+"""The navigator: between the sensors and the controller in an episode's loop.
+
+In ``static`` mode it hands the controller the episode's one plan and asks it for a
+command at every tick. In ``replanning`` mode, at every tick it also takes a lidar scan
+when one is due and updates the live costmap with it, replans at once when the rest of
+the path crosses a lethal or inscribed cell, replans periodically while the costmap
+changes, watches the robot's progress, and runs recovery behaviours when a replan finds
+no path or the robot makes no progress; the episode ends ``no_path`` when no path is
+found and no recovery is left.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from robot_nav.control.base import Controller, VelocityCommand
+from robot_nav.control.pure_pursuit import project_onto_path
+from robot_nav.costmap.inflation import INSCRIBED
+from robot_nav.costmap.layers import LiveCostmap
+from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, StartOccupied
+from robot_nav.geometry import Pose2D
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.occupancy import CellClass
+from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
+from robot_nav.navigation.params import NavigationParams
+from robot_nav.navigation.recovery import Recovery, start_recovery
+from robot_nav.planning.metrics import sample_polyline
+from robot_nav.sensors.lidar import Lidar, LidarScan
+
+Cell = tuple[int, int]
+
+PLAN_REASONS = ("initial", "periodic", "blocked", "recovery")
+NO_PATH = "no path"
+NO_PROGRESS = "no progress"
+
+
+@dataclass(frozen=True)
+class PlanRecord:
+    """One plan of an episode: when (sim time), why (:data:`PLAN_REASONS`), whether a path
+    was found (else ``detail`` says why not), search nodes, wall time, path length."""
+
+    time_s: float
+    reason: str
+    found: bool
+    nodes: int
+    planning_time_s: float
+    length_m: float
+    detail: str | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return dict(self.__dict__)
+
+
+@dataclass(frozen=True)
+class RecoveryRecord:
+    """A recovery behaviour started at ``time_s`` at (x_m, y_m) because of ``trigger``
+    (no path or no progress)."""
+
+    time_s: float
+    behaviour: str
+    trigger: str
+    x_m: float
+    y_m: float
+
+    def to_dict(self) -> dict[str, object]:
+        """A JSON-ready dict."""
+        return {
+            "time_s": self.time_s,
+            "behaviour": self.behaviour,
+            "trigger": self.trigger,
+            "position": [self.x_m, self.y_m],
+        }
+
+
+@dataclass(frozen=True)
+class NavigationEnd:
+    """The navigator ends the episode: ``outcome`` with ``reason``."""
+
+    outcome: str
+    reason: str
+
+
+def plan_record(time_s: float, reason: str, path: GlobalPath) -> PlanRecord:
+    """The record of a plan that found a path."""
+    length_m = (
+        float(np.linalg.norm(np.diff(path.path_m, axis=0), axis=1).sum()) if len(path.path_m) > 1 else 0.0
+    )
+    return PlanRecord(time_s, reason, True, path.route.plan.nodes_expanded, path.planning_time_s, length_m)
+
+
+def nearest_free_cell(grid: InflatedGrid, x_m: float, y_m: float, search_m: float) -> Cell | None:
+    """The FREE cell whose centre is nearest to (x_m, y_m) within ``search_m`` rows and
+    columns (ties: lowest row, then column), or None."""
+    spec = grid.spec
+    row, col = spec.world_to_cell(x_m, y_m)
+    if grid.classes[row, col] == CellClass.FREE:
+        return (row, col)
+    reach = max(1, math.ceil(search_m / spec.resolution_m))
+    row_lo, row_hi = max(0, row - reach), min(spec.rows, row + reach + 1)
+    col_lo, col_hi = max(0, col - reach), min(spec.cols, col + reach + 1)
+    rows, cols = np.nonzero(grid.classes[row_lo:row_hi, col_lo:col_hi] == CellClass.FREE)
+    if len(rows) == 0:
+        return None
+    centres = spec.cells_to_world(np.column_stack([rows + row_lo, cols + col_lo]))
+    best = int(np.argmin(np.hypot(centres[:, 0] - x_m, centres[:, 1] - y_m)))
+    return (int(rows[best] + row_lo), int(cols[best] + col_lo))
+
+
+class Navigator:
+    """Runs one episode's navigation (see the module docstring). ``costmap`` and
+    ``lidar`` are needed in replanning mode (``lidar`` may be None: the costmap then
+    stays the map's)."""
+
+    def __init__(
+        self,
+        params: NavigationParams,
+        planner: GlobalPlanner,
+        controller: Controller,
+        goal_cell: Cell,
+        costmap: LiveCostmap | None = None,
+        lidar: Lidar | None = None,
+    ) -> None:
+        self.params = params
+        self.planner = planner
+        self.controller = controller
+        self.goal_cell = goal_cell
+        self.costmap = costmap
+        self.lidar = lidar
+        self.plans: list[PlanRecord] = []
+        self.recoveries: list[RecoveryRecord] = []
+        self.scans: list[LidarScan] = []
+        self.path_m = np.zeros((0, 2))
+        self._recovery: Recovery | None = None
+        self._checked_version = 0
+        self._planned_version = 0
+        self._last_plan_s = 0.0
+        self._anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._segment = 0
+        self._samples = np.zeros((0, 2))
+        self._sample_arc_m = np.zeros(0)
+        self._path_arc_m = np.zeros(1)
+
+    @property
+    def last_scan(self) -> LidarScan | None:
+        """The latest scan, if any."""
+        return self.scans[-1] if self.scans else None
+
+    def start(self, time_s: float, pose: Pose2D, path: GlobalPath) -> None:
+        """Begin an episode along its first plan."""
+        self.plans.append(plan_record(time_s, "initial", path))
+        self._follow(time_s, path.path_m)
+        self._anchor = (time_s, pose.x_m, pose.y_m)
+        if self.costmap is not None:
+            self._checked_version = self._planned_version = self.costmap.version
+
+    def command(
+        self, time_s: float, pose: Pose2D, measured: VelocityCommand, dt_s: float, data: mujoco.MjData
+    ) -> VelocityCommand | NavigationEnd:
+        """The command for the next tick, or the end of the episode."""
+        if not self.params.replanning or self.costmap is None:
+            return self.controller.command(pose, measured, dt_s)
+        if self.lidar is not None and self.lidar.due(time_s):
+            scan = self.lidar.scan(data)
+            self.scans.append(scan)
+            self.costmap.update((scan.x_m, scan.y_m), scan.angles_rad, scan.ranges_m)
+        if self._recovery is not None:
+            step = self._recovery.command(time_s, pose, len(self.scans))
+            if step is not None:
+                return step
+            self._recovery = None
+            self._anchor = (time_s, pose.x_m, pose.y_m)
+            if not self._replan(time_s, pose, "recovery"):
+                return self._recover(time_s, pose, NO_PATH) or self._stop()
+        elif self.costmap.version != self._checked_version:
+            self._checked_version = self.costmap.version
+            if self._blocked(pose) and not self._replan(time_s, pose, "blocked"):
+                return self._recover(time_s, pose, NO_PATH) or self._stop()
+        if (
+            self._recovery is None
+            and self.costmap.version != self._planned_version
+            and time_s + 1e-9 >= self._last_plan_s + 1.0 / self.params.replan_rate_hz
+            and not self._replan(time_s, pose, "periodic")
+        ):
+            return self._recover(time_s, pose, NO_PATH) or self._stop()
+        if self._no_progress(time_s, pose):
+            step = self._recover(time_s, pose, NO_PROGRESS)
+            if step is not None:
+                return step
+        return self.controller.command(pose, measured, dt_s)
+
+    @staticmethod
+    def _stop() -> VelocityCommand:
+        return VelocityCommand(0.0, 0.0)
+
+    def _follow(self, time_s: float, path_m: np.ndarray) -> None:
+        self.path_m = path_m
+        self.controller.set_path(path_m)
+        self._last_plan_s = time_s
+        self._segment = 0
+        points = np.asarray(path_m, dtype=np.float64).reshape(-1, 2)
+        if len(points) < 2:
+            points = np.vstack([points, points]) if len(points) else np.zeros((2, 2))
+        self._path_points = points
+        self._path_arc_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        resolution_m = self.costmap.grid.spec.resolution_m if self.costmap is not None else 0.05
+        self._samples = sample_polyline(points, resolution_m / 2.0)
+        self._sample_arc_m = np.concatenate(
+            [[0.0], np.cumsum(np.linalg.norm(np.diff(self._samples, axis=0), axis=1))]
+        )
+
+    def _replan(self, time_s: float, pose: Pose2D, reason: str) -> bool:
+        """Plan from the robot to the goal on the live costmap; follow the new path when
+        one is found. Returns whether one was."""
+        assert self.costmap is not None
+        grid, costmap = self.costmap.snapshot()
+        self._planned_version = self.costmap.version
+        self._last_plan_s = time_s
+        try:
+            start_cell = nearest_free_cell(grid, pose.x_m, pose.y_m, grid.radius_m + grid.spec.resolution_m)
+            if start_cell is None:
+                raise StartOccupied("no free cell near the robot on the live costmap")
+            path = self.planner.plan(grid, costmap, start_cell, self.goal_cell)
+        except (NoPathFound, StartOccupied, GoalOccupied, OutOfBounds) as exc:
+            self.plans.append(PlanRecord(time_s, reason, False, 0, 0.0, 0.0, str(exc)))
+            return False
+        path_m = np.vstack([[pose.x_m, pose.y_m], path.path_m])
+        self.plans.append(plan_record(time_s, reason, GlobalPath(path.route, path_m, path.planning_time_s)))
+        self._follow(time_s, path_m)
+        return True
+
+    def _blocked(self, pose: Pose2D) -> bool:
+        """Whether the rest of the path, beyond the robot's inscribed radius, crosses a
+        lethal or inscribed cell of the live costmap."""
+        assert self.costmap is not None
+        points = self._path_points
+        window_end = int(
+            np.searchsorted(self._path_arc_m, self._path_arc_m[self._segment] + 2.0, side="right")
+        )
+        window_end = min(len(points) - 1, max(window_end, self._segment + 1))
+        segment, fraction = project_onto_path(points, pose.x_m, pose.y_m, self._segment, window_end)
+        self._segment = min(segment, len(points) - 2)
+        along_m = self._path_arc_m[segment] + fraction * (
+            self._path_arc_m[segment + 1] - self._path_arc_m[segment]
+        )
+        skip_m = self.costmap.costmap.params.inscribed_radius_m
+        ahead = self._samples[self._sample_arc_m >= along_m + skip_m]
+        if len(ahead) == 0:
+            return False
+        return bool((self.costmap.costmap.costs_at_world(ahead) >= INSCRIBED).any())
+
+    def _no_progress(self, time_s: float, pose: Pose2D) -> bool:
+        since_s, x_m, y_m = self._anchor
+        if math.hypot(pose.x_m - x_m, pose.y_m - y_m) >= self.params.required_movement_radius_m:
+            self._anchor = (time_s, pose.x_m, pose.y_m)
+            return False
+        return time_s - since_s > self.params.movement_time_allowance_s
+
+    def _recover(self, time_s: float, pose: Pose2D, trigger: str) -> VelocityCommand | NavigationEnd | None:
+        """Start the next recovery behaviour and return its first command. With none
+        left: the end of the episode when there is no path, else None (drive on)."""
+        assert self.costmap is not None
+        self._anchor = (time_s, pose.x_m, pose.y_m)
+        if len(self.recoveries) >= self.params.max_recoveries:
+            if trigger == NO_PATH:
+                last = self.plans[-1].detail or "no path"
+                return NavigationEnd(
+                    "no_path", f"no path to the goal after {len(self.recoveries)} recoveries: {last}"
+                )
+            return None
+        self._recovery = start_recovery(
+            len(self.recoveries), time_s, pose, self.costmap, self.params, len(self.scans)
+        )
+        self.recoveries.append(RecoveryRecord(time_s, self._recovery.name, trigger, pose.x_m, pose.y_m))
+        step = self._recovery.command(time_s, pose, len(self.scans))
+        return step if step is not None else VelocityCommand(0.0, 0.0)

@@ -1,0 +1,84 @@
+"""The navigator's parameters, named after Nav2's (behaviour tree, progress checker and
+recovery behaviours)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+from robot_nav.errors import ParameterError
+
+MODES = ("replanning", "static")
+"""``replanning``: sense, update the live costmap, replan and recover; ``static``: plan
+once on the map and follow that plan blind (the paper's setting)."""
+
+
+@dataclass(frozen=True)
+class NavigationParams:
+    """How an episode navigates.
+
+    ``replan_rate_hz``: periodic replanning on the live costmap (Nav2's 1 Hz rate
+    controller); a periodic replan is skipped while the costmap is unchanged since the
+    last plan, since it would only find the path being followed again. A path whose
+    remaining part crosses a lethal or inscribed cell is replanned at once.
+
+    Recovery behaviours run in turn (clear the obstacle layer within a square of side
+    ``reset_distance`` around the robot and wait for the next scan, wait
+    ``wait_duration``, spin ``spin_dist``, back up ``backup_dist`` at ``backup_speed``),
+    at most ``max_recoveries`` times an episode (Nav2's ``number_of_retries``). One
+    starts when a replan finds no path or when the robot has not moved
+    ``required_movement_radius`` within ``movement_time_allowance`` (Nav2's simple
+    progress checker). When no path is found and no recovery is left, the run ends
+    ``no_path``. Defaults are Nav2's.
+
+    Raises ParameterError for an unknown mode or an out-of-range value.
+    """
+
+    mode: str = "replanning"
+    replan_rate_hz: float = 1.0
+    max_recoveries: int = 6
+    reset_distance_m: float = 3.0
+    wait_duration_s: float = 5.0
+    spin_dist_rad: float = 1.57
+    spin_speed_radps: float = 1.0
+    backup_dist_m: float = 0.3
+    backup_speed_mps: float = 0.05
+    required_movement_radius_m: float = 0.5
+    movement_time_allowance_s: float = 10.0
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "replan_rate": "replan_rate_hz",
+        "max_recoveries": "max_recoveries",
+        "reset_distance": "reset_distance_m",
+        "wait_duration": "wait_duration_s",
+        "spin_dist": "spin_dist_rad",
+        "spin_speed": "spin_speed_radps",
+        "backup_dist": "backup_dist_m",
+        "backup_speed": "backup_speed_mps",
+        "required_movement_radius": "required_movement_radius_m",
+        "movement_time_allowance": "movement_time_allowance_s",
+    }
+    """Scenario keys (``navigation.<key>``) of the numeric fields; ``mode`` is read apart."""
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ParameterError(f"navigation mode must be one of {', '.join(MODES)}, got {self.mode!r}")
+        for key, name in self.KEYS.items():
+            value = getattr(self, name)
+            if isinstance(value, bool) or not (
+                isinstance(value, int | float) and math.isfinite(value) and value >= 0
+            ):
+                raise ParameterError(f"navigation {key} must be a finite number >= 0, got {value!r}")
+        if self.max_recoveries != int(self.max_recoveries):
+            raise ParameterError(
+                f"navigation max_recoveries must be a whole number, got {self.max_recoveries}"
+            )
+        for key in ("replan_rate", "spin_speed", "backup_speed", "movement_time_allowance"):
+            if getattr(self, self.KEYS[key]) <= 0:
+                raise ParameterError(f"navigation {key} must be positive")
+
+    @property
+    def replanning(self) -> bool:
+        """Whether the navigator senses and replans (else it follows one plan)."""
+        return self.mode == "replanning"

@@ -1,0 +1,189 @@
+"""A planar laser scanner simulated with MuJoCo's ``mj_multiRay``: one call per scan.
+
+The scanner sits at a site on the robot and casts ``rays`` rays spread evenly over
+``fov`` radians, centred on the site's heading and level with the floor (a planar
+scanner: only the site's yaw turns the fan). The robot's own body is excluded from the
+cast; returns on an upward-facing plane (the floor) and on the robot's other bodies are
+dropped, and every other visible geom is seen, mapped or not. A reading is the hit
+distance plus Gaussian noise from a generator seeded with ``seed`` at every reset (same
+seed, same scans); ``inf`` means no return within ``range_max``, ``nan`` a return closer
+than ``range_min`` (no valid reading).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import mujoco
+import numpy as np
+
+from robot_nav.errors import ParameterError
+
+
+@dataclass(frozen=True)
+class LidarParams:
+    """The scanner, with defaults of a common indoor 360-degree scanner (an RPLIDAR A1
+    class sensor: 360 readings a turn, 0.12-12 m, 10 Hz, about 1 cm noise).
+
+    ``site`` names the site on the robot the scanner sits at; ``rate_hz`` is on sim
+    time. Raises ParameterError for out-of-range values.
+    """
+
+    enabled: bool = True
+    site: str = "lidar"
+    rays: int = 360
+    fov_rad: float = 2.0 * math.pi
+    range_min_m: float = 0.12
+    range_max_m: float = 12.0
+    rate_hz: float = 10.0
+    noise_std_m: float = 0.01
+    seed: int = 0
+
+    KEYS: ClassVar[dict[str, str]] = {
+        "enabled": "enabled",
+        "site": "site",
+        "rays": "rays",
+        "fov": "fov_rad",
+        "range_min": "range_min_m",
+        "range_max": "range_max_m",
+        "rate": "rate_hz",
+        "noise_std": "noise_std_m",
+        "seed": "seed",
+    }
+
+    def __post_init__(self) -> None:
+        if isinstance(self.rays, bool) or not isinstance(self.rays, int) or self.rays < 1:
+            raise ParameterError(f"lidar rays must be a whole number >= 1, got {self.rays!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ParameterError(f"lidar seed must be a whole number >= 0, got {self.seed!r}")
+        if not (0.0 < self.fov_rad <= 2.0 * math.pi):
+            raise ParameterError(f"lidar fov must be in (0, 2 pi] radians, got {self.fov_rad}")
+        if not (0.0 <= self.range_min_m < self.range_max_m and math.isfinite(self.range_max_m)):
+            raise ParameterError(
+                f"lidar range_min ({self.range_min_m}) must be >= 0 and below a finite "
+                f"range_max ({self.range_max_m})"
+            )
+        if not (self.rate_hz > 0.0 and math.isfinite(self.rate_hz)):
+            raise ParameterError(f"lidar rate must be a positive number of Hz, got {self.rate_hz}")
+        if not (self.noise_std_m >= 0.0 and math.isfinite(self.noise_std_m)):
+            raise ParameterError(f"lidar noise_std must be >= 0 metres, got {self.noise_std_m}")
+
+    @property
+    def angles_rad(self) -> np.ndarray:
+        """Ray angles relative to the site's heading, counter-clockwise, first to last."""
+        if self.fov_rad >= 2.0 * math.pi - 1e-12:
+            return -math.pi + np.arange(self.rays) * (2.0 * math.pi / self.rays)
+        if self.rays == 1:
+            return np.zeros(1)
+        return np.linspace(-self.fov_rad / 2.0, self.fov_rad / 2.0, self.rays)
+
+
+@dataclass(frozen=True, eq=False)
+class LidarScan:
+    """One scan: the sensor's world position and heading when it was taken, the rays'
+    world angles and their ranges (metres; ``inf`` no return, ``nan`` too close)."""
+
+    time_s: float
+    x_m: float
+    y_m: float
+    yaw_rad: float
+    angles_rad: np.ndarray
+    ranges_m: np.ndarray
+
+    def hits_m(self) -> np.ndarray:
+        """(N, 2) world points of the finite returns."""
+        valid = np.isfinite(self.ranges_m)
+        ranges = self.ranges_m[valid]
+        angles = self.angles_rad[valid]
+        return np.column_stack([self.x_m + ranges * np.cos(angles), self.y_m + ranges * np.sin(angles)])
+
+
+class Lidar:
+    """A scanner at a site of a compiled model; :meth:`scan` reads the current state.
+
+    ``robot_body_ids`` are the robot's bodies: the one the site is on is excluded from
+    the cast, returns on the others are dropped.
+    """
+
+    def __init__(
+        self, model: mujoco.MjModel, site_id: int, robot_body_ids: frozenset[int], params: LidarParams
+    ) -> None:
+        self.params = params
+        self.model = model
+        self.site_id = site_id
+        self._body = int(model.site_bodyid[site_id])
+        self._offsets = params.angles_rad
+        count = params.rays
+        self._directions = np.zeros((count, 3))
+        self._geom_ids = np.zeros(count, dtype=np.int32)
+        self._distances = np.zeros(count)
+        self._dropped = np.array(
+            [int(model.geom_bodyid[g]) in robot_body_ids or _is_floor(model, g) for g in range(model.ngeom)],
+            dtype=np.bool_,
+        )
+        self._rng = np.random.default_rng(params.seed)
+        self.next_time_s = 0.0
+
+    def reset(self) -> None:
+        """Start a new episode: the noise generator is reseeded and the next scan is due at once."""
+        self._rng = np.random.default_rng(self.params.seed)
+        self.next_time_s = 0.0
+
+    def due(self, time_s: float) -> bool:
+        """Whether a scan is due at sim time ``time_s``."""
+        return time_s + 1e-9 >= self.next_time_s
+
+    def scan(self, data: mujoco.MjData) -> LidarScan:
+        """Cast the rays from the site's current pose (one ``mj_multiRay`` call) and
+        schedule the next scan one period later."""
+        params = self.params
+        origin = data.site_xpos[self.site_id]
+        frame = data.site_xmat[self.site_id]
+        yaw_rad = math.atan2(frame[3], frame[0])
+        angles = yaw_rad + self._offsets
+        self._directions[:, 0] = np.cos(angles)
+        self._directions[:, 1] = np.sin(angles)
+        mujoco.mj_multiRay(
+            self.model,
+            data,
+            origin,
+            self._directions.ravel(),
+            None,
+            1,
+            self._body,
+            self._geom_ids,
+            self._distances,
+            None,
+            params.rays,
+            params.range_max_m,
+        )
+        ranges = self._distances.copy()
+        hit = self._geom_ids >= 0
+        hit[hit] = ~self._dropped[self._geom_ids[hit]]
+        if params.noise_std_m > 0.0:
+            ranges = ranges + self._rng.normal(0.0, params.noise_std_m, params.rays)
+        ranges[~hit] = math.inf
+        ranges[hit & (ranges > params.range_max_m)] = math.inf
+        ranges[hit & (ranges < params.range_min_m)] = math.nan
+        time_s = float(data.time)
+        self.next_time_s += 1.0 / params.rate_hz
+        if self.next_time_s <= time_s + 1e-9:  # a scan was missed: the control rate is slower
+            self.next_time_s = time_s + 1.0 / params.rate_hz
+        return LidarScan(time_s, float(origin[0]), float(origin[1]), yaw_rad, angles, ranges)
+
+
+def _is_floor(model: mujoco.MjModel, geom: int) -> bool:
+    """A plane on a world-fixed body whose normal points up."""
+    if int(model.geom_type[geom]) != mujoco.mjtGeom.mjGEOM_PLANE:
+        return False
+    normal = np.zeros(3)
+    mujoco.mju_rotVecQuat(normal, np.array([0.0, 0.0, 1.0]), model.geom_quat[geom])
+    return int(model.body_rootid[int(model.geom_bodyid[geom])]) == 0 and normal[2] > 0.99
+
+
+def find_lidar_site(model: mujoco.MjModel, name: str, prefix: str) -> int:
+    """The id of the robot's site ``name`` (composed under ``prefix``), or -1 when the
+    robot has none."""
+    return int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, prefix + name))
