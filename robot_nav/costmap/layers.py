@@ -56,8 +56,10 @@ class ObstacleLayerParams:
       about half the time; marking the cell half a cell behind the return follows the
       map's rule (with 0, marks stood a cell proud of the boxes and closed goals 0.3 m
       from one: 2 of 400 tasks).
-    * ``static_match_cells`` 1.5 covers a cell's eight neighbours: a wall's surface lies
-      at most that far from the cells the rasterisation marked occupied for it.
+    * ``static_match_cells`` 2.0: a wall's surface lies up to a cell and a half from the
+      cells the rasterisation marked occupied for it, and a return near a wall's corner,
+      taken half a cell on along its ray, up to two (with 1.5, single cells at wall ends
+      were marked in 10 of 800 tasks of the mapped sweeps).
 
     Raises ParameterError for a negative or non-finite value or a minimum above its maximum.
     """
@@ -67,7 +69,7 @@ class ObstacleLayerParams:
     raytrace_min_range_m: float = 0.0
     raytrace_max_range_m: float = 2.5
     mark_depth_cells: float = 0.5
-    static_match_cells: float = 1.5
+    static_match_cells: float = 2.0
 
     KEYS: ClassVar[dict[str, str]] = {
         "obstacle_min_range": "obstacle_min_range_m",

@@ -101,8 +101,10 @@ def test_a_return_beside_a_mapped_wall_is_the_wall() -> None:
     origin = (0.55, 1.05)
     # the wall's cells are column 20 (x 2.0-2.1): a return at x 1.99 lands in column 19
     assert _scan(live, origin, [(0.0, 1.44)]) == 0
-    # a return two cells in front of the wall is a new obstacle
-    assert _scan(live, origin, [(0.0, 1.25)]) == 1
+    # two cells in front of the wall's cells is still the wall (static_match_cells 2) ...
+    assert _scan(live, origin, [(0.0, 1.25)]) == 0
+    # ... three cells in front is a new obstacle
+    assert _scan(live, origin, [(0.0, 1.2)]) == 1
 
 
 def test_clear_around_unmarks_a_square() -> None:
