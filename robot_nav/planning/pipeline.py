@@ -4,6 +4,7 @@ simulated runs share."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -19,18 +20,28 @@ Cell = tuple[int, int]
 
 @dataclass(frozen=True, eq=False)
 class PlannedRoute:
-    """A plan with its key points, its optimised polyline and the metrics of both.
+    """A plan with its key points, its optimised polyline and the metrics of both
+    (computed when first asked for: a replanning loop seldom needs them).
 
     ``key_indices`` index the grid path's key points (turning points, start and goal);
     ``path`` is the optimised polyline when smoothing was asked for, else the polyline
-    through the grid path's cell centres.
+    through the grid path's cell centres; ``grid`` is the grid it was planned on.
     """
 
     plan: PlanResult
     key_indices: np.ndarray
     path: Path
-    grid_metrics: PathMetrics
-    path_metrics: PathMetrics
+    grid: InflatedGrid
+
+    @cached_property
+    def grid_metrics(self) -> PathMetrics:
+        """Metrics of the polyline through the grid path's cell centres."""
+        return path_metrics(self.grid, Path.from_cells(self.grid.spec, self.plan.cells).points_m)
+
+    @cached_property
+    def path_metrics(self) -> PathMetrics:
+        """Metrics of ``path``."""
+        return path_metrics(self.grid, self.path.points_m)
 
 
 def plan_route(
@@ -55,16 +66,9 @@ def plan_route(
     """
     plan = make_planner(config).plan(grid, start_cell, goal_cell, costmap=costmap)
     keys = turning_points(plan.cells)
-    grid_path = Path.from_cells(grid.spec, plan.cells)
     if smooth:
         kept = optimise_nodes(grid, plan.cells, keys, costmap, max_cost)
         path = Path.from_cells(grid.spec, plan.cells[kept])
     else:
-        path = grid_path
-    return PlannedRoute(
-        plan=plan,
-        key_indices=keys,
-        path=path,
-        grid_metrics=path_metrics(grid, grid_path.points_m),
-        path_metrics=path_metrics(grid, path.points_m),
-    )
+        path = Path.from_cells(grid.spec, plan.cells)
+    return PlannedRoute(plan=plan, key_indices=keys, path=path, grid=grid)

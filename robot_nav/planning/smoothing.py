@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from numbers import Real
 from typing import ClassVar
 
+import numba
 import numpy as np
 
 from robot_nav.errors import ParameterError
@@ -122,23 +123,101 @@ class _Checker:
     segment_free: np.ndarray
 
     def passes(self, polyline_m: np.ndarray, floor_m: float, need_free: bool) -> bool:
-        """True if every half-cell sample of the polyline has clearance >= ``floor_m`` and,
-        with ``need_free``, lies on a FREE cell."""
-        samples = sample_polyline(polyline_m, self.grid.spec.resolution_m / 2.0)
-        if not np.all(clearance_along(self.grid, samples) >= floor_m):
-            return False
-        return not need_free or bool(np.all(_free_along(self.grid, self.free, samples)))
+        """True if every half-cell sample of the polyline (those of
+        :func:`~robot_nav.planning.metrics.sample_polyline`) has clearance >= ``floor_m``
+        and, with ``need_free``, lies on a FREE cell (a sample off the grid has clearance
+        0 and no FREE cell)."""
+        spec = self.grid.spec
+        return bool(
+            _samples_pass(
+                np.ascontiguousarray(polyline_m, dtype=np.float64).reshape(-1, 2),
+                spec.resolution_m / 2.0,
+                spec.origin_x_m,
+                spec.origin_y_m,
+                spec.resolution_m,
+                self.grid.clearance_m,
+                self.free,
+                float(floor_m),
+                need_free,
+            )
+        )
 
 
-def _free_along(grid: InflatedGrid, free: np.ndarray, points_m: np.ndarray) -> np.ndarray:
-    """True for each point on a cell where ``free`` is (False off the grid)."""
-    spec = grid.spec
-    cols = np.floor((points_m[:, 0] - spec.origin_x_m) / spec.resolution_m).astype(np.int64)
-    rows = np.floor((points_m[:, 1] - spec.origin_y_m) / spec.resolution_m).astype(np.int64)
-    inside = (rows >= 0) & (rows < spec.rows) & (cols >= 0) & (cols < spec.cols)
-    along = np.zeros(len(points_m), dtype=bool)
-    along[inside] = free[rows[inside], cols[inside]]
-    return along
+@numba.njit(cache=True)
+def _sample_passes(x_m, y_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free):  # type: ignore[no-untyped-def]
+    rows, cols = clearance_m.shape
+    col = math.floor((x_m - origin_x_m) / resolution_m)
+    row = math.floor((y_m - origin_y_m) / resolution_m)
+    if not (0 <= row < rows and 0 <= col < cols):
+        return floor_m <= 0.0 and not need_free
+    return clearance_m[row, col] >= floor_m and (not need_free or free[row, col])
+
+
+@numba.njit(cache=True)
+def _segment_checks(
+    points, spacing_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floors_m, all_free
+):  # type: ignore[no-untyped-def]
+    """Per segment of ``points``: the smallest clearance of its half-cell samples (those
+    of sample_polyline on the segment alone, both ends included; 0 off the grid) into
+    ``floors_m``, and whether all lie on FREE cells into ``all_free``."""
+    rows, cols = clearance_m.shape
+    for segment in range(len(points) - 1):
+        dx = points[segment + 1, 0] - points[segment, 0]
+        dy = points[segment + 1, 1] - points[segment, 1]
+        count = max(1, math.ceil(math.sqrt(dx * dx + dy * dy) / spacing_m))
+        lowest = math.inf
+        on_free = True
+        for step in range(count + 1):
+            x_m, y_m = points[segment, 0], points[segment, 1]
+            if step > 0:
+                fraction = step / count
+                x_m = points[segment, 0] + fraction * dx
+                y_m = points[segment, 1] + fraction * dy
+            col = math.floor((x_m - origin_x_m) / resolution_m)
+            row = math.floor((y_m - origin_y_m) / resolution_m)
+            if 0 <= row < rows and 0 <= col < cols:
+                lowest = min(lowest, clearance_m[row, col])
+                on_free = on_free and free[row, col]
+            else:
+                lowest = min(lowest, 0.0)
+                on_free = False
+        floors_m[segment] = lowest
+        all_free[segment] = on_free
+
+
+@numba.njit(cache=True)
+def _samples_pass(
+    points, spacing_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free
+):  # type: ignore[no-untyped-def]
+    """:meth:`_Checker.passes` compiled: the samples are computed as sample_polyline
+    computes them (the same arithmetic, so the same points) and checked one by one."""
+    if len(points) == 0:
+        return True
+    if not _sample_passes(
+        points[0, 0],
+        points[0, 1],
+        origin_x_m,
+        origin_y_m,
+        resolution_m,
+        clearance_m,
+        free,
+        floor_m,
+        need_free,
+    ):
+        return False
+    for segment in range(len(points) - 1):
+        dx = points[segment + 1, 0] - points[segment, 0]
+        dy = points[segment + 1, 1] - points[segment, 1]
+        count = max(1, math.ceil(math.sqrt(dx * dx + dy * dy) / spacing_m))
+        for step in range(count):
+            fraction = (step + 1) / count
+            x_m = points[segment, 0] + fraction * dx
+            y_m = points[segment, 1] + fraction * dy
+            if not _sample_passes(
+                x_m, y_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free
+            ):
+                return False
+    return True
 
 
 def path_curvature(points_m: np.ndarray) -> np.ndarray:
@@ -268,12 +347,21 @@ def _make_checker(grid: InflatedGrid, points_m: np.ndarray, required_m: float) -
     """The checks of the smoothed path; straight parts are held to each deduplicated
     input segment's own clearance (capped at ``required_m``) and FREE cells."""
     free = grid.traversable
+    spec = grid.spec
     floors_m = np.empty(len(points_m) - 1)
-    segment_free = np.empty(len(points_m) - 1, dtype=bool)
-    for segment in range(len(points_m) - 1):
-        samples = sample_polyline(points_m[segment : segment + 2], grid.spec.resolution_m / 2.0)
-        floors_m[segment] = min(required_m, float(clearance_along(grid, samples).min()))
-        segment_free[segment] = bool(np.all(_free_along(grid, free, samples)))
+    segment_free = np.empty(len(points_m) - 1, dtype=np.bool_)
+    _segment_checks(
+        np.ascontiguousarray(points_m, dtype=np.float64),
+        spec.resolution_m / 2.0,
+        spec.origin_x_m,
+        spec.origin_y_m,
+        spec.resolution_m,
+        grid.clearance_m,
+        free,
+        floors_m,
+        segment_free,
+    )
+    np.minimum(floors_m, required_m, out=floors_m)
     return _Checker(grid, free, required_m, floors_m, segment_free)
 
 

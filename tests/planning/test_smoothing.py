@@ -6,11 +6,19 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from robot_nav.errors import ParameterError
-from robot_nav.grid import InflatedGrid
+from robot_nav.grid import GridSpec, InflatedGrid
+from robot_nav.grid.inflate import inflate
+from robot_nav.grid.occupancy import OccupancyGrid
 from robot_nav.planning import make_planner
 from robot_nav.planning.metrics import clearance_along, path_metrics, sample_polyline
 from robot_nav.planning.postprocess import smooth_path
-from robot_nav.planning.smoothing import SmootherParams, path_curvature, smooth_corners
+from robot_nav.planning.smoothing import (
+    SmootherParams,
+    _Checker,
+    _make_checker,
+    path_curvature,
+    smooth_corners,
+)
 from tests.conftest import grid_from_mask, grid_from_rows
 
 RESOLUTION_M = 0.1
@@ -332,3 +340,40 @@ def test_random_polylines_in_a_room_never_lose_clearance(indices, min_clearance_
     assert smoothed.min_clearance_m >= min(required_m, input_clearance_m)
     if _on_free_cells(_ROOM, points).all():
         assert _on_free_cells(_ROOM, smoothed.points_m).all()
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    points=st.lists(st.tuples(st.floats(-0.5, 6.5), st.floats(-0.5, 4.5)), min_size=1, max_size=6),
+    floor_m=st.floats(0.0, 1.0),
+    need_free=st.booleans(),
+)
+def test_compiled_checks_sample_as_sample_polyline_does(seed, points, floor_m, need_free) -> None:
+    """The compiled checks of the smoother see the samples the numpy metrics see."""
+    rng = np.random.default_rng(seed)
+    occupied = rng.random((40, 60)) < 0.05
+    grid = inflate(OccupancyGrid.from_masks(GridSpec(40, 60, 0.1), occupied), 0.15)
+    polyline = np.array(points, dtype=np.float64)
+    free = grid.traversable
+    samples = sample_polyline(polyline, 0.05)
+    cols = np.floor(samples[:, 0] / 0.1).astype(int)
+    rows = np.floor(samples[:, 1] / 0.1).astype(int)
+    inside = (rows >= 0) & (rows < 40) & (cols >= 0) & (cols < 60)
+    on_free = np.zeros(len(samples), dtype=bool)
+    on_free[inside] = free[rows[inside], cols[inside]]
+    expected = bool(np.all(clearance_along(grid, samples) >= floor_m)) and (
+        not need_free or bool(on_free.all())
+    )
+    checker = _Checker(grid, free, math.inf, np.zeros(0), np.zeros(0, dtype=bool))
+    assert checker.passes(polyline, floor_m, need_free) == expected
+    if len(polyline) >= 2:
+        made = _make_checker(grid, polyline, 0.7)
+        for segment in range(len(polyline) - 1):
+            part = sample_polyline(polyline[segment : segment + 2], 0.05)
+            assert made.segment_floor_m[segment] == min(0.7, float(clearance_along(grid, part).min()))
+            part_cols = np.floor(part[:, 0] / 0.1).astype(int)
+            part_rows = np.floor(part[:, 1] / 0.1).astype(int)
+            part_inside = (part_rows >= 0) & (part_rows < 40) & (part_cols >= 0) & (part_cols < 60)
+            part_free = part_inside.all() and bool(free[part_rows, part_cols].all())
+            assert made.segment_free[segment] == part_free
