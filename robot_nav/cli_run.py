@@ -76,7 +76,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     print(
         f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
         + (", .mp4 and .png" if args.video else "")
-        + ")"
+        + ", .scans.npz per run that took lidar scans)"
     )
     if not args.video:
         print("add --video to also write an MP4 and a still PNG per scenario (off-screen, through EGL)")

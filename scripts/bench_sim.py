@@ -189,30 +189,36 @@ def main() -> int:
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
     lines = [
-        f"`python scripts/bench_sim.py --repeats {args.repeats}`; {machine_line()}; medians of {args.repeats} runs.",
+        f"`python scripts/bench_sim.py --repeats {args.repeats} --tasks {args.tasks}`; {machine_line()}; "
+        f"medians of {args.repeats} runs.",
         "",
-        "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF | runner / bare (median of pairs) | wall s per 60 s episode |",
-        "|---|---|---:|---:|---:|---:|---:|---:|",
+        "| scene (scenario) | grid | rasterise ms | sim s | runner RTF | bare mj_step RTF "
+        "| runner / bare (median of pairs) | static mode / bare | wall s per 60 s episode |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name in SCENARIOS:
         scenario = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")
-        raster_ms, runner, bare, sim_s = [], [], [], 0.0
+        raster_ms, runner, static, bare, sim_s = [], [], [], [], 0.0
         for _ in range(args.repeats):
             prepared = prepare_run(scenario)
             raster_ms.append(prepared.world.rasterize_time_s * 1e3)
             begin = time.perf_counter()
             result = run_episode(prepared)
             runner.append(result.sim_time_s / (time.perf_counter() - begin))
+            begin = time.perf_counter()
+            run_episode(start_episode(prepared.world, _with_mode(scenario, "static")))
+            static.append(result.sim_time_s / (time.perf_counter() - begin))
             steps = round(result.sim_time_s / prepared.scene.model.opt.timestep)
             bare.append(_bare_rtf(prepared.scene.model, steps))
             sim_s = result.sim_time_s
         spec = prepared.grid.spec
         rtf, bare_rtf = statistics.median(runner), statistics.median(bare)
         ratio = statistics.median(r / b for r, b in zip(runner, bare, strict=True))
+        static_ratio = statistics.median(r / b for r, b in zip(static, bare, strict=True))
         lines.append(
             f"| {scenario.world.scene.stem} ({name}) | {spec.cols} x {spec.rows} @ {spec.resolution_m} m | "
             f"{statistics.median(raster_ms):.1f} | {sim_s:.1f} | {rtf:.0f}x | {bare_rtf:.0f}x | "
-            f"{ratio:.2f} | {60.0 / rtf:.2f} |"
+            f"{ratio:.2f} | {static_ratio:.2f} | {60.0 / rtf:.2f} |"
         )
         print(lines[-1], flush=True)
     model = mujoco.MjModel.from_xml_string(_synthetic_scene())

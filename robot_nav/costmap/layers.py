@@ -328,12 +328,24 @@ class LiveCostmap:
             params.raytrace_max_range_m / resolution_m,
             params.mark_depth_cells,
             params.static_match_cells,
-            self.marked_cells > 0,
+            self._marks_within(origin_xy_m, params.raytrace_max_range_m),
             self._changed,
         )
         if count:
             self._refresh(self._changed[:count])
         return count
+
+    def _marks_within(self, origin_xy_m: tuple[float, float], reach_m: float) -> bool:
+        """Whether any cell within ``reach_m`` (rows and columns) of the origin is marked:
+        else no ray can clear anything."""
+        if self._marked_cells == 0:
+            return False
+        spec = self.grid.spec
+        col = math.floor((origin_xy_m[0] - spec.origin_x_m) / spec.resolution_m)
+        row = math.floor((origin_xy_m[1] - spec.origin_y_m) / spec.resolution_m)
+        reach = math.ceil(reach_m / spec.resolution_m) + 1
+        window = self.marked[max(0, row - reach) : row + reach + 1, max(0, col - reach) : col + reach + 1]
+        return bool(window.any())
 
     @property
     def marked_cells(self) -> int:
