@@ -107,7 +107,12 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     start = loaded.point_to_cell(*args.start)
     goal = loaded.point_to_cell(*args.goal)
     config = PlannerConfig(
-        args.method, args.heuristic, args.weight, args.increment_limit, neighbours=args.neighbours
+        args.method,
+        args.heuristic,
+        args.weight,
+        args.increment_limit,
+        neighbours=args.neighbours,
+        count_expansions=args.png is not None,  # the picture colours expanded cells
     )
     route = plan_route(grid, start, goal, config, smooth=not args.no_smooth)
     plan = route.plan

@@ -15,7 +15,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -140,7 +140,8 @@ def _figure3(maps: list[IndoorMap], figures_dir: Path) -> str:
     for indoor in maps:
         tiles = []
         for _, config in FIGURE3:
-            route = plan_route(indoor.grid, *indoor.pairs[0], config)
+            counted = replace(config, count_expansions=True)  # the tiles colour expanded cells
+            route = plan_route(indoor.grid, *indoor.pairs[0], counted)
             tiles.append(
                 plan_image(
                     indoor.grid,

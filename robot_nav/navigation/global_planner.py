@@ -4,13 +4,14 @@ first plan of an episode and every replan share."""
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from robot_nav.costmap.inflation import Costmap
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.pipeline import PlannedRoute, plan_route
+from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig
 from robot_nav.planning.smoothing import SmootherParams, smooth_corners
 
@@ -30,12 +31,15 @@ class GlobalPath:
 @dataclass(frozen=True)
 class GlobalPlanner:
     """The planner configuration of an episode: method and costs, node optimisation and
-    its shortcut cost bound, and the corner smoother (None: off)."""
+    its shortcut cost bound, and the corner smoother (None: off). ``planner`` is the
+    planner made from ``config`` to search with (None: a new one per plan); keeping one
+    reuses its buffers across replans."""
 
     config: PlannerConfig
     smooth: bool
     shortcut_max_cost: int | None
     smoother: SmootherParams | None
+    planner: Planner | None = field(default=None, compare=False, repr=False)
 
     def plan(self, grid: InflatedGrid, costmap: Costmap, start_cell: Cell, goal_cell: Cell) -> GlobalPath:
         """Plan from ``start_cell`` to ``goal_cell``. Raises the planner's errors
@@ -49,6 +53,7 @@ class GlobalPlanner:
             self.smooth,
             costmap=costmap,
             max_cost=self.shortcut_max_cost,
+            planner=self.planner,
         )
         path_m = route.path.points_m
         if self.smoother is not None:

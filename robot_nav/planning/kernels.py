@@ -1,24 +1,47 @@
-"""Compiled search kernels (numba, cached on disk).
+"""Compiled search kernels (numba, cached on disk), specialised per heuristic and variant.
 
-Cells are flat indices ``row * cols + col``. Open lists are binary heaps keyed on
-``(f, -g)`` (lowest f first, deeper node first on ties) with lazy deletion: an entry is
-stale when its g no longer equals the node's best g or the node is closed, and stale
-entries are dropped without counting as expansions. A closed node is reopened when a
-cheaper way to it (by more than COST_EPSILON) is found, so an admissible but
-inconsistent heuristic still yields an optimal path; the per-cell expansion count records re-expansions.
+Cells are flat indices ``row * cols + col``; inside a kernel they live on a padded layout
+(a one-cell blocked border, padded node ``(row + 1) * (cols + 2) + col + 1``) so that
+neighbour steps need no bounds checks. Open lists are binary heaps keyed on ``(f, -g)``
+(lowest f first, deeper node first on ties) with lazy deletion: an entry is stale when
+its g no longer equals the node's best g or the node is closed, and stale entries are
+dropped without counting as expansions. A closed node is reopened when a cheaper way to
+it (by more than COST_EPSILON) is found, so an admissible but inconsistent heuristic
+still yields an optimal path; the per-cell expansion count records re-expansions.
 
 Step costs: a straight step costs 1 and a diagonal sqrt(2) (cells). Given a non-empty
-``penalty`` array (flat, one value >= 0 per cell), a step costs its length times
-``1 + penalty[entered cell]``, the cell the step moves into (the start cell is never
-charged, the goal cell is). With an empty ``penalty`` the kernels take exactly the
-uncosted branch, so paths, costs and expansion counts are bit-for-bit those of a search
-without costs. Every step still costs at least its length, so the octile, euclidean and
-chebyshev heuristics stay admissible and consistent.
+``cost`` array (flat uint8, one value per cell) and its ``cost_penalty`` table (256
+values >= 0), a step costs its length times ``1 + cost_penalty[cost[entered cell]]``,
+the cell the step moves into (the start cell is never charged, the goal cell is). With
+an empty ``cost`` the kernels take exactly the uncosted branch, so paths, costs and
+expansion counts are bit-for-bit those of a search without costs. Every step still
+costs at least its length, so the octile, euclidean and chebyshev heuristics stay
+admissible and consistent.
+
+Workspaces: the kernels keep no state of their own; the caller passes the buffers (see
+:class:`~robot_nav.planning.planners.SearchWorkspace`) and a generation number, so that
+nothing is cleared or allocated per query but the path returned. A node's ``best_g``
+and ``parent_step`` are valid only where ``mark[node] >= generation``: ``mark ==
+generation`` means reached (open), ``generation + 1`` closed, anything lower not yet
+reached in this query. The caller advances the generation by 2 per query. ``heap``
+holds two heaps of ``capacity`` entries each, an entry being three float64 (f, -g,
+node) side by side, so that a sift step reads one place rather than three arrays; a
+search that would overflow a heap stops with :data:`STATUS_HEAP_FULL` and the caller
+repeats it with bigger heaps (the repeat searches exactly as an unbounded heap would).
+
+Speed: each kernel is compiled per heuristic and per variant (best-first or
+bidirectional) with both as constants, so the loop holds one heuristic's arithmetic and
+no dispatch; the heap operations are inlined into it; indices into the big arrays are
+unsigned, because numba adds a negative-index wrap-around to every access with a
+signed index (about 15 % of the search time here); the smaller child in a sift is chosen without
+a branch.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 
 import numba
 import numpy as np
@@ -30,12 +53,27 @@ HEURISTIC_OCTILE = 3
 HEURISTIC_CHEBYSHEV = 4
 HEURISTIC_LINE_EUCLIDEAN = 5
 
+STATUS_FOUND = 0
+"""A kernel found a path."""
+STATUS_NO_PATH = 1
+"""A kernel exhausted its open lists: start and goal are not connected."""
+STATUS_HEAP_FULL = 2
+"""A kernel stopped because a heap reached its capacity; repeat with bigger heaps."""
+
 SQRT2 = math.sqrt(2.0)
 COST_EPSILON = 1e-9
 """A new g must beat the old one by more than this: sums of 1 and sqrt(2) taken in
 different orders differ in the last bits, and such a tie is not a cheaper path."""
 _DROWS = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
 _DCOLS = np.array([1, 0, -1, 0, 1, -1, 1, -1], dtype=np.int64)
+_U0 = np.uint64(0)
+_U1 = np.uint64(1)
+_U2 = np.uint64(2)
+_U3 = np.uint64(3)
+_U4 = np.uint64(4)
+
+SearchKernel = Callable[..., tuple[int, int, np.ndarray, int]]
+"""A compiled kernel: (status, nodes expanded, path cells (N, 2), diagonal steps)."""
 
 
 @numba.njit(cache=True, inline="always")
@@ -45,13 +83,14 @@ def heuristic_value(
     col: int,
     target_row: int,
     target_col: int,
-    line: np.ndarray,
+    line: tuple[float, float, float, float],
     d1: float,
     d2: float,
 ) -> float:
     """Heuristic distance in cells from (row, col) to the target. ``line`` is
     ``(a, b, c, norm)`` of the start-goal line ``a*x + b*y + c = 0`` with x = col,
-    y = row (used by the combined heuristic only)."""
+    y = row (used by the combined heuristic only; an array or a 4-tuple). The kernels are compiled with
+    ``kind`` a constant, so only that heuristic's branch is left in the search loop."""
     drow = abs(row - target_row)
     dcol = abs(col - target_col)
     if kind == HEURISTIC_MANHATTAN:
@@ -70,405 +109,394 @@ def heuristic_value(
     return 0.0
 
 
-@numba.njit(cache=True)
-def _heap_push(keys, ties, nodes, size, key, tie, node):  # type: ignore[no-untyped-def]
-    position = size
-    while position > 0:
-        parent = (position - 1) >> 1
-        if keys[parent] < key or (keys[parent] == key and ties[parent] <= tie):
+@numba.njit(cache=True, inline="always")
+def _heap_push(heap, base, size, key, tie, node):  # type: ignore[no-untyped-def]
+    """Insert (key, tie, node) into the heap of ``size`` entries that starts at entry
+    ``base`` of ``heap``; returns the new size. The caller checks the capacity."""
+    first = np.uint64(base)
+    position = np.uint64(size)
+    while position > _U0:
+        parent = (position - _U1) >> _U1
+        above = _U3 * (first + parent)
+        above_key = heap[above]
+        if above_key < key or (above_key == key and heap[above + _U1] <= tie):
             break
-        keys[position] = keys[parent]
-        ties[position] = ties[parent]
-        nodes[position] = nodes[parent]
+        here = _U3 * (first + position)
+        heap[here] = above_key
+        heap[here + _U1] = heap[above + _U1]
+        heap[here + _U2] = heap[above + _U2]
         position = parent
-    keys[position] = key
-    ties[position] = tie
-    nodes[position] = node
+    here = _U3 * (first + position)
+    heap[here] = key
+    heap[here + _U1] = tie
+    heap[here + _U2] = node
     return size + 1
 
 
-@numba.njit(cache=True)
-def _heap_pop(keys, ties, nodes, size):  # type: ignore[no-untyped-def]
-    """Remove the top entry (read it before calling); returns the new size."""
+@numba.njit(cache=True, inline="always")
+def _heap_pop(heap, base, size):  # type: ignore[no-untyped-def]
+    """Remove the top entry of the heap of ``size`` entries at entry ``base`` (read it
+    before calling); returns the new size."""
     size -= 1
     if size == 0:
         return 0
-    key = keys[size]
-    tie = ties[size]
-    node = nodes[size]
-    position = 0
+    first = np.uint64(base)
+    count = np.uint64(size)
+    last = _U3 * (first + count)
+    key = heap[last]
+    tie = heap[last + _U1]
+    node = heap[last + _U2]
+    position = _U0
     while True:
-        child = 2 * position + 1
-        if child >= size:
+        child = _U2 * position + _U1
+        if child >= count:
             break
-        right = child + 1
-        if right < size and (
-            keys[right] < keys[child] or (keys[right] == keys[child] and ties[right] < ties[child])
-        ):
-            child = right
-        if key < keys[child] or (key == keys[child] and tie <= ties[child]):
+        below = _U3 * (first + child)
+        if child + _U1 < count:
+            # the smaller child, chosen without a branch (a mispredicted one per level
+            # costs more than the comparison): the right one only if strictly smaller
+            left_key = heap[below]
+            right_key = heap[below + _U3]
+            right_first = (right_key < left_key) | (
+                (right_key == left_key) & (heap[below + _U4] < heap[below + _U1])
+            )
+            child += np.uint64(right_first)
+            below += _U3 * np.uint64(right_first)
+        below_key = heap[below]
+        below_tie = heap[below + _U1]
+        if key < below_key or (key == below_key and tie <= below_tie):
             break
-        keys[position] = keys[child]
-        ties[position] = ties[child]
-        nodes[position] = nodes[child]
+        here = _U3 * (first + position)
+        heap[here] = below_key
+        heap[here + _U1] = below_tie
+        heap[here + _U2] = heap[below + _U2]
         position = child
-    keys[position] = key
-    ties[position] = tie
-    nodes[position] = node
+    here = _U3 * (first + position)
+    heap[here] = key
+    heap[here + _U1] = tie
+    heap[here + _U2] = node
+    return size
+
+
+@numba.njit(cache=True, inline="always")
+def _heap_top(heap, base):  # type: ignore[no-untyped-def]
+    """(key, tie, node) of the top entry of the heap at entry ``base``."""
+    top = _U3 * np.uint64(base)
+    return heap[top], heap[top + _U1], np.uint64(heap[top + _U2])
+
+
+@numba.njit(cache=True, inline="always")
+def _step_back(parent_step, base, width, node):  # type: ignore[no-untyped-def]
+    """(the node before ``node`` on its chain, whether the step to it was diagonal)."""
+    direction = parent_step[base + node]
+    return node - np.uint64(_DROWS[direction] * width + _DCOLS[direction]), direction >= 4
+
+
+@numba.njit(cache=True)
+def _chain_length(parent_step, base, width, origin, end):  # type: ignore[no-untyped-def]
+    """(nodes, diagonal steps) of the chain from ``origin`` to ``end``, walking back
+    from ``end`` against the stored direction of the step that reached each node."""
+    count = 1
+    diagonal = 0
+    node = end
+    while node != origin:
+        node, was_diagonal = _step_back(parent_step, base, width, node)
+        diagonal += was_diagonal
+        count += 1
+    return count, diagonal
+
+
+@numba.njit(cache=True)
+def _write_chain(parent_step, base, width, origin, end, cells, index, stride):  # type: ignore[no-untyped-def]
+    """Write the chain's (row, col) into ``cells``: ``end`` at row ``index``, then each
+    node back towards ``origin`` at ``index + stride``, ``index + 2 * stride``, ..."""
+    row_stride = np.uint64(width)
+    node = end
+    while True:
+        cells[index, 0] = np.int64(node // row_stride) - 1
+        cells[index, 1] = np.int64(node % row_stride) - 1
+        if node == origin:
+            return
+        node, _ = _step_back(parent_step, base, width, node)
+        index += stride
+
+
+@numba.njit(cache=True, inline="always")
+def _drop_stale(heap, base, size, mark, best_g, state, open_mark):  # type: ignore[no-untyped-def]
+    """Pop stale tops off the heap at entry ``base`` (its per-cell state at ``state``)
+    so that its top key is a true lower bound; returns the new size."""
+    while size > 0:
+        _, tie, top = _heap_top(heap, base)
+        if mark[state + top] == open_mark and -tie == best_g[state + top]:
+            break
+        size = _heap_pop(heap, base, size)
     return size
 
 
 @numba.njit(cache=True)
-def _grown(array):  # type: ignore[no-untyped-def]
-    bigger = np.empty(2 * array.shape[0], dtype=array.dtype)
-    bigger[: array.shape[0]] = array
-    return bigger
-
-
-@numba.njit(cache=True)
-def _trace_steps(parent_step, offsets, start, end):  # type: ignore[no-untyped-def]
-    """Nodes from ``start`` to ``end``, walking back from ``end`` against the stored
-    direction of the step that reached each node."""
-    count = 1
-    node = end
-    while node != start:
-        node -= offsets[parent_step[node]]
-        count += 1
-    path = np.empty(count, dtype=np.int64)
-    node = end
-    for index in range(count - 1, -1, -1):
-        path[index] = node
-        if index > 0:
-            node -= offsets[parent_step[node]]
-    return path
-
-
-@numba.njit(cache=True)
-def _padded(free, rows, cols):  # type: ignore[no-untyped-def]
-    """The free mask with a one-cell blocked border, so neighbour steps need no bounds
-    checks; padded node = (row + 1) * (cols + 2) + col + 1."""
-    padded = np.zeros((rows + 2) * (cols + 2), dtype=np.bool_)
-    for row in range(rows):
-        base = (row + 1) * (cols + 2) + 1
-        for col in range(cols):
-            padded[base + col] = free[row * cols + col]
-    return padded
-
-
-@numba.njit(cache=True)
-def _padded_penalty(penalty, rows, cols):  # type: ignore[no-untyped-def]
-    """The per-cell penalty on the padded layout (0 on the border); empty stays empty."""
-    if penalty.shape[0] == 0:
-        return penalty
-    padded = np.zeros((rows + 2) * (cols + 2))
-    for row in range(rows):
-        base = (row + 1) * (cols + 2) + 1
-        for col in range(cols):
-            padded[base + col] = penalty[row * cols + col]
-    return padded
-
-
-@numba.njit(cache=True)
-def _unpad_path(path, cols):  # type: ignore[no-untyped-def]
-    out = np.empty_like(path)
-    for index in range(path.shape[0]):
-        out[index] = (path[index] // (cols + 2) - 1) * cols + path[index] % (cols + 2) - 1
-    return out
-
-
-@numba.njit(cache=True)
-def _unpad_counts(counts, rows, cols):  # type: ignore[no-untyped-def]
-    out = np.empty((rows, cols), dtype=np.int32)
-    for row in range(rows):
-        base = (row + 1) * (cols + 2) + 1
-        for col in range(cols):
-            out[row, col] = counts[base + col]
-    return out
-
-
-@numba.njit(cache=True)
-def best_first_search(
-    free: np.ndarray,
-    penalty: np.ndarray,
-    rows: int,
-    cols: int,
-    start: int,
-    goal: int,
-    neighbours: int,
-    heuristic_kind: int,
-    weight: float,
-    line: np.ndarray,
-    d1: float,
-    d2: float,
-    increment_limit: float,
-) -> tuple[np.ndarray, int, np.ndarray]:
-    """A* (and so Dijkstra with the zero heuristic) with the priority search strategy.
-
-    Each generated neighbour whose f exceeds the expanding node's f by more than
-    ``increment_limit`` goes to a deferred heap instead of the open heap; whenever the
-    open heap runs dry, the cheapest deferred node is moved back and the search resumes.
-    With ``increment_limit = inf`` nothing is deferred and this is plain A*.
-    ``penalty`` (empty for none) prices the cell entered, see the module docstring.
-
-    Returns (path as flat nodes, empty if none; nodes expanded; expansions per cell).
-    """
+def pad_mask(free: np.ndarray, rows: int, cols: int, passable: np.ndarray) -> None:
+    """Write the flat bool ``free`` mask of a rows x cols grid into the bool
+    ``passable`` (at least ``(rows + 2) * (cols + 2)`` long) with a blocked one-cell
+    border: the kernels' padded layout."""
     width = cols + 2
-    cells = (rows + 2) * width
-    passable = _padded(free, rows, cols)
-    cell_penalty = _padded_penalty(penalty, rows, cols)
-    costed = cell_penalty.shape[0] > 0
-    offsets = _DROWS * width + _DCOLS
-    start_p = (start // cols + 1) * width + start % cols + 1
-    goal_p = (goal // cols + 1) * width + goal % cols + 1
-    goal_row = goal // cols
-    goal_col = goal % cols
-    best_g = np.full(cells, np.inf)
-    parent_step = np.zeros(cells, dtype=np.int8)
-    closed = np.zeros(cells, dtype=np.bool_)
-    expansions = np.zeros(cells, dtype=np.int32)
-    open_keys = np.empty(1024)
-    open_ties = np.empty(1024)
-    open_nodes = np.empty(1024, dtype=np.int64)
-    deferred_keys = np.empty(16)
-    deferred_ties = np.empty(16)
-    deferred_nodes = np.empty(16, dtype=np.int64)
-    open_size = 0
-    deferred_size = 0
-    start_h = weight * heuristic_value(
-        heuristic_kind, start // cols, start % cols, goal_row, goal_col, line, d1, d2
-    )
-    best_g[start_p] = 0.0
-    open_size = _heap_push(open_keys, open_ties, open_nodes, open_size, start_h, 0.0, start_p)
-    expanded = 0
-    found = False
-    while True:
-        if open_size == 0:
-            if deferred_size == 0:
-                break
-            key = deferred_keys[0]
-            tie = deferred_ties[0]
-            node = deferred_nodes[0]
-            deferred_size = _heap_pop(deferred_keys, deferred_ties, deferred_nodes, deferred_size)
-            if closed[node] or -tie != best_g[node]:
-                continue
-            open_size = _heap_push(open_keys, open_ties, open_nodes, open_size, key, tie, node)
-        f_node = open_keys[0]
-        g_node = -open_ties[0]
-        node = open_nodes[0]
-        open_size = _heap_pop(open_keys, open_ties, open_nodes, open_size)
-        if closed[node] or g_node != best_g[node]:
-            continue
-        closed[node] = True
-        expansions[node] += 1
-        expanded += 1
-        if node == goal_p:
-            found = True
-            break
-        row = node // width - 1
-        col = node % width - 1
-        for direction in range(neighbours):
-            # the step rule, written out in both kernels: a helper costs 20 % of the speed
-            neighbour = node + offsets[direction]
-            if not passable[neighbour]:
-                continue
-            if direction >= 4:
-                # no corner cutting: both cells beside a diagonal move must be free
-                if not passable[node + _DROWS[direction] * width] or not passable[node + _DCOLS[direction]]:
-                    continue
-                step = SQRT2
-            else:
-                step = 1.0
-            g_new = g_node + step
-            if costed:
-                g_new += step * cell_penalty[neighbour]
-            if g_new >= best_g[neighbour] - COST_EPSILON:
-                continue
-            best_g[neighbour] = g_new
-            parent_step[neighbour] = direction
-            closed[neighbour] = False
-            f_new = g_new + weight * heuristic_value(
-                heuristic_kind,
-                row + _DROWS[direction],
-                col + _DCOLS[direction],
-                goal_row,
-                goal_col,
-                line,
-                d1,
-                d2,
-            )
-            if f_new - f_node <= increment_limit:
-                if open_size == open_keys.shape[0]:
-                    open_keys = _grown(open_keys)
-                    open_ties = _grown(open_ties)
-                    open_nodes = _grown(open_nodes)
-                open_size = _heap_push(open_keys, open_ties, open_nodes, open_size, f_new, -g_new, neighbour)
-            else:
-                if deferred_size == deferred_keys.shape[0]:
-                    deferred_keys = _grown(deferred_keys)
-                    deferred_ties = _grown(deferred_ties)
-                    deferred_nodes = _grown(deferred_nodes)
-                deferred_size = _heap_push(
-                    deferred_keys, deferred_ties, deferred_nodes, deferred_size, f_new, -g_new, neighbour
-                )
-    counts = _unpad_counts(expansions, rows, cols)
-    if not found:
-        return np.empty(0, dtype=np.int64), expanded, counts
-    return _unpad_path(_trace_steps(parent_step, offsets, start_p, goal_p), cols), expanded, counts
+    passable[: (rows + 2) * width] = False
+    for row in range(rows):
+        base = (row + 1) * width + 1
+        for col in range(cols):
+            passable[base + col] = free[row * cols + col]
 
 
-@numba.njit(cache=True)
-def bidirectional_search(
-    free: np.ndarray,
-    penalty: np.ndarray,
-    rows: int,
-    cols: int,
-    start: int,
-    goal: int,
-    neighbours: int,
-    heuristic_kind: int,
-    weight: float,
-    line: np.ndarray,
-    d1: float,
-    d2: float,
-) -> tuple[np.ndarray, int, np.ndarray]:
-    """Bidirectional A*: a forward search towards the goal and a backward search
-    towards the start, expanding whichever side has the lower top f.
+def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
+    """The search kernel with the heuristic ``kind`` and the variant a compile-time
+    constant each, so that only the variant's branches are left in its loops."""
 
-    ``mu`` is the cheapest start-goal path seen where the two searches touch. The search
-    stops when either side's lowest f reaches ``mu``: with consistent heuristics no
-    path through that side's frontier can be cheaper, so the path is optimal.
-    ``penalty`` (empty for none) prices the cell entered in the start-to-goal direction:
-    the neighbour on the forward side, the node being expanded on the backward side.
+    @numba.njit(cache=True)
+    def search(
+        passable: np.ndarray,
+        best_g: np.ndarray,
+        mark: np.ndarray,
+        parent_step: np.ndarray,
+        heap: np.ndarray,
+        capacity: int,
+        generation: int,
+        cost: np.ndarray,
+        cost_penalty: np.ndarray,
+        counts: np.ndarray,
+        rows: int,
+        cols: int,
+        start: int,
+        goal: int,
+        neighbours: int,
+        weight: float,
+        line: np.ndarray,
+        d1: float,
+        d2: float,
+        increment_limit: float,
+    ) -> tuple[int, int, np.ndarray, int]:
+        """Best-first search: A* (and so Dijkstra with the zero heuristic) with the
+        priority search strategy, or bidirectional A*; on the padded ``passable`` mask.
 
-    Returns (path as flat nodes, empty if none; nodes expanded; expansions per cell).
-    """
-    width = cols + 2
-    cells = (rows + 2) * width
-    passable = _padded(free, rows, cols)
-    cell_penalty = _padded_penalty(penalty, rows, cols)
-    costed = cell_penalty.shape[0] > 0
-    offsets = _DROWS * width + _DCOLS
-    start_p = (start // cols + 1) * width + start % cols + 1
-    goal_p = (goal // cols + 1) * width + goal % cols + 1
-    targets = np.array([goal, start], dtype=np.int64)
-    best_g = np.full((2, cells), np.inf)
-    parent_step = np.zeros((2, cells), dtype=np.int8)
-    closed = np.zeros((2, cells), dtype=np.bool_)
-    expansions = np.zeros(cells, dtype=np.int32)
-    capacity = 1024
-    keys = np.empty((2, capacity))
-    ties = np.empty((2, capacity))
-    nodes = np.empty((2, capacity), dtype=np.int64)
-    sizes = np.zeros(2, dtype=np.int64)
-    for side in range(2):
-        origin = start if side == 0 else goal
-        origin_p = start_p if side == 0 else goal_p
-        best_g[side, origin_p] = 0.0
-        h0 = weight * heuristic_value(
-            heuristic_kind,
-            origin // cols,
-            origin % cols,
-            targets[side] // cols,
-            targets[side] % cols,
-            line,
-            d1,
-            d2,
+        Best-first: each generated neighbour whose f exceeds the expanding node's f by
+        more than ``increment_limit`` goes to the deferred heap (heap 1, entries from
+        ``capacity`` on in ``heap``) instead of the open heap (heap 0); whenever the
+        open heap runs dry, the cheapest deferred node is moved back and the search
+        resumes. With ``increment_limit = inf`` nothing is deferred and this is plain
+        A*. The search ends when the goal is expanded.
+
+        Bidirectional: a forward search towards the goal (heap 0, per-cell state from
+        0) and a backward search towards the start (heap 1, per-cell state from
+        ``cells``, the padded grid's size), expanding whichever side has the lower top
+        f. ``mu`` is the cheapest start-goal path seen where the two searches touch;
+        the search stops when either side's lowest f reaches ``mu``: with consistent
+        heuristics no path through that side's frontier can be cheaper, so the path
+        is optimal. ``increment_limit`` is not used.
+
+        ``cost`` (empty for none) prices the cell entered in the start-to-goal
+        direction (see the module docstring): the neighbour on the forward side, the
+        node being expanded on the backward side. ``counts`` (flat rows * cols, zeroed
+        by the caller; empty for none) gets the expansions per cell.
+
+        Returns (status, nodes expanded, path cells (N, 2) as (row, col), empty
+        unless found; diagonal steps of the path).
+        """
+        width = cols + 2
+        row_stride = np.uint64(width)
+        cells = np.uint64((rows + 2) * width)
+        start_goal = (line[0], line[1], line[2], line[3])  # in registers, not re-read per step
+        costed = cost.shape[0] > 0
+        counting = counts.shape[0] > 0
+        open_mark = generation
+        closed_mark = generation + 1
+        start_p = np.uint64((start // cols + 1) * width + start % cols + 1)
+        goal_p = np.uint64((goal // cols + 1) * width + goal % cols + 1)
+        second = capacity  # the first entry of heap 1
+        best_g[start_p] = 0.0
+        mark[start_p] = open_mark
+        h_start = heuristic_value(
+            kind, start // cols, start % cols, goal // cols, goal % cols, start_goal, d1, d2
         )
-        sizes[side] = _heap_push(keys[side], ties[side], nodes[side], sizes[side], h0, 0.0, origin_p)
-    mu = 0.0 if start == goal else np.inf
-    meet = start_p if start == goal else -1
-    expanded = 0
-    while True:
-        # drop stale tops so both keys are true lower bounds
-        for side in range(2):
-            while sizes[side] > 0:
-                top = nodes[side, 0]
-                if not closed[side, top] and -ties[side, 0] == best_g[side, top]:
+        size0 = _heap_push(heap, 0, 0, weight * h_start, 0.0, start_p)
+        size1 = 0
+        if bidirectional:
+            best_g[cells + goal_p] = 0.0
+            mark[cells + goal_p] = open_mark
+            h_goal = heuristic_value(
+                kind, goal // cols, goal % cols, start // cols, start % cols, start_goal, d1, d2
+            )
+            size1 = _heap_push(heap, second, 0, weight * h_goal, 0.0, goal_p)
+        mu = 0.0 if start == goal else np.inf
+        meet = start_p
+        met = bidirectional and start == goal
+        expanded = 0
+        status = STATUS_NO_PATH
+        while True:
+            if bidirectional:
+                # both tops are valid (stale ones are dropped after each expansion, which
+                # leaves the other side's heap as it was): both keys are lower bounds
+                if size0 == 0 or size1 == 0:
                     break
-                sizes[side] = _heap_pop(keys[side], ties[side], nodes[side], sizes[side])
-        if sizes[0] == 0 or sizes[1] == 0:
-            break
-        if max(keys[0, 0], keys[1, 0]) >= mu:
-            break
-        side = 0 if keys[0, 0] <= keys[1, 0] else 1
-        other = 1 - side
-        node = nodes[side, 0]
-        g_node = -ties[side, 0]
-        sizes[side] = _heap_pop(keys[side], ties[side], nodes[side], sizes[side])
-        closed[side, node] = True
-        expansions[node] += 1
-        expanded += 1
-        row = node // width - 1
-        col = node % width - 1
-        target_row = targets[side] // cols
-        target_col = targets[side] % cols
-        for direction in range(neighbours):
-            # the step rule, written out in both kernels: a helper costs 20 % of the speed
-            neighbour = node + offsets[direction]
-            if not passable[neighbour]:
-                continue
-            if direction >= 4:
-                # no corner cutting: both cells beside a diagonal move must be free
-                if not passable[node + _DROWS[direction] * width] or not passable[node + _DCOLS[direction]]:
-                    continue
-                step = SQRT2
+                key0 = _heap_top(heap, 0)[0]
+                key1 = _heap_top(heap, second)[0]
+                if max(key0, key1) >= mu:
+                    break
+                forward = key0 <= key1
+                from0 = forward
             else:
-                step = 1.0
-            g_new = g_node + step
-            if costed:
-                # the forward step neighbour -> node of the backward side enters node
-                g_new += step * cell_penalty[neighbour if side == 0 else node]
-            if g_new >= best_g[side, neighbour] - COST_EPSILON:
+                # an open heap run dry takes the cheapest deferred node, which as its
+                # only entry comes straight off it again
+                if size0 == 0 and size1 == 0:
+                    break
+                forward = True
+                from0 = size0 > 0
+            f_node, tie, node = _heap_top(heap, 0 if from0 else second)
+            if from0:
+                size0 = _heap_pop(heap, 0, size0)
+            else:
+                size1 = _heap_pop(heap, second, size1)
+            g_node = -tie
+            state = _U0 if forward else cells
+            if not bidirectional and (mark[node] != open_mark or g_node != best_g[node]):
                 continue
-            best_g[side, neighbour] = g_new
-            parent_step[side, neighbour] = direction
-            closed[side, neighbour] = False
-            if g_new + best_g[other, neighbour] < mu:
-                mu = g_new + best_g[other, neighbour]
-                meet = neighbour
-            f_new = g_new + weight * heuristic_value(
-                heuristic_kind,
-                row + _DROWS[direction],
-                col + _DCOLS[direction],
-                target_row,
-                target_col,
-                line,
-                d1,
-                d2,
-            )
-            if sizes[side] == keys.shape[1]:
-                keys = _grown_rows(keys)
-                ties = _grown_rows(ties)
-                nodes = _grown_rows(nodes)
-            sizes[side] = _heap_push(
-                keys[side], ties[side], nodes[side], sizes[side], f_new, -g_new, neighbour
-            )
-    counts = _unpad_counts(expansions, rows, cols)
-    if meet < 0:
-        return np.empty(0, dtype=np.int64), expanded, counts
-    forward = _trace_steps(parent_step[0], offsets, start_p, meet)
-    backward = _trace_steps(parent_step[1], offsets, goal_p, meet)
-    path = np.empty(forward.shape[0] + backward.shape[0] - 1, dtype=np.int64)
-    path[: forward.shape[0]] = forward
-    for index in range(backward.shape[0] - 1):
-        path[forward.shape[0] + index] = backward[backward.shape[0] - 2 - index]
-    return _unpad_path(path, cols), expanded, counts
+            mark[state + node] = closed_mark
+            expanded += 1
+            row = np.int64(node // row_stride) - 1
+            col = np.int64(node % row_stride) - 1
+            if counting:
+                counts[row * cols + col] += 1
+            if not bidirectional and node == goal_p:
+                met = True
+                meet = node
+                break
+            other = cells if forward else _U0
+            target = goal if forward else start
+            target_row = target // cols
+            target_col = target % cols
+            for direction in range(neighbours):
+                row_step = np.uint64(_DROWS[direction] * width)  # wraps: unsigned sums still step back
+                col_step = np.uint64(_DCOLS[direction])
+                neighbour = node + row_step + col_step
+                if not passable[neighbour]:
+                    continue
+                if direction >= 4:
+                    # no corner cutting: both cells beside a diagonal move must be free
+                    if not passable[node + row_step] or not passable[node + col_step]:
+                        continue
+                    step = SQRT2
+                else:
+                    step = 1.0
+                g_new = g_node + step
+                if costed:
+                    # the forward step neighbour -> node of the backward side enters node
+                    entered = row * cols + col
+                    if forward:
+                        entered += _DROWS[direction] * cols + _DCOLS[direction]
+                    g_new += step * cost_penalty[cost[np.uint64(entered)]]
+                if mark[state + neighbour] >= open_mark and g_new >= best_g[state + neighbour] - COST_EPSILON:
+                    continue
+                best_g[state + neighbour] = g_new
+                parent_step[state + neighbour] = direction
+                mark[state + neighbour] = open_mark
+                if (
+                    bidirectional
+                    and mark[other + neighbour] >= open_mark
+                    and g_new + best_g[other + neighbour] < mu
+                ):
+                    mu = g_new + best_g[other + neighbour]
+                    meet = neighbour
+                    met = True
+                h = heuristic_value(
+                    kind,
+                    row + _DROWS[direction],
+                    col + _DCOLS[direction],
+                    target_row,
+                    target_col,
+                    start_goal,
+                    d1,
+                    d2,
+                )
+                f_new = g_new + weight * h
+                into0 = forward if bidirectional else f_new - f_node <= increment_limit
+                if into0:
+                    if size0 == capacity:
+                        status = STATUS_HEAP_FULL
+                        break
+                    size0 = _heap_push(heap, 0, size0, f_new, -g_new, neighbour)
+                else:
+                    if size1 == capacity:
+                        status = STATUS_HEAP_FULL
+                        break
+                    size1 = _heap_push(heap, second, size1, f_new, -g_new, neighbour)
+            if status == STATUS_HEAP_FULL:
+                break
+            if bidirectional and forward:
+                size0 = _drop_stale(heap, 0, size0, mark, best_g, _U0, open_mark)
+            elif bidirectional:
+                size1 = _drop_stale(heap, second, size1, mark, best_g, cells, open_mark)
+        if status == STATUS_HEAP_FULL or not met:
+            return status, expanded, np.empty((0, 2), dtype=np.int64), 0
+        forward_count, diagonal = _chain_length(parent_step, _U0, width, start_p, meet)
+        backward_count = 1
+        if bidirectional:
+            backward_count, backward_diagonal = _chain_length(parent_step, cells, width, goal_p, meet)
+            diagonal += backward_diagonal
+        path = np.empty((forward_count + backward_count - 1, 2), dtype=np.int64)
+        _write_chain(parent_step, _U0, width, start_p, meet, path, forward_count - 1, -1)
+        if bidirectional:
+            _write_chain(parent_step, cells, width, goal_p, meet, path, forward_count - 1, 1)
+        return STATUS_FOUND, expanded, path, diagonal
+
+    return search
 
 
-@numba.njit(cache=True)
-def _grown_rows(array):  # type: ignore[no-untyped-def]
-    bigger = np.empty((array.shape[0], 2 * array.shape[1]), dtype=array.dtype)
-    bigger[:, : array.shape[1]] = array
-    return bigger
+def _warmed(kernel: SearchKernel) -> SearchKernel:
+    """Run ``kernel`` once on a 3 x 3 grid with the argument types the planners use,
+    so that compiling (or loading from numba's disk cache) is not timed later."""
+    cells = 5 * 5
+    passable = np.zeros(cells, dtype=np.bool_)
+    pad_mask(np.ones(9, dtype=np.bool_), 3, 3, passable)
+    capacity = 32
+    kernel(
+        passable,
+        np.empty(2 * cells),
+        np.zeros(2 * cells, dtype=np.int32),
+        np.zeros(2 * cells, dtype=np.int8),
+        np.empty(3 * 2 * capacity),
+        capacity,
+        2,
+        np.zeros(0, dtype=np.uint8),
+        np.zeros(256),
+        np.zeros(0, dtype=np.int32),
+        3,
+        3,
+        0,
+        8,
+        8,
+        1.0,
+        np.zeros(4),
+        0.0,
+        1.0,
+        math.inf,
+    )
+    return kernel
 
 
-def ensure_compiled() -> None:
-    """Compile (or load from numba's disk cache) every kernel by running it once on a
-    3 x 3 grid, so that the first timed search measures searching, not compiling."""
-    if best_first_search.signatures and bidirectional_search.signatures:
-        return
-    free = np.ones(9, dtype=np.bool_)
-    no_penalty = np.zeros(0)
-    line = np.zeros(4)
-    best_first_search(free, no_penalty, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0, np.inf)
-    bidirectional_search(free, no_penalty, 3, 3, 0, 8, 8, HEURISTIC_OCTILE, 1.0, line, 0.0, 1.0)
+_KINDS = frozenset(
+    (
+        HEURISTIC_ZERO,
+        HEURISTIC_MANHATTAN,
+        HEURISTIC_EUCLIDEAN,
+        HEURISTIC_OCTILE,
+        HEURISTIC_CHEBYSHEV,
+        HEURISTIC_LINE_EUCLIDEAN,
+    )
+)
+
+
+@functools.cache
+def search_kernel(heuristic_kind: int, bidirectional: bool) -> SearchKernel:
+    """The search kernel compiled for one heuristic kind (a ``HEURISTIC_*`` code):
+    best-first (A*, Dijkstra, the priority strategy) or bidirectional A*, ready to
+    call. Raises KeyError for an unknown kind."""
+    if heuristic_kind not in _KINDS:
+        raise KeyError(f"unknown heuristic kind {heuristic_kind}")
+    return _warmed(_search_source(heuristic_kind, bidirectional))

@@ -11,6 +11,7 @@ import numpy as np
 from robot_nav.costmap.inflation import Costmap
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.metrics import PathMetrics, path_metrics
+from robot_nav.planning.planners import Planner
 from robot_nav.planning.postprocess import Path, optimise_nodes, turning_points
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.planning.result import PlanResult
@@ -52,19 +53,22 @@ def plan_route(
     smooth: bool = True,
     costmap: Costmap | None = None,
     max_cost: int | None = None,
+    planner: Planner | None = None,
 ) -> PlannedRoute:
     """Plan with the configured method, then run turning-point evaluation and (if
     ``smooth``) node optimisation.
 
     ``costmap`` goes to the planner (used when the config's ``cost_weight`` > 0) and,
     with ``max_cost``, bounds the cost of the cells node optimisation may shortcut
-    through (see :func:`optimise_nodes`).
+    through (see :func:`optimise_nodes`). ``planner``, when given, is the planner made
+    from ``config`` (one kept across queries reuses its workspace); else one is made.
 
     Raises the planner's errors (OutOfBounds, StartOccupied, GoalOccupied, NoPathFound),
     UnknownName for a bad method or heuristic, and ParameterError for cost_weight > 0
     or max_cost without a costmap.
     """
-    plan = make_planner(config).plan(grid, start_cell, goal_cell, costmap=costmap)
+    planner = make_planner(config) if planner is None else planner
+    plan = planner.plan(grid, start_cell, goal_cell, costmap=costmap)
     keys = turning_points(plan.cells)
     if smooth:
         kept = optimise_nodes(grid, plan.cells, keys, costmap, max_cost)

@@ -12,13 +12,24 @@ may be entered is still decided by the grid alone (FREE cells only). With w = 0,
 without a costmap, every planner gives exactly the paths and node counts of the search
 without costs. Since no step costs less than its length, Dijkstra, A* and bidirectional
 A* with an admissible heuristic stay optimal for the weighted cost.
+
+Per-cell expansion counts (``PlanResult.expansions``, the paper's "expanded several
+times") are filled only when the planner's ``count_expansions`` is True; otherwise
+``expansions`` is None and ``nodes_expanded`` still gives the total.
+
+Workspaces: a planner keeps its search buffers between queries (see
+:class:`SearchWorkspace`), so a replanning loop allocates nothing but each result. The
+traversable mask is cached for the grid last planned on, recognised by identity: the
+same :class:`InflatedGrid` object with the same ``classes`` array. Grids are values
+(``inflate`` builds a new one for new cells); after writing into ``grid.classes`` in
+place, call :meth:`bind` before planning again. A planner is not safe to share between
+threads.
 """
 
 from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import ClassVar, Protocol
 
@@ -30,7 +41,7 @@ from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.planning import kernels
 from robot_nav.planning.heuristics import HeuristicParams, start_goal_line
-from robot_nav.planning.result import PlanResult, cell_path_cost, cell_path_length
+from robot_nav.planning.result import PlanResult, entered_path_cost, steps_length
 
 Cell = tuple[int, int]
 
@@ -63,17 +74,27 @@ def _check_cost_weight(cost_weight: float) -> None:
         raise ParameterError(f"cost_weight must be a finite number >= 0, got {cost_weight}")
 
 
+def _check_count_expansions(count_expansions: bool) -> None:
+    if not isinstance(count_expansions, bool):
+        raise ParameterError(f"count_expansions must be True or False, got {count_expansions!r}")
+
+
+def _penalty_of_costs(costs: np.ndarray, cost_weight: float) -> np.ndarray:
+    """``cost_weight * cost / 252`` of an array of costmap values, as float64."""
+    return cost_weight * (costs.astype(np.float64) / MAX_NON_OBSTACLE)
+
+
 def step_penalty(costmap: Costmap, cost_weight: float) -> np.ndarray:
     """Per-cell extra step cost, (rows, cols) float64: ``cost_weight * cost / 252``.
 
     A step into cell c costs its length times ``1 + step_penalty[c]``.
     """
-    return cost_weight * (costmap.cost.astype(np.float64) / MAX_NON_OBSTACLE)
+    return _penalty_of_costs(costmap.cost, cost_weight)
 
 
-def _search_penalty(grid: InflatedGrid, costmap: Costmap | None, cost_weight: float) -> np.ndarray | None:
-    """The 2-D penalty the search uses, or None for a search without costs (no costmap,
-    or cost_weight 0).
+def _search_costs(grid: InflatedGrid, costmap: Costmap | None, cost_weight: float) -> np.ndarray | None:
+    """The (rows, cols) uint8 costs the search prices cells by, or None for a search
+    without costs (no costmap, or cost_weight 0).
 
     Raises ParameterError for cost_weight > 0 without a costmap, or a costmap of
     another grid (whatever the weight).
@@ -86,49 +107,57 @@ def _search_penalty(grid: InflatedGrid, costmap: Costmap | None, cost_weight: fl
         raise ParameterError(
             f"cost_weight {cost_weight} needs a costmap; pass one to plan() or set cost_weight to 0"
         )
-    return step_penalty(costmap, cost_weight)
+    return costmap.cost
 
 
 @dataclass(frozen=True)
 class DijkstraParams:
     """Dijkstra: uniform-cost search, no heuristic. ``cost_weight``: see the module
-    docstring (0 ignores any costmap)."""
+    docstring (0 ignores any costmap); ``count_expansions``: see the module docstring."""
 
     neighbours: int = 8
     cost_weight: float = 0.0
+    count_expansions: bool = False
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
         _check_cost_weight(self.cost_weight)
+        _check_count_expansions(self.count_expansions)
 
 
 @dataclass(frozen=True)
 class AStarParams:
     """A* with any heuristic; ``heuristic.weight`` > 1 gives weighted A*.
-    ``cost_weight``: see the module docstring (0 ignores any costmap)."""
+    ``cost_weight``: see the module docstring (0 ignores any costmap);
+    ``count_expansions``: see the module docstring."""
 
     heuristic: HeuristicParams = field(default_factory=HeuristicParams)
     neighbours: int = 8
     cost_weight: float = 0.0
+    count_expansions: bool = False
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
         _check_cost_weight(self.cost_weight)
+        _check_count_expansions(self.count_expansions)
 
 
 @dataclass(frozen=True)
 class BidirectionalAStarParams:
     """Bidirectional A*; optimal whenever the heuristic is consistent (octile,
     euclidean, chebyshev on 8-connected grids), with or without costs.
-    ``cost_weight``: see the module docstring (0 ignores any costmap)."""
+    ``cost_weight``: see the module docstring (0 ignores any costmap);
+    ``count_expansions``: see the module docstring."""
 
     heuristic: HeuristicParams = field(default_factory=HeuristicParams)
     neighbours: int = 8
     cost_weight: float = 0.0
+    count_expansions: bool = False
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
         _check_cost_weight(self.cost_weight)
+        _check_count_expansions(self.count_expansions)
 
 
 @dataclass(frozen=True)
@@ -139,17 +168,20 @@ class ImprovedAStarParams:
     ``increment_limit`` (cells) is deferred; deferred nodes come back, cheapest first,
     only when the open list runs dry. ``inf`` turns the strategy off (plain A*).
     ``cost_weight``: see the module docstring (0 ignores any costmap); with costs, f and
-    so the increment include the cell penalties.
+    so the increment include the cell penalties. ``count_expansions``: see the module
+    docstring.
     """
 
     heuristic: HeuristicParams = field(default_factory=lambda: HeuristicParams("line_euclidean"))
     increment_limit: float = 0.5
     neighbours: int = 8
     cost_weight: float = 0.0
+    count_expansions: bool = False
 
     def __post_init__(self) -> None:
         _check_neighbours(self.neighbours)
         _check_cost_weight(self.cost_weight)
+        _check_count_expansions(self.count_expansions)
         if not self.increment_limit >= 0.0:
             raise ParameterError(f"increment_limit must be >= 0 (or inf), got {self.increment_limit}")
 
@@ -181,164 +213,272 @@ def _check_endpoint(grid: InflatedGrid, cell: Cell, role: str) -> None:
     )
 
 
-def _run_search(
-    method: str,
-    heuristic: str,
-    grid: InflatedGrid,
-    start_cell: Cell,
-    goal_cell: Cell,
-    search: SearchFn,
-    penalty: np.ndarray | None,
-) -> PlanResult:
-    _check_endpoint(grid, start_cell, "start")
-    _check_endpoint(grid, goal_cell, "goal")
-    cols = grid.spec.cols
-    free = np.ascontiguousarray(grid.traversable.ravel())
-    flat_penalty = _NO_PENALTY if penalty is None else np.ascontiguousarray(penalty.ravel())
-    start = start_cell[0] * cols + start_cell[1]
-    goal = goal_cell[0] * cols + goal_cell[1]
-    kernels.ensure_compiled()
-    begin = time.perf_counter()
-    nodes, expanded, expansions = search(free, flat_penalty, start, goal)
-    elapsed_s = time.perf_counter() - begin
-    if len(nodes) == 0:
-        raise NoPathFound(
-            f"no path from {_cell_description(grid, start_cell)} to "
-            f"{_cell_description(grid, goal_cell)} ({method} expanded {expanded} nodes): "
-            "they are in separate free regions; move one of them or reduce the inflation radius"
+_NO_COSTS = np.zeros(0, dtype=np.uint8)
+"""The kernels' "no costs" cost array (empty)."""
+
+_NO_COUNTS = np.zeros(0, dtype=np.int32)
+"""The kernels' "no per-cell counts" array (empty)."""
+
+_MARK_LIMIT = np.iinfo(np.int32).max
+"""Generations (stamps in the int32 ``mark`` buffer) must stay below this."""
+
+
+class SearchWorkspace:
+    """The buffers a planner's searches reuse: sized once per grid size (only ever
+    grown), never cleared between queries.
+
+    ``passable`` is the bound grid's traversable mask on the kernels' padded layout
+    (see :mod:`robot_nav.planning.kernels`); ``best_g``, ``mark`` and ``parent_step``
+    hold two sides of per-cell state (bidirectional search uses both); ``heap`` holds
+    two heaps of ``heap_capacity`` entries (key, tie, node). Per-cell state is valid only
+    where ``mark`` holds the current generation or the one after it, so starting a query
+    is :meth:`next_generation`, not a clear.
+
+    ``heap_capacity``: the heaps' first size in entries; None sizes them to the largest
+    bound grid's cell count, which nearly every search stays within (a search that does
+    not is repeated with doubled heaps, see :meth:`grow_heaps`).
+    Raises ParameterError for a capacity below 1.
+    """
+
+    def __init__(self, heap_capacity: int | None = None) -> None:
+        if heap_capacity is not None and heap_capacity < 1:
+            raise ParameterError(f"heap_capacity must be at least 1, got {heap_capacity}")
+        self.grid: InflatedGrid | None = None
+        self._classes: np.ndarray | None = None
+        self.passable = np.zeros(0, dtype=np.bool_)
+        self.best_g = np.zeros(0)
+        self.mark = np.zeros(0, dtype=np.int32)
+        self.parent_step = np.zeros(0, dtype=np.int8)
+        self.heap = np.zeros(0)
+        self.heap_capacity = 0
+        self._first_capacity = heap_capacity
+        self.generation = 0
+        self._costs: np.ndarray | None = None
+        self._flat_costs = _NO_COSTS
+
+    def bound_to(self, grid: InflatedGrid) -> SearchWorkspace:
+        """This workspace, bound to ``grid``: rebound (see :meth:`bind`) unless it is
+        the grid object last bound with the same ``classes`` array."""
+        if grid is not self.grid or grid.classes is not self._classes:
+            self.bind(grid)
+        return self
+
+    def bind(self, grid: InflatedGrid) -> None:
+        """Cache ``grid``'s traversable mask (O(cells)) and grow the buffers to its size
+        if they are smaller; the previous grid's per-cell state is left to be ignored."""
+        rows, cols = grid.spec.shape
+        cells = (rows + 2) * (cols + 2)
+        if self.passable.shape[0] < cells:
+            self.passable = np.zeros(cells, dtype=np.bool_)
+            self.best_g = np.empty(2 * cells)
+            self.mark = np.zeros(2 * cells, dtype=np.int32)
+            self.parent_step = np.zeros(2 * cells, dtype=np.int8)
+        if self.heap_capacity == 0 and self._first_capacity is not None:
+            self._resize_heaps(self._first_capacity)
+        elif self.heap_capacity < cells and self._first_capacity is None:
+            self._resize_heaps(cells)
+        kernels.pad_mask(np.ascontiguousarray(grid.traversable).reshape(-1), rows, cols, self.passable)
+        self.grid = grid
+        self._classes = grid.classes
+
+    def next_generation(self) -> int:
+        """Start a query: the generation its per-cell state is stamped with (every
+        other state becomes unset). Clears ``mark`` once every billion queries, when
+        the int32 stamps would overflow."""
+        if self.generation + 3 >= _MARK_LIMIT:
+            self.mark.fill(0)
+            self.generation = 0
+        self.generation += 2
+        return self.generation
+
+    def grow_heaps(self) -> None:
+        """Double the heaps' capacity (after a search stopped on a full heap)."""
+        self._resize_heaps(2 * self.heap_capacity)
+
+    def flat_costs(self, costs: np.ndarray | None) -> np.ndarray:
+        """``costs`` (rows, cols) as the kernels' flat array, or the empty one for None.
+        A C-contiguous array's flat view is kept while the same array comes back, so it
+        follows writes into that array."""
+        if costs is None:
+            return _NO_COSTS
+        if costs is self._costs:
+            return self._flat_costs
+        flat = np.ascontiguousarray(costs).reshape(-1)
+        if costs.flags.c_contiguous:
+            self._costs, self._flat_costs = costs, flat
+        return flat
+
+    def _resize_heaps(self, capacity: int) -> None:
+        self.heap_capacity = capacity
+        self.heap = np.empty(3 * 2 * capacity)
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """What a planner derives from its params once: the kernel and its fixed arguments."""
+
+    kernel: kernels.SearchKernel
+    heuristic: HeuristicParams
+    increment_limit: float
+    cost_penalty: np.ndarray
+    """``cost_penalty[v]``: the penalty of a cell of cost v (0..255)."""
+
+
+class _CompiledPlanner:
+    """What every planner here shares: validation, the workspace, the kernel call and
+    the result. A subclass names itself and says, in :meth:`_configure`, which kernel,
+    heuristic and increment limit its params mean.
+
+    ``workspace`` holds the buffers this planner reuses between queries; planners used
+    one after another (never at once) may share one.
+    """
+
+    name: ClassVar[str]
+    params: DijkstraParams | AStarParams | BidirectionalAStarParams | ImprovedAStarParams
+
+    def __init__(self) -> None:
+        self.workspace = SearchWorkspace()
+        self._setup: _Setup | None = None
+        self._setup_params: object = None
+
+    def bind(self, grid: InflatedGrid) -> None:
+        """Cache ``grid``'s traversable mask now. Planning binds a new grid by itself;
+        call this after writing into ``grid.classes`` in place, which planning does not
+        notice."""
+        self.workspace.bind(grid)
+
+    def plan(
+        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
+    ) -> PlanResult:
+        """See :class:`Planner`."""
+        params = self.params
+        costs = _search_costs(grid, costmap, params.cost_weight)
+        _check_endpoint(grid, start_cell, "start")
+        _check_endpoint(grid, goal_cell, "goal")
+        setup = self._configured()
+        heuristic = setup.heuristic
+        workspace = self.workspace.bound_to(grid)
+        rows, cols = grid.spec.shape
+        flat_costs = workspace.flat_costs(costs)
+        line = start_goal_line(start_cell, goal_cell)
+        start = start_cell[0] * cols + start_cell[1]
+        goal = goal_cell[0] * cols + goal_cell[1]
+        begin = time.perf_counter()
+        while True:
+            counts = np.zeros(rows * cols, dtype=np.int32) if params.count_expansions else _NO_COUNTS
+            status, expanded, cells, diagonal = setup.kernel(
+                workspace.passable,
+                workspace.best_g,
+                workspace.mark,
+                workspace.parent_step,
+                workspace.heap,
+                workspace.heap_capacity,
+                workspace.next_generation(),
+                flat_costs,
+                setup.cost_penalty,
+                counts,
+                rows,
+                cols,
+                start,
+                goal,
+                params.neighbours,
+                heuristic.weight,
+                line,
+                heuristic.line_weight,
+                heuristic.goal_weight,
+                setup.increment_limit,
+            )
+            if status != kernels.STATUS_HEAP_FULL:
+                break
+            workspace.grow_heaps()
+        elapsed_s = time.perf_counter() - begin
+        if status != kernels.STATUS_FOUND:
+            raise NoPathFound(
+                f"no path from {_cell_description(grid, start_cell)} to "
+                f"{_cell_description(grid, goal_cell)} ({self.name} expanded {expanded} nodes): "
+                "they are in separate free regions; move one of them or reduce the inflation radius"
+            )
+        length_cells = steps_length(len(cells) - 1, diagonal)
+        return PlanResult(
+            method=self.name,
+            heuristic=heuristic.name,
+            cells=cells,
+            length_cells=length_cells,
+            length_m=length_cells * grid.spec.resolution_m,
+            nodes_expanded=int(expanded),
+            expansions=counts.reshape(rows, cols) if params.count_expansions else None,
+            time_s=elapsed_s,
+            cost_cells=length_cells
+            if costs is None
+            else entered_path_cost(cells, setup.cost_penalty[costs[cells[1:, 0], cells[1:, 1]]]),
         )
-    cells = np.column_stack([nodes // cols, nodes % cols])
-    length_cells = cell_path_length(cells)
-    return PlanResult(
-        method=method,
-        heuristic=heuristic,
-        cells=cells,
-        length_cells=length_cells,
-        length_m=length_cells * grid.spec.resolution_m,
-        nodes_expanded=int(expanded),
-        expansions=expansions,
-        time_s=elapsed_s,
-        cost_cells=length_cells if penalty is None else cell_path_cost(cells, penalty),
-    )
+
+    def _configured(self) -> _Setup:
+        """The setup for the current params (derived again if they were replaced)."""
+        if self._setup is None or self._setup_params is not self.params:
+            kernel, heuristic, increment_limit = self._configure()
+            table = _penalty_of_costs(np.arange(256), self.params.cost_weight)
+            self._setup = _Setup(kernel, heuristic, increment_limit, table)
+            self._setup_params = self.params
+        return self._setup
+
+    def _configure(self) -> tuple[kernels.SearchKernel, HeuristicParams, float]:
+        """(compiled kernel, heuristic, increment limit) for the params."""
+        raise NotImplementedError
 
 
-_NO_PENALTY = np.zeros(0)
-"""The kernels' "no costs" penalty (empty)."""
-
-SearchFn = Callable[[np.ndarray, np.ndarray, int, int], tuple[np.ndarray, int, np.ndarray]]
-"""A search over a flat free mask and flat penalty (empty for none):
-(free, penalty, start, goal) -> (path, nodes expanded, counts)."""
-
-
-def _kernel_search(
-    kernel: Callable[..., tuple[np.ndarray, int, np.ndarray]],
-    grid: InflatedGrid,
-    start_cell: Cell,
-    goal_cell: Cell,
-    neighbours: int,
-    heuristic: HeuristicParams,
-    *extra: float,
-) -> SearchFn:
-    """Bind a compiled kernel to a grid, its start-goal line and a heuristic."""
-    line = start_goal_line(start_cell, goal_cell)
-    rows, cols = grid.spec.shape
-    fixed = (heuristic.kind, heuristic.weight, line, heuristic.line_weight, heuristic.goal_weight, *extra)
-
-    def search(
-        free: np.ndarray, penalty: np.ndarray, start: int, goal: int
-    ) -> tuple[np.ndarray, int, np.ndarray]:
-        return kernel(free, penalty, rows, cols, start, goal, neighbours, *fixed)
-
-    return search
-
-
-class DijkstraPlanner:
+class DijkstraPlanner(_CompiledPlanner):
     """Dijkstra's algorithm; optimal."""
 
     name: ClassVar[str] = "dijkstra"
 
     def __init__(self, params: DijkstraParams | None = None) -> None:
+        super().__init__()
         self.params = params or DijkstraParams()
 
-    def plan(
-        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
-    ) -> PlanResult:
-        """See :class:`Planner`."""
-        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
+    def _configure(self) -> tuple[kernels.SearchKernel, HeuristicParams, float]:
         zero = HeuristicParams("zero")
-        search = _kernel_search(
-            kernels.best_first_search, grid, start_cell, goal_cell, self.params.neighbours, zero, math.inf
-        )
-        return _run_search(self.name, "zero", grid, start_cell, goal_cell, search, penalty)
+        return kernels.search_kernel(zero.kind, False), zero, math.inf
 
 
-class AStarPlanner:
+class AStarPlanner(_CompiledPlanner):
     """A*; optimal with an admissible heuristic and weight 1."""
 
     name: ClassVar[str] = "astar"
 
     def __init__(self, params: AStarParams | None = None) -> None:
+        super().__init__()
         self.params = params or AStarParams()
 
-    def plan(
-        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
-    ) -> PlanResult:
-        """See :class:`Planner`."""
-        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
+    def _configure(self) -> tuple[kernels.SearchKernel, HeuristicParams, float]:
         heuristic = self.params.heuristic
-        search = _kernel_search(
-            kernels.best_first_search,
-            grid,
-            start_cell,
-            goal_cell,
-            self.params.neighbours,
-            heuristic,
-            math.inf,
-        )
-        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search, penalty)
+        return kernels.search_kernel(heuristic.kind, False), heuristic, math.inf
 
 
-class ImprovedAStarPlanner:
+class ImprovedAStarPlanner(_CompiledPlanner):
     """The paper's improved A* (combined heuristic + priority search strategy)."""
 
     name: ClassVar[str] = "improved_astar"
 
     def __init__(self, params: ImprovedAStarParams | None = None) -> None:
+        super().__init__()
         self.params = params or ImprovedAStarParams()
 
-    def plan(
-        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
-    ) -> PlanResult:
-        """See :class:`Planner`."""
-        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
-        params = self.params
-        search = _kernel_search(
-            kernels.best_first_search,
-            grid,
-            start_cell,
-            goal_cell,
-            params.neighbours,
-            params.heuristic,
-            params.increment_limit,
-        )
-        return _run_search(self.name, params.heuristic.name, grid, start_cell, goal_cell, search, penalty)
+    def _configure(self) -> tuple[kernels.SearchKernel, HeuristicParams, float]:
+        heuristic = self.params.heuristic
+        return kernels.search_kernel(heuristic.kind, False), heuristic, self.params.increment_limit
 
 
-class BidirectionalAStarPlanner:
-    """Bidirectional A*; see :func:`kernels.bidirectional_search` for the stopping rule."""
+class BidirectionalAStarPlanner(_CompiledPlanner):
+    """Bidirectional A*; see the bidirectional kernel in :mod:`kernels` for the
+    stopping rule."""
 
     name: ClassVar[str] = "bidirectional_astar"
 
     def __init__(self, params: BidirectionalAStarParams | None = None) -> None:
+        super().__init__()
         self.params = params or BidirectionalAStarParams()
 
-    def plan(
-        self, grid: InflatedGrid, start_cell: Cell, goal_cell: Cell, costmap: Costmap | None = None
-    ) -> PlanResult:
-        """See :class:`Planner`."""
-        penalty = _search_penalty(grid, costmap, self.params.cost_weight)
+    def _configure(self) -> tuple[kernels.SearchKernel, HeuristicParams, float]:
         heuristic = self.params.heuristic
-        search = _kernel_search(
-            kernels.bidirectional_search, grid, start_cell, goal_cell, self.params.neighbours, heuristic
-        )
-        return _run_search(self.name, heuristic.name, grid, start_cell, goal_cell, search, penalty)
+        return kernels.search_kernel(heuristic.kind, True), heuristic, math.inf

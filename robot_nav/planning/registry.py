@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from robot_nav.errors import UnknownName
 from robot_nav.planning.heuristics import HeuristicParams
@@ -28,7 +28,10 @@ class PlannerConfig:
     A*, ``line_euclidean`` for improved A*); ``increment_limit`` applies to
     ``improved_astar`` only. ``cost_weight`` (>= 0) prices the cells of a costmap
     passed to the planner: a step costs its length x (1 + cost_weight x cost / 252) for
-    the cell entered; 0 plans exactly as without a costmap.
+    the cell entered; 0 plans exactly as without a costmap. ``count_expansions`` asks
+    for per-cell expansion counts in the result (``PlanResult.expansions``; off, it is
+    None); it changes no search, so it is left out of the repr (and so of a sweep's
+    settings fingerprint).
     """
 
     method: str = "improved_astar"
@@ -39,6 +42,7 @@ class PlannerConfig:
     goal_weight: float = 1.0
     neighbours: int = 8
     cost_weight: float = 0.0
+    count_expansions: bool = field(default=False, repr=False)
 
     def heuristic_params(self, default: str) -> HeuristicParams:
         """The heuristic this config names, or ``default``."""
@@ -53,16 +57,22 @@ class PlannerConfig:
 def _dijkstra(config: PlannerConfig) -> Planner:
     if config.heuristic not in (None, "zero"):
         raise UnknownName(f"dijkstra uses no heuristic; drop heuristic {config.heuristic!r} or use astar")
-    return DijkstraPlanner(DijkstraParams(config.neighbours, config.cost_weight))
+    return DijkstraPlanner(DijkstraParams(config.neighbours, config.cost_weight, config.count_expansions))
 
 
 def _astar(config: PlannerConfig) -> Planner:
-    return AStarPlanner(AStarParams(config.heuristic_params("octile"), config.neighbours, config.cost_weight))
+    return AStarPlanner(
+        AStarParams(
+            config.heuristic_params("octile"), config.neighbours, config.cost_weight, config.count_expansions
+        )
+    )
 
 
 def _bidirectional(config: PlannerConfig) -> Planner:
     return BidirectionalAStarPlanner(
-        BidirectionalAStarParams(config.heuristic_params("octile"), config.neighbours, config.cost_weight)
+        BidirectionalAStarParams(
+            config.heuristic_params("octile"), config.neighbours, config.cost_weight, config.count_expansions
+        )
     )
 
 
@@ -73,6 +83,7 @@ def _improved(config: PlannerConfig) -> Planner:
             config.increment_limit,
             config.neighbours,
             config.cost_weight,
+            config.count_expansions,
         )
     )
 

@@ -16,7 +16,8 @@ class PlanResult:
 
     ``cells`` is an (N, 2) array of (row, col), start first and goal last, each a
     neighbour of the one before. ``nodes_expanded`` counts nodes taken off an open list
-    and expanded (re-expansions included); ``expansions[row, col]`` counts them per cell.
+    and expanded (re-expansions included); ``expansions[row, col]`` counts them per cell
+    when the planner was asked to (``count_expansions``), else it is None.
     ``time_s`` is the wall time of the search itself. ``cost_cells`` is the path's cost
     as the search priced it: ``length_cells`` for a search without costs, else the sum
     of step length x (1 + penalty of the cell entered), see :func:`cell_path_cost`
@@ -29,13 +30,19 @@ class PlanResult:
     length_cells: float
     length_m: float
     nodes_expanded: int
-    expansions: np.ndarray
+    expansions: np.ndarray | None
     time_s: float
     cost_cells: float = math.nan
 
     def world_points(self, spec: GridSpec) -> np.ndarray:
         """The path's cell centres as an (N, 2) array of world (x, y) in metres."""
         return spec.cells_to_world(self.cells)
+
+
+def steps_length(steps: int, diagonal: int) -> float:
+    """Length in cells of ``steps`` steps between neighbouring cells of which
+    ``diagonal`` are diagonal: 1 per straight step and sqrt(2) per diagonal one."""
+    return (steps - diagonal) + diagonal * math.sqrt(2.0)
 
 
 def cell_path_length(cells: np.ndarray) -> float:
@@ -45,7 +52,18 @@ def cell_path_length(cells: np.ndarray) -> float:
         return 0.0
     steps = np.abs(np.diff(np.asarray(cells, dtype=np.int64), axis=0))
     diagonal = int(np.count_nonzero((steps[:, 0] == 1) & (steps[:, 1] == 1)))
-    return (len(steps) - diagonal) + diagonal * math.sqrt(2.0)
+    return steps_length(len(steps), diagonal)
+
+
+def entered_path_cost(cells: np.ndarray, entered: np.ndarray) -> float:
+    """Cost in cells of a path of neighbouring cells when its k-th step costs its
+    length (1 or sqrt(2)) times ``1 + entered[k]``, ``entered`` being the penalty of
+    the cell that step enters (``cells[k + 1]``)."""
+    if len(cells) < 2:
+        return 0.0
+    steps = np.abs(np.diff(np.asarray(cells, dtype=np.int64), axis=0))
+    lengths = np.where((steps[:, 0] == 1) & (steps[:, 1] == 1), math.sqrt(2.0), 1.0)
+    return float(np.sum(lengths * (1.0 + entered)))
 
 
 def cell_path_cost(cells: np.ndarray, penalty: np.ndarray) -> float:
@@ -55,7 +73,4 @@ def cell_path_cost(cells: np.ndarray, penalty: np.ndarray) -> float:
     if len(cells) < 2:
         return 0.0
     cells = np.asarray(cells, dtype=np.int64)
-    steps = np.abs(np.diff(cells, axis=0))
-    lengths = np.where((steps[:, 0] == 1) & (steps[:, 1] == 1), math.sqrt(2.0), 1.0)
-    entered = penalty[cells[1:, 0], cells[1:, 1]]
-    return float(np.sum(lengths * (1.0 + entered)))
+    return entered_path_cost(cells, penalty[cells[1:, 0], cells[1:, 1]])

@@ -126,9 +126,16 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
 
 
-def global_planner(settings: EpisodeSettings) -> GlobalPlanner:
-    """The episode settings' global planner (method, node optimisation, smoother)."""
-    return GlobalPlanner(settings.planner, settings.smooth, settings.shortcut_max_cost, settings.smoother)
+def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
+    """The episode settings' global planner (method, node optimisation, smoother),
+    searching with the world's planner for that configuration."""
+    return GlobalPlanner(
+        settings.planner,
+        settings.smooth,
+        settings.shortcut_max_cost,
+        settings.smoother,
+        world.planner(settings.planner),
+    )
 
 
 def start_episode(world: World, scenario: Scenario) -> Episode:
@@ -150,7 +157,7 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
                 "(geom group 3); move it, or draw the boxes elsewhere with another unmapped.seed"
             )
     try:
-        path = global_planner(scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
+        path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
@@ -199,7 +206,7 @@ class _Driver:
         self.controller = make_controller(settings.controller, costmap)
         self.navigator = Navigator(
             settings.navigation,
-            global_planner(settings),
+            global_planner(world, settings),
             self.controller,
             world.cell_of(*episode.scenario.goal_xy_m),
             world.live_costmap if replanning else None,

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
@@ -22,6 +22,8 @@ from robot_nav.errors import ParameterError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
+from robot_nav.planning.planners import Planner
+from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.scenario import WorldSettings
 from robot_nav.sensors.lidar import Lidar, find_lidar_site
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
@@ -60,6 +62,7 @@ class World:
     base_qpos_address: int
     live_costmap: LiveCostmap
     lidar: Lidar | None
+    _planners: dict[PlannerConfig, Planner] = field(default_factory=dict, repr=False)
 
     @property
     def tick_s(self) -> float:
@@ -88,6 +91,14 @@ class World:
         self.live_costmap.reset()
         if self.lidar is not None:
             self.lidar.reset()
+
+    def planner(self, config: PlannerConfig) -> Planner:
+        """The planner of ``config`` for this world's episodes, made once: its search
+        buffers, sized to the world's grid, serve every plan and replan. Raises
+        UnknownName or ParameterError for a bad config."""
+        if config not in self._planners:
+            self._planners[config] = make_planner(config)
+        return self._planners[config]
 
     def cell_of(self, x_m: float, y_m: float) -> Cell:
         """The grid cell under a world point. Raises OutOfBounds off the grid."""

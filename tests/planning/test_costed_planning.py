@@ -65,16 +65,17 @@ def test_cost_weight_zero_plans_exactly_as_without_costs(name: str) -> None:
     compared = 0
     for grid, start, goal in _cases():
         costmap = inflation_costmap(grid, InflationParams(0.0, 0.5, 3.0))
-        plain = make_planner(name)
+        plain = make_planner(PlannerConfig(name, count_expansions=True))
         try:
             expected = plain.plan(grid, start, goal)
         except NoPathFound:
             with pytest.raises(NoPathFound):
                 make_planner(PlannerConfig(name, cost_weight=0.0)).plan(grid, start, goal, costmap)
             continue
+        zero_weight = PlannerConfig(name, cost_weight=0.0, count_expansions=True)
         for got in (
             plain.plan(grid, start, goal, costmap),
-            make_planner(PlannerConfig(name, cost_weight=0.0)).plan(grid, start, goal, costmap=costmap),
+            make_planner(zero_weight).plan(grid, start, goal, costmap=costmap),
         ):
             np.testing.assert_array_equal(got.cells, expected.cells)
             np.testing.assert_array_equal(got.expansions, expected.expansions)

@@ -51,7 +51,7 @@ def test_every_planner_returns_a_valid_path_or_raises_no_path(occupied: np.ndarr
     except NoPathFound:
         optimum = None
     for name in planner_names():
-        planner = make_planner(name)
+        planner = make_planner(PlannerConfig(name, count_expansions=True))
         if optimum is None:
             with pytest.raises(NoPathFound):
                 planner.plan(grid, start, goal)
@@ -92,8 +92,10 @@ def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
 def test_improved_astar_with_infinite_limit_is_astar(occupied, data, heuristic) -> None:
     grid = grid_from_mask(occupied)
     start, goal = _endpoints(data, occupied)
-    astar = make_planner(PlannerConfig("astar", heuristic))
-    improved = make_planner(PlannerConfig("improved_astar", heuristic, increment_limit=math.inf))
+    astar = make_planner(PlannerConfig("astar", heuristic, count_expansions=True))
+    improved = make_planner(
+        PlannerConfig("improved_astar", heuristic, increment_limit=math.inf, count_expansions=True)
+    )
     try:
         expected = astar.plan(grid, start, goal)
     except NoPathFound:
