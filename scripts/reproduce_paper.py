@@ -186,9 +186,15 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--pairs", type=int, default=20, help="start-goal pairs per map")
     parser.add_argument("--seed", type=int, default=7)
+    parser.add_argument(
+        "--write", action="store_true", help="update docs/results.md and the pictures in docs/figures/"
+    )
+    parser.add_argument(
+        "--figures", type=Path, default=Path("paper_figures"), help="where the pictures go without --write"
+    )
     args = parser.parse_args()
     maps = load_maps(args.pairs, args.seed)
-    figures_dir = REPO_ROOT / "docs" / "figures"
+    figures_dir = REPO_ROOT / "docs" / "figures" if args.write else args.figures
     table2, _ = _table2(maps)
     figure3 = _figure3(maps, figures_dir)
     sweep = _line_weight_sweep(maps)
@@ -215,7 +221,10 @@ def main() -> int:
         ]
     )
     print(body)
-    replace_section("paper", body)
+    if args.write:
+        replace_section("paper", body)
+    else:
+        print(f"pictures in {figures_dir}/")
     return 0
 
 
