@@ -33,7 +33,12 @@ class GoalOccupied(PlanningError):
 
 
 class NoPathFound(PlanningError):
-    """Start and goal are both free but no path joins them."""
+    """Start and goal are both free but no path joins them; ``nodes_expanded`` is what
+    the search expanded before it gave up (None when unknown)."""
+
+    def __init__(self, message: str, nodes_expanded: int | None = None) -> None:
+        super().__init__(message)
+        self.nodes_expanded = nodes_expanded
 
 
 class UnknownName(RobotNavError):

@@ -76,7 +76,8 @@ class GridSettings:
 class UnmappedSettings:
     """Boxes scattered in free space and left off the map (geom group 3): ``count`` boxes
     whose sides and height are drawn uniformly from ``size_m`` (metres), placed from a
-    generator seeded with ``seed``."""
+    generator seeded with ``seed``. A box lower than the lidar's plane (0.175 m on the
+    bundled robot) is invisible to it: keep the smallest size above that."""
 
     count: int
     size_m: tuple[float, float] = (0.3, 0.6)

@@ -111,6 +111,21 @@ def project_onto_path(
     return int(segment), float(fraction)
 
 
+def advance_on_path(
+    points: np.ndarray, cumulative_m: np.ndarray, segment: int, x_m: float, y_m: float, search_dist_m: float
+) -> tuple[int, float]:
+    """Where (x, y) projects onto the polyline ``points`` (cumulative lengths
+    ``cumulative_m``), searching from segment ``segment`` onwards no farther than
+    ``search_dist_m`` along the path (at least one segment): the segment (clamped to the
+    last one) and the fraction along it. A follower calls it every tick with the
+    segment it returned last, so its progress never runs backwards."""
+    limit_m = cumulative_m[segment] + search_dist_m
+    window_end = int(np.searchsorted(cumulative_m, limit_m, side="right"))
+    window_end = min(len(points) - 1, max(window_end, segment + 1))
+    found, fraction = project_onto_path(points, x_m, y_m, segment, window_end)
+    return min(found, len(points) - 2), fraction
+
+
 def _path_array(points: np.ndarray | list[list[float]]) -> np.ndarray:
     coords = np.asarray(points, dtype=np.float64)
     if coords.ndim != 2 or coords.shape[1] != 2 or len(coords) < 2:

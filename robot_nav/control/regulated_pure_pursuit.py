@@ -26,9 +26,9 @@ import numpy as np
 
 from robot_nav.control.base import VelocityCommand
 from robot_nav.control.pure_pursuit import (
+    advance_on_path,
     curvature,
     lookahead_point,
-    project_onto_path,
     to_robot_frame,
     turn_angles,
 )
@@ -385,11 +385,14 @@ class RegulatedPurePursuitController:
         self._segment = 0
 
     def _project(self, pose: Pose2D) -> tuple[int, float]:
-        limit = self._cumulative[self._segment] + self.params.max_robot_pose_search_dist_m
-        window_end = int(np.searchsorted(self._cumulative, limit, side="right"))
-        window_end = min(len(self._points) - 1, max(window_end, self._segment + 1))
-        segment, fraction = project_onto_path(self._points, pose.x_m, pose.y_m, self._segment, window_end)
-        self._segment = min(segment, len(self._points) - 2)
+        self._segment, fraction = advance_on_path(
+            self._points,
+            self._cumulative,
+            self._segment,
+            pose.x_m,
+            pose.y_m,
+            self.params.max_robot_pose_search_dist_m,
+        )
         return self._segment, fraction
 
     def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:

@@ -32,6 +32,7 @@ import numpy as np
 from robot_nav.costmap.inflation import LETHAL, Costmap, inflation_cost
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.validation import require_non_negative
 
 _FAR = np.iinfo(np.int32).max
 """Squared distance (cells) stored for a cell with no mark within the update radius."""
@@ -81,12 +82,7 @@ class ObstacleLayerParams:
     }
 
     def __post_init__(self) -> None:
-        for key, name in self.KEYS.items():
-            value = getattr(self, name)
-            if isinstance(value, bool) or not (
-                isinstance(value, int | float) and math.isfinite(value) and value >= 0
-            ):
-                raise ParameterError(f"costmap {key} must be a finite number >= 0, got {value!r}")
+        require_non_negative("costmap", self, self.KEYS)
         for low, high in (
             ("obstacle_min_range", "obstacle_max_range"),
             ("raytrace_min_range", "raytrace_max_range"),
@@ -200,6 +196,7 @@ def _reinflate(  # type: ignore[no-untyped-def]
     cost_table,
     inflated_d2,
     radius_cells,
+    radius2,
     resolution_m,
     row_lo,
     row_hi,
@@ -210,7 +207,6 @@ def _reinflate(  # type: ignore[no-untyped-def]
     rows [row_lo, row_hi] and columns [col_lo, col_hi]."""
     rows, cols = marked.shape
     far = np.iinfo(np.int32).max
-    radius2 = radius_cells * radius_cells
     r0, r1 = max(0, row_lo - radius_cells), min(rows - 1, row_hi + radius_cells)
     c0, c1 = max(0, col_lo - radius_cells), min(cols - 1, col_hi + radius_cells)
     for row in range(r0, r1 + 1):
@@ -269,8 +265,11 @@ class LiveCostmap:
         spec = static_grid.spec
         resolution_m = spec.resolution_m
         radius_m = max(static_costmap.params.inflation_radius_m, static_grid.radius_m)
-        self._radius_cells = math.floor(radius_m / resolution_m + 1e-9)
-        squares = np.arange(self._radius_cells * self._radius_cells + 1, dtype=np.float64)
+        # cells whose centres lie within the radius of a mark: squared distances (cells)
+        # up to radius2, inside a window of radius_cells rows and columns
+        self._radius2 = math.floor((radius_m / resolution_m) ** 2 + 1e-9)
+        self._radius_cells = math.ceil(math.sqrt(self._radius2))
+        squares = np.arange(self._radius2 + 1, dtype=np.float64)
         self._cost_table = inflation_cost(
             np.sqrt(squares) * resolution_m, static_costmap.params, resolution_m
         )
@@ -306,7 +305,9 @@ class LiveCostmap:
     def update(self, origin_xy_m: tuple[float, float], angles_rad: np.ndarray, ranges_m: np.ndarray) -> int:
         """Clear and mark with one scan taken at ``origin_xy_m``: ray i points along world
         angle ``angles_rad[i]`` and returned at ``ranges_m[i]`` metres (``inf``: no return,
-        ``nan``: no valid reading). Returns how many cells changed their mark."""
+        ``nan``: no valid reading). Returns how many cells changed their mark (one
+        cleared and marked again by the same scan has not); ``version`` counts the
+        updates that changed one."""
         spec, params = self.grid.spec, self.params
         resolution_m = spec.resolution_m
         angles = np.asarray(angles_rad, dtype=np.float64)
@@ -331,9 +332,15 @@ class LiveCostmap:
             self._marks_within(origin_xy_m, params.raytrace_max_range_m),
             self._changed,
         )
-        if count:
-            self._refresh(self._changed[:count])
-        return count
+        if count == 0:
+            return 0
+        # a cell is listed once per flip: cleared and marked again in one scan, it is
+        # as it was
+        cells, flips = np.unique(self._changed[:count], return_counts=True)
+        changed = cells[flips % 2 == 1]
+        if len(changed):
+            self._refresh(changed)
+        return len(changed)
 
     def _marks_within(self, origin_xy_m: tuple[float, float], reach_m: float) -> bool:
         """Whether any cell within ``reach_m`` (rows and columns) of the origin is marked:
@@ -387,6 +394,7 @@ class LiveCostmap:
             self._cost_table,
             self._inflated_d2,
             self._radius_cells,
+            self._radius2,
             self.grid.spec.resolution_m,
             int(rows_changed.min()),
             int(rows_changed.max()),

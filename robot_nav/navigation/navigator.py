@@ -12,13 +12,14 @@ found and no recovery is left.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 
 from robot_nav.control.base import Controller, VelocityCommand
-from robot_nav.control.pure_pursuit import project_onto_path
+from robot_nav.control.pure_pursuit import advance_on_path
 from robot_nav.costmap.inflation import INSCRIBED
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, StartOccupied
@@ -41,7 +42,8 @@ NO_PROGRESS = "no progress"
 @dataclass(frozen=True)
 class PlanRecord:
     """One plan of an episode: when (sim time), why (:data:`PLAN_REASONS`), whether a path
-    was found (else ``detail`` says why not), search nodes, wall time, path length."""
+    was found (else ``detail`` says why not), the nodes the search expanded (0 when it
+    did not run: start or goal blocked), its wall time, the path's length (0 without)."""
 
     time_s: float
     reason: str
@@ -141,9 +143,11 @@ class Navigator:
         self._last_plan_s = 0.0
         self._anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self._segment = 0
+        self._along_m = 0.0
+        self._path_points = np.zeros((2, 2))
         self._samples = np.zeros((0, 2))
         self._sample_arc_m = np.zeros(0)
-        self._path_arc_m = np.zeros(1)
+        self._path_arc_m = np.zeros(2)
 
     @property
     def last_scan(self) -> LidarScan | None:
@@ -164,6 +168,7 @@ class Navigator:
         """The command for the next tick, or the end of the episode."""
         if not self.params.replanning or self.costmap is None:
             return self.controller.command(pose, measured, dt_s)
+        self._advance(pose)
         if self.lidar is not None and self.lidar.due(time_s):
             scan = self.lidar.scan(data)
             self.scans.append(scan)
@@ -178,7 +183,7 @@ class Navigator:
                 return self._recover(time_s, pose, NO_PATH) or self._stop()
         elif self.costmap.version != self._checked_version:
             self._checked_version = self.costmap.version
-            if self._blocked(pose) and not self._replan(time_s, pose, "blocked"):
+            if self._blocked() and not self._replan(time_s, pose, "blocked"):
                 return self._recover(time_s, pose, NO_PATH) or self._stop()
         if (
             self._recovery is None
@@ -206,9 +211,11 @@ class Navigator:
         if len(points) < 2:
             points = np.vstack([points, points]) if len(points) else np.zeros((2, 2))
         self._path_points = points
+        self._along_m = 0.0
         self._path_arc_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-        resolution_m = self.costmap.grid.spec.resolution_m if self.costmap is not None else 0.05
-        self._samples = sample_polyline(points, resolution_m / 2.0)
+        if self.costmap is None:
+            return  # static mode checks nothing along the path
+        self._samples = sample_polyline(points, self.costmap.grid.spec.resolution_m / 2.0)
         self._sample_arc_m = np.concatenate(
             [[0.0], np.cumsum(np.linalg.norm(np.diff(self._samples, axis=0), axis=1))]
         )
@@ -217,6 +224,7 @@ class Navigator:
         """Plan from the robot to the goal on the live costmap; follow the new path when
         one is found. Returns whether one was."""
         assert self.costmap is not None
+        begin = time.perf_counter()
         grid, costmap = self.costmap.snapshot()
         self._planned_version = self.costmap.version
         self._last_plan_s = time_s
@@ -226,29 +234,37 @@ class Navigator:
                 raise StartOccupied("no free cell near the robot on the live costmap")
             path = self.planner.plan(grid, costmap, start_cell, self.goal_cell)
         except (NoPathFound, StartOccupied, GoalOccupied, OutOfBounds) as exc:
-            self.plans.append(PlanRecord(time_s, reason, False, 0, 0.0, 0.0, str(exc)))
+            nodes = getattr(exc, "nodes_expanded", None) or 0
+            record = PlanRecord(time_s, reason, False, nodes, time.perf_counter() - begin, 0.0, str(exc))
+            self.plans.append(record)
             return False
         path_m = np.vstack([[pose.x_m, pose.y_m], path.path_m])
-        self.plans.append(plan_record(time_s, reason, GlobalPath(path.route, path_m, path.planning_time_s)))
+        self.plans.append(
+            plan_record(time_s, reason, GlobalPath(path.route, path_m, time.perf_counter() - begin))
+        )
         self._follow(time_s, path_m)
         return True
 
-    def _blocked(self, pose: Pose2D) -> bool:
+    def _advance(self, pose: Pose2D) -> None:
+        """Move the robot's progress along the path being followed to where it is now."""
+        arc_m = self._path_arc_m
+        self._segment, fraction = advance_on_path(
+            self._path_points,
+            arc_m,
+            self._segment,
+            pose.x_m,
+            pose.y_m,
+            self.params.max_robot_pose_search_dist_m,
+        )
+        segment = self._segment
+        self._along_m = arc_m[segment] + fraction * (arc_m[segment + 1] - arc_m[segment])
+
+    def _blocked(self) -> bool:
         """Whether the rest of the path, beyond the robot's inscribed radius, crosses a
         lethal or inscribed cell of the live costmap."""
         assert self.costmap is not None
-        points = self._path_points
-        window_end = int(
-            np.searchsorted(self._path_arc_m, self._path_arc_m[self._segment] + 2.0, side="right")
-        )
-        window_end = min(len(points) - 1, max(window_end, self._segment + 1))
-        segment, fraction = project_onto_path(points, pose.x_m, pose.y_m, self._segment, window_end)
-        self._segment = min(segment, len(points) - 2)
-        along_m = self._path_arc_m[segment] + fraction * (
-            self._path_arc_m[segment + 1] - self._path_arc_m[segment]
-        )
         skip_m = self.costmap.costmap.params.inscribed_radius_m
-        ahead = self._samples[self._sample_arc_m >= along_m + skip_m]
+        ahead = self._samples[self._sample_arc_m >= self._along_m + skip_m]
         if len(ahead) == 0:
             return False
         return bool((self.costmap.costmap.costs_at_world(ahead) >= INSCRIBED).any())
@@ -273,7 +289,13 @@ class Navigator:
                 )
             return None
         self._recovery = start_recovery(
-            len(self.recoveries), time_s, pose, self.costmap, self.params, len(self.scans)
+            len(self.recoveries),
+            time_s,
+            pose,
+            self.costmap,
+            self.params,
+            len(self.scans),
+            self.lidar is not None,
         )
         self.recoveries.append(RecoveryRecord(time_s, self._recovery.name, trigger, pose.x_m, pose.y_m))
         step = self._recovery.command(time_s, pose, len(self.scans))

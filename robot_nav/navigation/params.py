@@ -3,11 +3,11 @@ recovery behaviours)."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import ClassVar
 
 from robot_nav.errors import ParameterError
+from robot_nav.validation import require_non_negative
 
 MODES = ("replanning", "static")
 """``replanning``: sense, update the live costmap, replan and recover; ``static``: plan
@@ -30,7 +30,9 @@ class NavigationParams:
     starts when a replan finds no path or when the robot has not moved
     ``required_movement_radius`` within ``movement_time_allowance`` (Nav2's simple
     progress checker). When no path is found and no recovery is left, the run ends
-    ``no_path``. Defaults are Nav2's.
+    ``no_path``. The robot's progress along its path is searched for no farther than
+    ``max_robot_pose_search_dist`` ahead of where it was (Nav2's name, from its
+    controllers). Defaults are Nav2's.
 
     Raises ParameterError for an unknown mode or an out-of-range value.
     """
@@ -46,6 +48,7 @@ class NavigationParams:
     backup_speed_mps: float = 0.05
     required_movement_radius_m: float = 0.5
     movement_time_allowance_s: float = 10.0
+    max_robot_pose_search_dist_m: float = 2.0
 
     KEYS: ClassVar[dict[str, str]] = {
         "replan_rate": "replan_rate_hz",
@@ -58,18 +61,14 @@ class NavigationParams:
         "backup_speed": "backup_speed_mps",
         "required_movement_radius": "required_movement_radius_m",
         "movement_time_allowance": "movement_time_allowance_s",
+        "max_robot_pose_search_dist": "max_robot_pose_search_dist_m",
     }
     """Scenario keys (``navigation.<key>``) of the numeric fields; ``mode`` is read apart."""
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ParameterError(f"navigation mode must be one of {', '.join(MODES)}, got {self.mode!r}")
-        for key, name in self.KEYS.items():
-            value = getattr(self, name)
-            if isinstance(value, bool) or not (
-                isinstance(value, int | float) and math.isfinite(value) and value >= 0
-            ):
-                raise ParameterError(f"navigation {key} must be a finite number >= 0, got {value!r}")
+        require_non_negative("navigation", self, self.KEYS)
         if self.max_recoveries != int(self.max_recoveries):
             raise ParameterError(
                 f"navigation max_recoveries must be a whole number, got {self.max_recoveries}"

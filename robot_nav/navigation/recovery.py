@@ -35,16 +35,20 @@ class Recovery(Protocol):
 
 class ClearAround:
     """Clear the obstacle layer around the robot, then stand still until a new scan has
-    been taken (so the replan that follows sees what is really there)."""
+    been taken (so the replan that follows sees what is really there); without a
+    scanner, done at once."""
 
     name = "clear"
 
-    def __init__(self, costmap: LiveCostmap, pose: Pose2D, reset_distance_m: float, scans_taken: int) -> None:
+    def __init__(
+        self, costmap: LiveCostmap, pose: Pose2D, reset_distance_m: float, scans_taken: int, scanning: bool
+    ) -> None:
         costmap.clear_around(pose.x_m, pose.y_m, reset_distance_m)
         self._scans_at_start = scans_taken
+        self._scanning = scanning
 
     def command(self, time_s: float, pose: Pose2D, scans_taken: int) -> VelocityCommand | None:
-        return _STOP if scans_taken <= self._scans_at_start else None
+        return _STOP if self._scanning and scans_taken <= self._scans_at_start else None
 
 
 class Wait:
@@ -124,12 +128,13 @@ def start_recovery(
     costmap: LiveCostmap,
     params: NavigationParams,
     scans_taken: int,
+    scanning: bool,
 ) -> Recovery:
     """Start the ``index``-th recovery of an episode (behaviours take turns in
-    :data:`BEHAVIOURS` order)."""
+    :data:`BEHAVIOURS` order); ``scanning``: whether a scanner takes scans."""
     name = BEHAVIOURS[index % len(BEHAVIOURS)]
     if name == "clear":
-        return ClearAround(costmap, pose, params.reset_distance_m, scans_taken)
+        return ClearAround(costmap, pose, params.reset_distance_m, scans_taken, scanning)
     if name == "wait":
         return Wait(time_s, params.wait_duration_s)
     if name == "spin":

@@ -396,7 +396,8 @@ class _CompiledPlanner:
             raise NoPathFound(
                 f"no path from {_cell_description(grid, start_cell)} to "
                 f"{_cell_description(grid, goal_cell)} ({self.name} expanded {expanded} nodes): "
-                "they are in separate free regions; move one of them or reduce the inflation radius"
+                "they are in separate free regions; move one of them or reduce the inflation radius",
+                nodes_expanded=int(expanded),
             )
         length_cells = steps_length(len(cells) - 1, diagonal)
         return PlanResult(

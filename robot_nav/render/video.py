@@ -46,7 +46,7 @@ MAX_DRAWN_RAYS = 120
 MAX_DRAWN_MARKS = 600
 """Marked cells drawn per frame (every k-th of more)."""
 MARKS_Z_M = 0.2
-"""Marked cells are drawn as cubes this high: the scan plane, where the lidar saw them."""
+"""Rays and marked cells (cubes) are drawn this high: about the bundled scanner's plane."""
 
 
 @dataclass(frozen=True)
@@ -213,14 +213,14 @@ def draw_sensing(
             if not math.isfinite(distance):
                 continue
             end = np.array([scan.x_m + distance * math.cos(angle), scan.y_m + distance * math.sin(angle)])
-            _add_polyline(scene, np.array([[scan.x_m, scan.y_m], end]), 0.18, 1.0, _RGBA_SCAN)
+            _add_polyline(scene, np.array([[scan.x_m, scan.y_m], end]), MARKS_Z_M, 1.0, _RGBA_SCAN)
     step = max(1, math.ceil(len(marked_xy_m) / MAX_DRAWN_MARKS))
     for x_m, y_m in marked_xy_m[::step]:
         _add_geom(
             scene,
             mujoco.mjtGeom.mjGEOM_BOX,
-            [cell_m / 2.0, cell_m / 2.0, 0.01],
-            [x_m, y_m, 0.02],
+            [cell_m / 2.0] * 3,
+            [x_m, y_m, MARKS_Z_M],
             _RGBA_MARKED,
         )
 

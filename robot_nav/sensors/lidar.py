@@ -2,12 +2,14 @@
 
 The scanner sits at a site on the robot and casts ``rays`` rays spread evenly over
 ``fov`` radians, centred on the site's heading and level with the floor (a planar
-scanner: only the site's yaw turns the fan). The robot's own body is excluded from the
-cast; returns on an upward-facing plane (the floor) and on the robot's other bodies are
-dropped, and every other visible geom is seen, mapped or not. A reading is the hit
-distance plus Gaussian noise from a generator seeded with ``seed`` at every reset (same
-seed, same scans); ``inf`` means no return within ``range_max``, ``nan`` a return closer
-than ``range_min`` (no valid reading).
+scanner: only the site's yaw turns the fan, so the rays never meet a level floor). The
+robot's own body is excluded from the cast; a return on an upward-facing world plane
+(the floor) or on the robot's other bodies is no valid reading, and every other geom
+MuJoCo's ray casts see is seen, mapped or not (``mj_multiRay`` skips fully transparent
+geoms, alpha 0). A reading is the hit distance plus Gaussian noise from a generator
+seeded with ``seed`` at every reset (same seed, same scans); ``inf`` means no return
+within ``range_max``, ``nan`` no valid reading (closer than ``range_min``, or on the
+robot or the floor).
 """
 
 from __future__ import annotations
@@ -161,12 +163,14 @@ class Lidar:
         )
         ranges = self._distances.copy()
         hit = self._geom_ids >= 0
-        hit[hit] = ~self._dropped[self._geom_ids[hit]]
+        dropped = np.zeros(params.rays, dtype=np.bool_)
+        dropped[hit] = self._dropped[self._geom_ids[hit]]
         if params.noise_std_m > 0.0:
             ranges = ranges + self._rng.normal(0.0, params.noise_std_m, params.rays)
         ranges[~hit] = math.inf
         ranges[hit & (ranges > params.range_max_m)] = math.inf
         ranges[hit & (ranges < params.range_min_m)] = math.nan
+        ranges[dropped] = math.nan  # the robot or the floor hides what lies behind
         time_s = float(data.time)
         self.next_time_s += 1.0 / params.rate_hz
         if self.next_time_s <= time_s + 1e-9:  # a scan was missed: the control rate is slower

@@ -110,7 +110,8 @@ def _write_sorted(path: Path, rows: Sequence[dict[str, Any]]) -> None:
 
 def navigation_stats(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """Replanning figures of a sweep's rows: the mean replans per task, the recoveries in
-    all, the tasks that needed one, and the tasks that ended because no path was left."""
+    all and the tasks that needed one (``replans_mean`` None for rows without
+    navigation records)."""
     navigations = [row["navigation"] for row in rows if isinstance(row.get("navigation"), dict)]
     if not navigations:
         return {"replans_mean": None, "recoveries": 0, "tasks_with_recoveries": 0}

@@ -28,12 +28,14 @@ def _empty(
     cols: int = 30,
     walls: list[tuple[int, int]] = (),
     params: ObstacleLayerParams = NAV2_LAYER,
+    grid_radius_m: float = 0.25,
+    inflation_radius_m: float = 0.5,
 ) -> LiveCostmap:
     occupied = np.zeros((rows, cols), dtype=bool)
     for row, col in walls:
         occupied[row, col] = True
-    grid = inflate(OccupancyGrid.from_masks(GridSpec(rows, cols, RESOLUTION_M), occupied), 0.25)
-    costmap = inflation_costmap(grid, InflationParams(0.2, 0.5, 5.0))
+    grid = inflate(OccupancyGrid.from_masks(GridSpec(rows, cols, RESOLUTION_M), occupied), grid_radius_m)
+    costmap = inflation_costmap(grid, InflationParams(0.2, inflation_radius_m, 5.0))
     return LiveCostmap(grid, costmap, params)
 
 
@@ -127,30 +129,41 @@ def test_clear_within_sees_marks() -> None:
     assert live.static_costmap.clear_within(2.05, 2.05, 0.5)
 
 
-@settings(max_examples=40, deadline=None)
+RANGES = st.one_of(st.floats(0.05, 3.5), st.just(math.inf), st.just(math.nan))
+
+
+@settings(max_examples=60, deadline=None)
 @given(
     walls=st.lists(st.tuples(st.integers(0, 14), st.integers(0, 19)), max_size=12),
     scans=st.lists(
         st.tuples(
             st.floats(0.1, 1.9),
             st.floats(0.1, 1.4),
-            st.lists(st.tuples(st.floats(-math.pi, math.pi), st.floats(0.05, 3.5)), min_size=1, max_size=12),
+            st.lists(st.tuples(st.floats(-math.pi, math.pi), RANGES), min_size=1, max_size=12),
+            st.one_of(st.none(), st.floats(0.2, 1.5)),
         ),
         min_size=1,
         max_size=5,
     ),
+    radii=st.sampled_from([(0.25, 0.5), (0.25, 0.62), (0.33, 0.47), (0.15, 0.25)]),
+    depth=st.sampled_from([0.0, 0.5]),
 )
-def test_incremental_layers_equal_inflating_from_scratch(walls, scans) -> None:
-    live = _empty(15, 20, walls)
-    for x_m, y_m, rays in scans:
+def test_incremental_layers_equal_inflating_from_scratch(walls, scans, radii, depth) -> None:
+    """Also with radii that are no whole number of cells, rays without a return or a
+    reading, and clearing around the robot."""
+    params = ObstacleLayerParams(raytrace_max_range_m=3.0, mark_depth_cells=depth)
+    live = _empty(15, 20, walls, params, grid_radius_m=radii[0], inflation_radius_m=radii[1])
+    for x_m, y_m, rays, reset_m in scans:
         _scan(live, (x_m, y_m), rays)
+        if reset_m is not None:
+            live.clear_around(x_m, y_m, reset_m)
         occupied = live.static_grid.classes == 2
         union = OccupancyGrid.from_masks(live.grid.spec, occupied | live.marked)
         fresh_grid = inflate(union, live.static_grid.radius_m)
         fresh = inflation_costmap(fresh_grid, live.static_costmap.params)
         np.testing.assert_array_equal(live.costmap.cost, fresh.cost)
         np.testing.assert_array_equal(live.grid.classes, fresh_grid.classes)
-        near = fresh_grid.clearance_m <= 0.5
+        near = fresh_grid.clearance_m <= max(radii)
         np.testing.assert_allclose(live.grid.clearance_m[near], fresh_grid.clearance_m[near])
         snapshot_grid, snapshot_costmap = live.snapshot()
         np.testing.assert_array_equal(snapshot_costmap.cost, live.costmap.cost)
@@ -181,3 +194,16 @@ def test_marks_on_a_static_grid_text_picture() -> None:
 def test_bad_layer_parameters_are_errors(values: dict) -> None:
     with pytest.raises(ParameterError):
         ObstacleLayerParams(**values)
+
+
+def test_a_cell_cleared_and_marked_again_by_one_scan_is_no_change() -> None:
+    live = _empty()
+    origin = (0.55, 1.05)
+    _scan(live, origin, [(0.0, 0.8)])  # marks column 13
+    version = live.version
+    # one ray passes column 13 (its return is farther), another returns in it again
+    assert _scan(live, origin, [(0.0, 1.6), (0.0, 0.8)]) == 1  # only column 21 is new
+    assert live.version == version + 1
+    assert _scan(live, origin, [(0.0, 1.6), (0.0, 0.8)]) == 0
+    assert live.version == version + 1
+    assert np.argwhere(live.marked).tolist() == [[10, 13], [10, 21]]

@@ -7,10 +7,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robot_nav.errors import ScenarioError
+from robot_nav.costmap import InflationParams, inflation_costmap
+from robot_nav.costmap.layers import LiveCostmap, ObstacleLayerParams
+from robot_nav.errors import ScenarioError, SceneError
+from robot_nav.geometry import Pose2D
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.navigation.navigator import nearest_free_cell
-from robot_nav.navigation.recovery import BEHAVIOURS
+from robot_nav.navigation.recovery import BEHAVIOURS, ClearAround
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import run_scenario
@@ -57,6 +60,30 @@ def test_replans_round_a_box_the_map_lacks(tmp_path: Path) -> None:
     assert len(result.scans) == pytest.approx(result.sim_time_s * 10, abs=2)
     static = run_scenario(_scenario(tmp_path, NORTH_BOX, "navigation: {mode: static}\n"))
     assert static.outcome == "collision" and static.collisions[0].other_geom == "box_north"
+
+
+def test_replans_when_a_box_comes_into_range_on_the_path(tmp_path: Path) -> None:
+    # marked only within 1 m: the box appears on the costmap while the robot drives
+    extra = "costmap: {obstacle_max_range: 1.0, raytrace_max_range: 1.0}\n"
+    result = run_scenario(_scenario(tmp_path, NORTH_BOX, extra))
+    assert result.outcome == "reached" and not result.collisions
+    blocked = [plan for plan in result.navigation.plans if plan.reason == "blocked"]
+    assert blocked and blocked[0].found
+    first_s = blocked[0].time_s
+    assert first_s > 1.0, "the box is out of range at the start"
+    row = int(np.searchsorted(result.trajectory[:, 0], first_s))
+    moved_m = np.hypot(*(result.trajectory[row, 1:3] - result.trajectory[0, 1:3]))
+    assert moved_m > 0.5, "the robot was on its way along the first plan"
+    assert result.trajectory[:, 2].min() < -0.7, "and then took the southern gap"
+
+
+def test_clearing_recovery_without_a_scanner_ends_at_once() -> None:
+    grid = grid_from_rows(["....", "...."], resolution_m=1.0)
+    live = LiveCostmap(grid, inflation_costmap(grid, InflationParams(0.0, 0.0, 1.0)), ObstacleLayerParams())
+    pose = Pose2D(1.5, 0.5, 0.0)
+    assert ClearAround(live, pose, 1.0, scans_taken=3, scanning=False).command(0.0, pose, 3) is None
+    waiting = ClearAround(live, pose, 1.0, scans_taken=3, scanning=True)
+    assert waiting.command(0.0, pose, 3) is not None and waiting.command(0.1, pose, 4) is None
 
 
 def test_no_other_route_ends_no_path_after_the_recoveries(tmp_path: Path) -> None:
@@ -110,7 +137,7 @@ def test_scans_are_written_beside_the_result(tmp_path: Path) -> None:
 
 
 def test_a_robot_without_the_lidar_site_is_one_clear_error(tmp_path: Path) -> None:
-    with pytest.raises(Exception, match="sensors.lidar.site"):
+    with pytest.raises(SceneError, match="sensors.lidar.site"):
         run_scenario(_scenario(tmp_path, extra="sensors: {lidar: {site: no_such_site}}\n"))
     switched_off = run_scenario(_scenario(tmp_path, extra="sensors: {lidar: {enabled: false}}\n"))
     assert switched_off.outcome == "reached" and not switched_off.scans

@@ -89,14 +89,34 @@ def test_own_body_and_floor_are_not_seen_unmapped_geoms_are() -> None:
     assert np.all(np.isfinite(scan.ranges_m)) and np.all(scan.ranges_m > 0.15)
 
 
-def test_returns_on_the_robots_other_bodies_are_dropped() -> None:
+def test_returns_on_the_robots_other_bodies_are_no_reading() -> None:
+    # no reading (nan), not "no return" (inf): a live costmap must not clear through a mast
     mast = '<body name="robot/arm" pos="0.3 0 0"><geom type="box" size="0.02 0.02 0.3" pos="0 0 0.3"/></body>'
     lidar, data = _lidar(LidarParams(rays=8, noise_std_m=0.0), child=mast)
     scan = lidar.scan(data)
     ahead = int(np.argmin(np.abs(scan.angles_rad - SENSOR_YAW)))
-    assert math.isinf(scan.ranges_m[ahead])
+    assert math.isnan(scan.ranges_m[ahead])
     others = np.delete(scan.ranges_m, ahead)
     assert np.all(np.isfinite(others))
+
+
+def test_a_tilted_robot_still_scans_level_and_never_sees_the_floor() -> None:
+    lidar, data = _lidar(LidarParams(rays=72, noise_std_m=0.0))
+    base = int(mujoco.mj_name2id(lidar.model, mujoco.mjtObj.mjOBJ_BODY, "robot/base"))
+    address = int(lidar.model.jnt_qposadr[int(lidar.model.body_jntadr[base])])
+    # pitch the base by 0.3 rad about its own y axis (yaw kept): a tilted scan plane would
+    # reach the floor within 0.7 m
+    yaw = np.array([math.cos(SENSOR_YAW / 2), 0.0, 0.0, math.sin(SENSOR_YAW / 2)])
+    pitch = np.array([math.cos(0.15), 0.0, math.sin(0.15), 0.0])
+    quat = np.empty(4)
+    mujoco.mju_mulQuat(quat, yaw, pitch)
+    data.qpos[address + 3 : address + 7] = quat
+    mujoco.mj_forward(lidar.model, data)
+    scan = lidar.scan(data)
+    assert scan.yaw_rad == pytest.approx(SENSOR_YAW, abs=1e-9)
+    hits = scan.hits_m()
+    assert len(hits) == 72, "every ray meets a wall, none the floor"
+    assert np.all(np.abs(hits).max(axis=1) > HALF_ROOM - 0.05)
 
 
 def test_range_limits_give_inf_and_nan() -> None:
