@@ -14,6 +14,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
+from robot_nav import __version__
 from robot_nav.errors import RobotNavError
 
 EXIT_OK = 0
@@ -79,6 +80,7 @@ def _add_bench(subparsers: argparse._SubParsersAction) -> None:
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand."""
     parser = _Parser(prog="robot-nav", description="Indoor robot navigation testbed.")
+    parser.add_argument("--version", action="version", version=f"robot-nav {__version__}")
     subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     _add_plan(subparsers)
     _add_bench(subparsers)

@@ -7,6 +7,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from robot_nav.errors import ParameterError
+
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
 
@@ -21,10 +23,19 @@ def add_run_command(subparsers: argparse._SubParsersAction) -> None:
     run.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
     run.add_argument("--out", type=Path, default=Path("results"), help="output folder (default ./results)")
     run.add_argument("--video", action="store_true", help="also write an MP4 and a PNG per scenario")
-    run.add_argument("--camera", default="overview", help="video camera: overview, follow or both")
-    run.add_argument("--width", type=int, default=640)
-    run.add_argument("--height", type=int, default=480)
-    run.add_argument("--fps", type=float, default=20.0)
+    from robot_nav.render.video import CAMERAS, VideoParams
+
+    video = VideoParams()
+    run.add_argument(
+        "--camera", default=None, choices=CAMERAS, help=f"video camera, with --video (default {video.camera})"
+    )
+    run.add_argument("--width", type=int, default=None, help=f"video width in pixels (default {video.width})")
+    run.add_argument(
+        "--height", type=int, default=None, help=f"video height in pixels (default {video.height})"
+    )
+    run.add_argument(
+        "--fps", type=float, default=None, help=f"video frames per sim second (default {video.fps:g})"
+    )
     run.set_defaults(handler=cmd_run)
 
 
@@ -65,10 +76,17 @@ def cmd_run(args: argparse.Namespace) -> int:
     from robot_nav.sim.batch import run_batch
 
     observers = None
+    given = {name: getattr(args, name) for name in ("camera", "width", "height", "fps")}
+    given = {name: value for name, value in given.items() if value is not None}
+    if given and not args.video:
+        names = " and ".join(f"--{name}" for name in given)
+        raise ParameterError(
+            f"{names} {'need' if len(given) > 1 else 'needs'} --video: they set up the video"
+        )
     if args.video:
         from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
 
-        params = VideoParams(camera=args.camera, width=args.width, height=args.height, fps=args.fps)
+        params = VideoParams(**given)
         check_rendering()
         observers = VideoSpec(params).observers
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)

@@ -503,7 +503,10 @@ def load_document(path: str | Path) -> tuple[Path, Any]:
     except IsADirectoryError:
         raise ScenarioError(f"{path}: is a folder, not a YAML file") from None
     except yaml.YAMLError as exc:
-        raise ScenarioError(f"{path}: not valid YAML: {str(exc).splitlines()[0]}") from None
+        mark = getattr(exc, "problem_mark", None)
+        where = f" line {mark.line + 1}, column {mark.column + 1}:" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ScenarioError(f"{path}:{where} not valid YAML: {problem}") from None
 
 
 def load_scenario(path: str | Path) -> Scenario:

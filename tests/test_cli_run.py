@@ -3,6 +3,9 @@
 import json
 from pathlib import Path
 
+import pytest
+
+from robot_nav import __version__
 from robot_nav.cli import main
 from tests.conftest import REPO_ROOT
 
@@ -37,3 +40,29 @@ def test_exit_code_is_1_when_a_run_misses_its_expectation(tmp_path: Path) -> Non
     path = _write(tmp_path, "miss.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nexpect: reached\n")
     assert main(["run", str(path), "--out", str(tmp_path / "out")]) == 1
     assert main(["run", str(tmp_path / "nothing_here"), "--out", str(tmp_path / "out")]) == 2
+
+
+def test_two_scenarios_with_one_name_are_an_error_not_an_overwrite(tmp_path: Path, capsys) -> None:
+    scenarios = tmp_path / "scenarios"
+    scenarios.mkdir()
+    body = "name: same\nstart: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nlimits: {time: 1}\nexpect: timeout\n"
+    _write(scenarios, "a.yaml", body)
+    _write(scenarios, "b.yaml", body)
+    assert main(["run", str(scenarios), "--out", str(tmp_path / "out")]) == 2
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [row["outcome"] for row in summary["results"]] == ["timeout", "invalid"]
+    assert "b.yaml: key 'name': 'same' is also the name of" in capsys.readouterr().err
+
+
+def test_video_options_without_video_are_an_error(tmp_path: Path, capsys) -> None:
+    path = _write(tmp_path, "s.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\n")
+    assert main(["run", str(path), "--camera", "follow", "--fps", "5", "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["robot-nav run: error: --camera and --fps need --video: they set up the video"]
+    assert not (tmp_path / "o").exists()
+
+
+def test_version(capsys) -> None:
+    with pytest.raises(SystemExit) as stop:
+        main(["--version"])
+    assert stop.value.code == 0 and capsys.readouterr().out.strip() == f"robot-nav {__version__}"

@@ -111,8 +111,8 @@ def test_missing_scene_file_and_bad_yaml(tmp_path: Path) -> None:
     path.write_text("scene: missing.xml\nstart: [0, 0, 0]\ngoal: [1, 1]\n")
     with pytest.raises(ScenarioError, match="'scene'.*not found"):
         load_scenario(path)
-    path.write_text("scene: [unclosed\n")
-    with pytest.raises(ScenarioError, match="not valid YAML"):
+    path.write_text("scene: apartment.xml\nstart: [0, 0, 0\ngoal: [1, 1]\n")
+    with pytest.raises(ScenarioError, match=r"s.yaml: line 3, column 5: not valid YAML: expected ','"):
         load_scenario(path)
     with pytest.raises(ScenarioError, match="no such"):
         find_scenarios([tmp_path / "nope"])

@@ -1,8 +1,8 @@
 """MovingAI benchmark maps (``.map``) and scenario files (``.scen``).
 
 A MovingAI map lists its rows top to bottom and its problems use (x, y) = (column, row
-from the top). Grids here have row 0 at the bottom, so the loader flips the rows and
-:func:`movingai_to_cell` converts a file's (x, y) into a grid (row, col).
+from the top). Grids here have row 0 at the bottom, so the loader flips the rows and the
+scenario reader turns a file's (x, y) into a grid (row, col).
 """
 
 from __future__ import annotations
@@ -36,11 +36,6 @@ class MapProblem:
         precision the file printed it with (half a unit of its last digit)."""
         tolerance = max(rel_tol * max(1.0, self.optimal_length), self.optimal_precision)
         return abs(length - self.optimal_length) <= tolerance
-
-
-def movingai_to_cell(spec: GridSpec, x: int, y: int) -> tuple[int, int]:
-    """Grid (row, col) of the MovingAI cell (x = column, y = row from the top)."""
-    return (spec.rows - 1 - y, x)
 
 
 def _header_value(path: Path, lines: list[str], index: int, key: str) -> str:

@@ -8,7 +8,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from robot_nav.errors import RobotNavError
+from robot_nav.errors import RobotNavError, ScenarioError
 from robot_nav.scenario import find_scenarios, load_scenario
 from robot_nav.sim.episode import StepObserver, run_episode
 from robot_nav.sim.result import RunResult
@@ -73,9 +73,16 @@ def run_batch(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     entries: list[BatchEntry] = []
+    names: dict[str, Path] = {}
     for index, file in enumerate(files, start=1):
         try:
             scenario = load_scenario(file)
+            if scenario.name in names:
+                raise ScenarioError(
+                    f"{file}: key 'name': {scenario.name!r} is also the name of {names[scenario.name]}, "
+                    "and their result files would overwrite each other; give one another name"
+                )
+            names[scenario.name] = file
             prepared = prepare_run(scenario)
             result = run_episode(prepared, observers(out) if observers is not None else ())
             result.write(out)

@@ -62,6 +62,8 @@ class Episode:
     smoother when it is on; (0, 2) without a route."""
     planning_time_s: float = 0.0
     """Wall time of the first plan, smoothing included."""
+    unreachable: PlanRecord | None = None
+    """Without a route: the failed first plan (its search's nodes and time, and why)."""
 
     @property
     def scene(self) -> ComposedScene:
@@ -156,13 +158,17 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
                 f"{scenario.source}: key '{key}': it lies inside an obstacle left off the map "
                 "(geom group 3); move it, or draw the boxes elsewhere with another unmapped.seed"
             )
+    begin = time.perf_counter()
     try:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
-    except NoPathFound:
-        return Episode(world, scenario, None, np.zeros((0, 2)))
+    except NoPathFound as exc:
+        failed = PlanRecord(
+            0.0, "initial", False, exc.nodes_expanded or 0, time.perf_counter() - begin, 0.0, str(exc)
+        )
+        return Episode(world, scenario, None, np.zeros((0, 2)), unreachable=failed)
     return Episode(world, scenario, path.route, path.path_m, path.planning_time_s)
 
 
@@ -367,7 +373,8 @@ def run_episode(
     if episode.route is None:
         outcome = "no_path"
         driver.end_reason = "no path from the start to the goal on the map"
-        driver.navigator.plans.append(PlanRecord(0.0, "initial", False, 0, 0.0, 0.0, driver.end_reason))
+        if episode.unreachable is not None:
+            driver.navigator.plans.append(episode.unreachable)
         driver._log()
     else:
         with driver.stability.capturing():

@@ -173,3 +173,13 @@ def test_defaults_replan_with_a_lidar(tmp_path: Path) -> None:
     scenario = _scenario(tmp_path)
     assert scenario.episode.navigation.mode == "replanning" and scenario.world.lidar.enabled
     assert replace(scenario.episode.navigation, mode="static").replanning is False
+
+
+def test_a_goal_no_path_reaches_keeps_the_search_statistics() -> None:
+    from tests.conftest import REPO_ROOT
+
+    result = run_scenario(load_scenario(REPO_ROOT / "scenarios" / "office_locked_closet.yaml"))
+    assert result.outcome == "no_path" and result.sim_time_s == 0.0
+    (plan,) = result.navigation.plans
+    assert not plan.found and plan.reason == "initial" and plan.nodes > 1000
+    assert f"expanded {plan.nodes} nodes" in plan.detail
