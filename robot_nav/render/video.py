@@ -12,6 +12,8 @@ import itertools
 import math
 import os
 import queue
+import subprocess
+import sys
 import threading
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -20,6 +22,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+import robot_nav
 from robot_nav.errors import RenderError
 from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
@@ -75,16 +78,46 @@ def make_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Rend
     is enlarged if needed). Raises RenderError with a fix when OpenGL cannot start."""
     model.vis.global_.offwidth = max(int(model.vis.global_.offwidth), width)
     model.vis.global_.offheight = max(int(model.vis.global_.offheight), height)
+    if robot_nav.GL_PROBLEM is not None:
+        raise RenderError(f"cannot render: {robot_nav.GL_PROBLEM}; {_what_works()}")
     try:
         return mujoco.Renderer(model, height, width)
     except Exception as exc:
         backend = os.environ.get("MUJOCO_GL", "")
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise RenderError(
-            f"cannot start off-screen rendering with MUJOCO_GL={backend!r} ({reason}); "
-            "install the EGL/Mesa libraries (apt-get install libegl1 libgl1-mesa-dri) "
-            "or choose another backend, e.g. MUJOCO_GL=osmesa"
+            f"cannot start off-screen rendering with MUJOCO_GL={backend!r} ({reason}); {_what_works()}"
         ) from None
+
+
+OFFSCREEN_BACKENDS = ("egl", "osmesa")
+"""The MUJOCO_GL values that render without a display."""
+
+
+def _what_works() -> str:
+    """Which off-screen backends start here (each tried in a fresh interpreter, since
+    MuJoCo picks its backend once per process), as the fix to suggest."""
+    probe = "import mujoco; context = mujoco.GLContext(16, 16); context.make_current(); context.free()"
+    working = []
+    for backend in OFFSCREEN_BACKENDS:
+        env = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "ROBOT_NAV_GL_PROBLEM")}
+        env["MUJOCO_GL"] = backend
+        try:
+            completed = subprocess.run(
+                [sys.executable, "-c", probe], env=env, capture_output=True, timeout=60
+            )
+        except (OSError, subprocess.TimeoutExpired):
+            continue
+        if completed.returncode == 0:
+            working.append(backend)
+    if working:
+        return (
+            " or ".join(f"MUJOCO_GL={backend}" for backend in working) + " works here; or run without --video"
+        )
+    return (
+        "no off-screen backend works here: install EGL (apt-get install libegl1 libgl1-mesa-dri) or "
+        "OSMesa (apt-get install libosmesa6), or run without --video"
+    )
 
 
 def check_rendering() -> None:

@@ -147,59 +147,65 @@ def test_sensing_overlay_adds_a_ray_per_return_and_a_cube_per_marked_cell() -> N
     np.testing.assert_allclose([geom.pos[:2] for geom in cubes], marked)
 
 
-def _cli(env_overrides: dict[str, str], out: Path) -> subprocess.CompletedProcess:
-    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
-    env.update(env_overrides)
+def _clean_env(**overrides: str) -> dict[str, str]:
+    """An environment that carries nothing from the test process (whose MuJoCo import
+    set PYOPENGL_PLATFORM, for one) but what finds Python and its packages."""
+    env = {"PATH": os.environ["PATH"], "HOME": os.environ.get("HOME", "/tmp")}
+    env.update(overrides)
+    return env
+
+
+def _cli(env: dict[str, str], out: Path, video: bool = True) -> subprocess.CompletedProcess:
+    options = ["--video", "--width", "320", "--height", "240", "--fps", "8"] if video else []
     return subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "robot_nav",
-            "run",
-            str(SCENARIO),
-            "--video",
-            "--out",
-            str(out),
-            "--width",
-            "320",
-            "--height",
-            "240",
-            "--fps",
-            "8",
-        ],
+        [sys.executable, "-m", "robot_nav", "run", str(SCENARIO), "--out", str(out), *options],
         capture_output=True,
         text=True,
         env=env,
         timeout=300,
+        cwd=out.parent,
     )
 
 
-def test_egl_is_selected_unless_the_user_chose(tmp_path: Path) -> None:
-    code = "import robot_nav, os; print(os.environ['MUJOCO_GL'])"
-    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
-    assert (
-        subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip()
-        == "egl"
-    )
-    env["MUJOCO_GL"] = "osmesa"
-    assert (
-        subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True).stdout.strip()
-        == "osmesa"
-    )
+_SHOW_GL = "import robot_nav, os; print(os.environ['MUJOCO_GL'], robot_nav.GL_PROBLEM is None)"
+
+
+def _import_robot_nav(env: dict[str, str]) -> str:
+    return subprocess.run(
+        [sys.executable, "-c", _SHOW_GL], env=env, capture_output=True, text=True
+    ).stdout.strip()
+
+
+def test_egl_is_selected_unless_the_user_chose() -> None:
+    assert _import_robot_nav(_clean_env()) == "egl True"
+    assert _import_robot_nav(_clean_env(MUJOCO_GL="egl")) == "egl True"
+
+
+@pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")
+def test_a_backend_that_cannot_load_is_switched_off_with_its_reason() -> None:
+    assert _import_robot_nav(_clean_env(MUJOCO_GL="osmesa")) == "disable False"
+
+
+def test_a_headless_run_never_needs_a_gl_backend(tmp_path: Path) -> None:
+    # whether or not OSMesa is installed, a run without --video must work
+    completed = _cli(_clean_env(MUJOCO_GL="osmesa"), tmp_path / "out", video=False)
+    assert completed.returncode == 0, completed.stderr
+    assert "Traceback" not in completed.stderr
 
 
 @pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")
 def test_unavailable_backend_is_one_line_and_exit_2(tmp_path: Path) -> None:
-    completed = _cli({"MUJOCO_GL": "osmesa"}, tmp_path)
+    completed = _cli(_clean_env(MUJOCO_GL="osmesa"), tmp_path / "out")
     assert completed.returncode == 2
     lines = completed.stderr.strip().splitlines()
-    assert len(lines) == 1 and "MUJOCO_GL" in lines[0] and "Traceback" not in completed.stderr
-    assert not list(tmp_path.glob("*.json")), "nothing runs when rendering cannot start"
+    assert len(lines) == 1 and "Traceback" not in completed.stderr
+    assert "MUJOCO_GL='osmesa' cannot load" in lines[0] and "MUJOCO_GL=egl works here" in lines[0]
+    assert not list(tmp_path.glob("out/*.json")), "nothing runs when rendering cannot start"
 
 
 def test_cli_video_writes_mp4_beside_the_result(tmp_path: Path) -> None:
-    completed = _cli({}, tmp_path)
+    completed = _cli(_clean_env(), tmp_path / "out")
     assert completed.returncode == 0, completed.stderr
-    assert (tmp_path / "apartment_hidden_box_static.mp4").stat().st_size > 1000
-    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert (tmp_path / "out" / "apartment_hidden_box_static.mp4").stat().st_size > 1000
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["passed"] == 1
