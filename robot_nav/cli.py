@@ -85,10 +85,12 @@ def build_parser() -> argparse.ArgumentParser:
     _add_plan(subparsers)
     _add_bench(subparsers)
     from robot_nav.cli_run import add_run_command
+    from robot_nav.cli_show import add_show_command
     from robot_nav.cli_sweep import add_sweep_command
 
     add_run_command(subparsers)
     add_sweep_command(subparsers)
+    add_show_command(subparsers)
     return parser
 
 

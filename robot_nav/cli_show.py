@@ -1,0 +1,73 @@
+"""The ``robot-nav show`` subcommand: a scene's map, or a scenario's start, goal and plan
+on it, as a PNG, before running anything (no OpenGL needed)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from robot_nav.errors import ScenarioError
+from robot_nav.render.map_view import MapView, write_map_png
+
+
+def add_show_command(subparsers: argparse._SubParsersAction) -> None:
+    """Register ``show`` on the CLI's subparsers."""
+    show = subparsers.add_parser(
+        "show",
+        help="draw a scene's grid (and a scenario's start, goal and plan) as a PNG",
+        description="Rasterise and inflate a scene as a run would and draw the grid with metre "
+        "axes and a legend; for a scenario also its start, goal and first plan. No GL needed.",
+    )
+    show.add_argument(
+        "file", type=Path, metavar="FILE", help="a scenario or sweep .yaml, or an MJCF scene .xml"
+    )
+    show.add_argument("--out", type=Path, default=None, help="the PNG to write (default: ./<name>.png)")
+    show.set_defaults(handler=cmd_show)
+
+
+def file_view(path: Path) -> MapView:
+    """The view of a scenario, sweep or scene file. Raises ScenarioError for another kind
+    of file, and the errors of loading and building its world."""
+    from robot_nav.scenario import WorldSettings, load_document, load_scenario
+    from robot_nav.sim.episode import start_episode
+    from robot_nav.sim.world import build_world
+    from robot_nav.sweep.spec import load_sweep
+
+    if path.suffix == ".xml":
+        if not path.is_file():
+            raise ScenarioError(f"{path}: file not found")
+        world = build_world(WorldSettings(scene=path.resolve()))
+        return MapView(
+            path.stem, world.grid, world.known_grid, note="scene with the built-in robot's footprint"
+        )
+    if path.suffix not in (".yaml", ".yml"):
+        raise ScenarioError(f"{path}: expected a scenario or sweep .yaml, or an MJCF scene .xml")
+    _, document = load_document(path)
+    if isinstance(document, dict) and "tasks" in document:
+        sweep = load_sweep(path)
+        world = build_world(sweep.world)
+        note = f"sweep of {sweep.tasks.count} tasks (drawn when it runs)"
+        return MapView(sweep.name, world.grid, world.known_grid, note=note)
+    scenario = load_scenario(path)
+    world = build_world(scenario.world)
+    episode = start_episode(world, scenario)
+    route = episode.route
+    return MapView(
+        scenario.name,
+        world.grid,
+        world.known_grid,
+        start=scenario.start,
+        goal_xy_m=scenario.goal_xy_m,
+        goal_tolerance_m=scenario.episode.goal_tolerance_m,
+        grid_path_m=route.plan.world_points(world.grid.spec) if route is not None else None,
+        path_m=episode.path_m if route is not None else None,
+        note=None if route is not None else "no path from the start to the goal on the map",
+    )
+
+
+def cmd_show(args: argparse.Namespace) -> int:
+    """Write the PNG and say where."""
+    view = file_view(args.file)
+    out = args.out if args.out is not None else Path(f"{view.title}.png")
+    print(f"wrote {write_map_png(view, out)}")
+    return 0
