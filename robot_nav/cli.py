@@ -39,16 +39,32 @@ def _add_plan(subparsers: argparse._SubParsersAction) -> None:
     plan.add_argument("map", type=Path, help="a .map, .yaml, .npy, .png or .pgm file")
     plan.add_argument("--start", nargs=2, type=float, required=True, metavar=("X", "Y"))
     plan.add_argument("--goal", nargs=2, type=float, required=True, metavar=("X", "Y"))
+    from robot_nav.planning.heuristics import HEURISTIC_KINDS
+    from robot_nav.planning.registry import planner_names
+
     plan.add_argument(
-        "--method", default="improved_astar", help="dijkstra, astar, bidirectional_astar, improved_astar"
+        "--method",
+        default="improved_astar",
+        choices=planner_names(),
+        help="the planner (default improved_astar)",
     )
     plan.add_argument(
-        "--heuristic", default=None, help="manhattan, euclidean, octile, chebyshev, line_euclidean"
+        "--heuristic",
+        default=None,
+        choices=sorted(HEURISTIC_KINDS),
+        help="default: octile for A*, line_euclidean for improved A*, none for Dijkstra",
     )
     plan.add_argument("--weight", type=float, default=1.0, help="heuristic weight (default 1)")
     plan.add_argument("--increment-limit", type=float, default=0.5, help="improved_astar's f-increment limit")
     plan.add_argument("--neighbours", type=int, default=8, choices=(4, 8))
-    plan.add_argument("--inflate", type=float, default=0.0, metavar="R", help="inflation radius in metres")
+    plan.add_argument(
+        "--inflate",
+        type=float,
+        default=0.0,
+        metavar="R",
+        help="inflate obstacles by R metres (the robot's radius; a map without a resolution "
+        "counts 1 m a cell)",
+    )
     plan.add_argument(
         "--resolution", type=float, default=None, help="metres per cell for maps that carry none"
     )
@@ -59,7 +75,12 @@ def _add_plan(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _add_bench(subparsers: argparse._SubParsersAction) -> None:
-    bench = subparsers.add_parser("bench", help="run methods over a MovingAI .scen")
+    bench = subparsers.add_parser(
+        "bench",
+        help="run methods over a MovingAI .scen",
+        description="Plan every problem (or a sample) of a MovingAI .scen with each method and print a "
+        "table of nodes, time, length and optimality beside the .scen's optimal lengths.",
+    )
     bench.add_argument("map", type=Path, help="a MovingAI .map file")
     bench.add_argument("--scen", type=Path, default=None, help="its .scen (default: MAP.scen)")
     bench.add_argument(
@@ -71,7 +92,11 @@ def _add_bench(subparsers: argparse._SubParsersAction) -> None:
     bench.add_argument("--sample", type=int, default=None, metavar="N", help="N problems drawn at random")
     bench.add_argument("--seed", type=int, default=0, metavar="S", help="seed of --sample (default 0)")
     bench.add_argument(
-        "--inflate", type=float, default=0.0, metavar="R", help="inflation radius in cells' metres"
+        "--inflate",
+        type=float,
+        default=0.0,
+        metavar="R",
+        help="inflate obstacles by R (MovingAI cells are 1 m, so R counts cells; 0: the benchmark's rules)",
     )
     bench.add_argument("--json", type=Path, default=None, metavar="OUT")
     bench.set_defaults(handler=_cmd_bench)

@@ -58,7 +58,7 @@ def format_run_table(entries: Sequence) -> str:
     for entry in entries:
         r = entry.result
         if r is None:
-            lines.append(f"{entry.file.stem:<34}{'-':<11}{'invalid':<11}{'no':<6}")
+            lines.append(f"{entry.file.stem:<34}{'-':<11}{'invalid':<11}{'NO':<6}")
             continue
         arrival = f"{r.arrival_time_s:.2f}" if r.arrival_time_s is not None else "-"
         rtf = f"{r.sim_time_s / r.wall_time_s:.0f}x" if r.wall_time_s > 0 else "-"

@@ -87,11 +87,11 @@ def test_bench_writes_records(small_map: Path, tmp_path: Path, capsys) -> None:
         (["plan", "MAP", "--start", "1", "1", "--goal", "5", "0"], "obstacle"),
         (
             ["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--method", "rrt"],
-            "unknown planning method",
+            "argument --method: invalid choice: 'rrt' (choose from 'dijkstra', 'astar'",
         ),
         (
             ["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--heuristic", "nope"],
-            "unknown heuristic",
+            "argument --heuristic: invalid choice: 'nope' (choose from 'chebyshev'",
         ),
         (["plan", "missing.map", "--start", "0", "3", "--goal", "5", "0"], "not found"),
         (["bench", "MAP", "--methods", "astar,foo"], "unknown planning method"),

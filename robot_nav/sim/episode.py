@@ -163,7 +163,11 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
-        raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
+        footprint_m, margin_m = world.robot.footprint_radius_m, scenario.world.grid.margin_m
+        raise ScenarioError(
+            f"{scenario.source}: key '{key}': {exc} (the inflation radius is the robot's footprint "
+            f"{footprint_m:.3f} m plus grid.margin {margin_m:g} m)"
+        ) from None
     except NoPathFound as exc:
         failed = PlanRecord(
             0.0, "initial", False, exc.nodes_expanded or 0, time.perf_counter() - begin, 0.0, str(exc)

@@ -182,3 +182,13 @@ def test_plane_floor_and_start_lie_on_the_grid(tmp_path: Path) -> None:
     doc = {"scene": "room.xml", "start": [-4.0, 4.0, 0.0], "goal": [1.5, 1.0], "limits": {"time": 40}}
     result = run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
     assert result.outcome == "reached"
+
+
+def test_a_start_too_near_an_obstacle_names_grid_margin(tmp_path: Path) -> None:
+    path = tmp_path / "near.yaml"
+    scene = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
+    path.write_text(f"scene: {scene}\nstart: [8.6, 3.6, 0.0]\ngoal: [10.6, 6.2]\n")
+    with pytest.raises(
+        ScenarioError, match=r"key 'start': .*within the inflation radius.*plus grid\.margin 0\.1 m"
+    ):
+        run_scenario(load_scenario(path))
