@@ -15,11 +15,8 @@ from pathlib import Path
 from typing import NoReturn
 
 from robot_nav import __version__
+from robot_nav.cli_codes import EXIT_OK, EXIT_USAGE
 from robot_nav.errors import RobotNavError
-
-EXIT_OK = 0
-EXIT_FAILED = 1
-EXIT_USAGE = 2
 
 
 class _Parser(argparse.ArgumentParser):

@@ -7,9 +7,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK, EXIT_USAGE
 from robot_nav.errors import ParameterError
-
-EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
 
 def add_run_command(subparsers: argparse._SubParsersAction) -> None:

@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from robot_nav.cli_run import EXIT_FAILED, EXIT_OK
+from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK
 from robot_nav.sweep import BACKENDS
 
 OUTPUT_FILES = ("results.jsonl", "summary.json", "summary.md", "trajectories.png", "outcomes.png")

@@ -47,6 +47,7 @@ from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.errors import ParameterError, ScenarioError, UnknownName
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import MODES, NavigationParams
+from robot_nav.outcomes import EXPECTABLE, Outcome
 from robot_nav.planning.heuristics import HEURISTIC_KINDS
 from robot_nav.planning.registry import PlannerConfig, make_planner, planner_names
 from robot_nav.planning.smoothing import SmootherParams
@@ -59,8 +60,6 @@ not admissible) into the middle of doorways."""
 
 DEFAULT_SHORTCUT_MAX_COST = 100
 """Scenario default of ``planner.shortcut_max_cost``."""
-
-EXPECTABLE = ("reached", "collision", "timeout", "no_path")
 
 
 @dataclass(frozen=True)
@@ -153,7 +152,7 @@ class Scenario:
     start: Pose2D
     goal_xy_m: tuple[float, float]
     episode: EpisodeSettings = field(default_factory=EpisodeSettings)
-    expect: str = "reached"
+    expect: Outcome = Outcome.REACHED
 
 
 _TOP_KEYS = {
@@ -479,7 +478,7 @@ def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
     start = reader.vector(doc["start"], "start", 3, "x, y, yaw in metres and radians")
     goal = reader.vector(doc["goal"], "goal", 2, "x, y in metres")
     world, episode = read_settings(reader, doc)
-    expect = doc.get("expect", "reached")
+    expect = doc.get("expect", Outcome.REACHED.value)
     if expect not in EXPECTABLE:
         raise reader.fail("expect", f"expected one of {', '.join(EXPECTABLE)}, got {expect!r}")
     return Scenario(
@@ -489,7 +488,7 @@ def scenario_from_dict(doc: Any, source: Path | None = None) -> Scenario:
         start=Pose2D(*start),
         goal_xy_m=(goal[0], goal[1]),
         episode=episode,
-        expect=expect,
+        expect=Outcome(expect),
     )
 
 

@@ -29,6 +29,7 @@ from robot_nav.grid.occupancy import CellClass
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.recovery import Recovery, start_recovery
+from robot_nav.outcomes import Outcome
 from robot_nav.planning.metrics import sample_polyline
 from robot_nav.sensors.lidar import Lidar, LidarScan
 
@@ -83,7 +84,7 @@ class RecoveryRecord:
 class NavigationEnd:
     """The navigator ends the episode: ``outcome`` with ``reason``."""
 
-    outcome: str
+    outcome: Outcome
     reason: str
 
 
@@ -285,7 +286,7 @@ class Navigator:
             if trigger == NO_PATH:
                 last = self.plans[-1].detail or "no path"
                 return NavigationEnd(
-                    "no_path", f"no path to the goal after {len(self.recoveries)} recoveries: {last}"
+                    Outcome.NO_PATH, f"no path to the goal after {len(self.recoveries)} recoveries: {last}"
                 )
             return None
         self._recovery = start_recovery(

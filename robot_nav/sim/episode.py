@@ -33,6 +33,7 @@ from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
 from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord
+from robot_nav.outcomes import Outcome
 from robot_nav.planning.metrics import clearance_along, path_metrics
 from robot_nav.planning.pipeline import PlannedRoute
 from robot_nav.scenario import EpisodeSettings, Scenario
@@ -102,7 +103,7 @@ class RunState:
     once known, the last command, the collisions so far, the path being followed and
     the latest scan."""
 
-    outcome: str | None = None
+    outcome: Outcome | None = None
     command: VelocityCommand = field(default_factory=lambda: VelocityCommand(0.0, 0.0))
     collisions: list[CollisionEvent] = field(default_factory=list)
     path_m: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
@@ -313,12 +314,12 @@ class _Driver:
                 if stop_on_collision:
                     if observers:
                         self._notify()
-                    return "collision"
+                    return Outcome.COLLISION
             if goal_reached is not None and goal_reached(data):
                 self.arrival_time_s = float(data.time)
                 if observers:
                     self._notify()
-                return "reached"
+                return Outcome.REACHED
             if observers:
                 self._notify()
         return None
@@ -336,7 +337,7 @@ class _Driver:
             self._notify()
         if self.goal.reached(episode.data):
             self.arrival_time_s = float(episode.data.time)
-            return "reached"
+            return Outcome.REACHED
         steps = 0
         pose = _pose(episode)
         while steps < self.max_steps:
@@ -354,9 +355,9 @@ class _Driver:
             self.error = self.stability.problem(episode.data)
             if self.error is not None:
                 self._log()
-                return "error"
+                return Outcome.ERROR
             pose = self._log()
-        return "timeout"
+        return Outcome.TIMEOUT
 
 
 def _distance(trajectory: np.ndarray) -> float:
@@ -375,7 +376,7 @@ def run_episode(
     episode.world.reset(scenario.start)
     driver = _Driver(episode, observers)
     if episode.route is None:
-        outcome = "no_path"
+        outcome = Outcome.NO_PATH
         driver.end_reason = "no path from the start to the goal on the map"
         if episode.unreachable is not None:
             driver.navigator.plans.append(episode.unreachable)
@@ -383,8 +384,8 @@ def run_episode(
     else:
         with driver.stability.capturing():
             outcome = driver.drive()
-        if driver.state.collisions and outcome in ("reached", "timeout"):
-            outcome = "collision"  # with stop_on_collision off, a collision still decides the outcome
+        if driver.state.collisions and outcome in (Outcome.REACHED, Outcome.TIMEOUT):
+            outcome = Outcome.COLLISION  # with stop_on_collision off, a collision still decides the outcome
     driver.state.outcome = outcome
     for observer in observers:
         observer.on_end(episode, driver.state)

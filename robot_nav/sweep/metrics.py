@@ -14,8 +14,9 @@ from typing import Any
 import numpy as np
 
 from robot_nav.errors import ParameterError
+from robot_nav.outcomes import Outcome
 
-OUTCOMES: tuple[str, ...] = ("reached", "collision", "timeout", "no_path", "error")
+OUTCOMES: tuple[str, ...] = tuple(outcome.value for outcome in Outcome)
 """Every outcome a sweep task can end with, in the order tables and figures list them."""
 
 Z_95 = 1.959963984540054

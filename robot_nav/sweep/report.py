@@ -19,14 +19,15 @@ from matplotlib.lines import Line2D
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
+from robot_nav.outcomes import Outcome
 from robot_nav.sweep.metrics import OUTCOMES
 
 OUTCOME_COLOURS: dict[str, str] = {
-    "reached": "#2ca02c",
-    "collision": "#d62728",
-    "timeout": "#ff7f0e",
-    "no_path": "#9467bd",
-    "error": "#000000",
+    Outcome.REACHED: "#2ca02c",
+    Outcome.COLLISION: "#d62728",
+    Outcome.TIMEOUT: "#ff7f0e",
+    Outcome.NO_PATH: "#9467bd",
+    Outcome.ERROR: "#000000",
 }
 """The colour of each outcome in every figure."""
 

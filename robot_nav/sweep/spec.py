@@ -22,6 +22,7 @@ from typing import Any
 
 from robot_nav.errors import ScenarioError
 from robot_nav.geometry import Pose2D
+from robot_nav.outcomes import Outcome
 from robot_nav.scenario import (
     SHARED_KEYS,
     DocumentReader,
@@ -121,7 +122,7 @@ class Sweep:
             start=task.start,
             goal_xy_m=task.goal_xy_m,
             episode=self.episode,
-            expect="reached",
+            expect=Outcome.REACHED,
         )
 
 

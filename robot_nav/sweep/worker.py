@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from robot_nav.errors import NoPathFound
+from robot_nav.outcomes import Outcome
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.render.video import VideoSpec
 from robot_nav.scenario import WorldSettings
@@ -97,7 +98,7 @@ def decimated_xy(trajectory: np.ndarray, spacing_s: float = TRAJECTORY_SPACING_S
 
 def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | None) -> dict[str, Any]:
     """The results.jsonl row of a finished task."""
-    reached = result.outcome == "reached"
+    reached = result.outcome == Outcome.REACHED
     travelled_m = result.distance_travelled_m
     plan = result.plan
     return {
