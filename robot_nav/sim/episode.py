@@ -38,11 +38,11 @@ from robot_nav.planning.metrics import clearance_along, path_metrics
 from robot_nav.planning.pipeline import PlannedRoute
 from robot_nav.scenario import EpisodeSettings, Scenario
 from robot_nav.sensors.lidar import LidarScan
+from robot_nav.sim.guard import ProximityGuard
 from robot_nav.sim.monitors import (
     CollisionEvent,
     CollisionMonitor,
     GoalMonitor,
-    ProximityGuard,
     StabilityMonitor,
 )
 from robot_nav.sim.result import ControllerStop, NavigationSummary, PlanSummary, RunResult

@@ -27,7 +27,7 @@ from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.scenario import WorldSettings
 from robot_nav.sensors.lidar import Lidar, find_lidar_site
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
-from robot_nav.sim.monitors import ProximityGuard
+from robot_nav.sim.guard import ProximityGuard
 from robot_nav.sim.scene import ROBOT_PREFIX, ComposedScene, RobotGeometry, compose_scene, robot_geometry
 
 Cell = tuple[int, int]

@@ -137,7 +137,7 @@ def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
     data = composed.new_data()
     geometry = robot_geometry(composed, data)
     from robot_nav.grid.rasterize import RasterParams, rasterize_model
-    from robot_nav.sim.monitors import ProximityGuard
+    from robot_nav.sim.guard import ProximityGuard
 
     grid = rasterize_model(
         composed.model, data, geometry.height_band, composed.robot_body_ids, RasterParams()

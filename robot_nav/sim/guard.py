@@ -1,0 +1,86 @@
+"""The proximity guard: proves that no contact can begin during the next control tick, so
+an episode can step the physics of that tick in one call without per-step checks."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from robot_nav.grid.inflate import clearance_map
+from robot_nav.grid.occupancy import GridSpec
+from robot_nav.grid.rasterize import HeightBand, geom_shape, rasterize_shapes
+from robot_nav.grid.shapes import ShapeType, dilated
+from robot_nav.sim.scene import ComposedScene, RobotGeometry
+
+
+class ProximityGuard:
+    """Says when no contact between the robot and a non-floor geom can begin during the
+    next control tick, so the physics can be stepped without per-step checks.
+
+    It maps every geom the robot can collide with (hidden ones included) over the robot's
+    height plus a margin, each dilated by a cell diagonal so that any cell a geom touches
+    is marked; the base is then at least ``clearance - resolution * sqrt(2)`` from every
+    such geom. The guard is off (never clear) when any body other than the robot can move.
+    """
+
+    ACCELERATION_BOUND_MPS2 = 20.0
+    """No point of a robot on a floor and touching nothing else accelerates faster than
+    this (2 g; floor friction and motor torque allow far less)."""
+
+    def __init__(
+        self, scene: ComposedScene, data: mujoco.MjData, robot: RobotGeometry, spec: GridSpec, tick_s: float
+    ) -> None:
+        model = scene.model
+        robot_geoms = scene.robot_geom_ids()
+        movable = [
+            b
+            for b in range(1, model.nbody)
+            if b not in scene.robot_body_ids and (model.body_jntnum[b] > 0 or model.body_mocapid[b] >= 0)
+        ]
+        self.enabled = not movable
+        self._spec = spec
+        self._tick_s = tick_s
+        self._footprint_m = robot.footprint_radius_m
+        self._free_dof = int(model.jnt_dofadr[int(model.body_jntadr[scene.base_body_id])])
+        if not self.enabled:
+            return
+        robot_type = np.bitwise_or.reduce(model.geom_contype[robot_geoms])
+        robot_affinity = np.bitwise_or.reduce(model.geom_conaffinity[robot_geoms])
+        diagonal = spec.resolution_m * math.sqrt(2.0)
+        shapes = [
+            dilated(geom_shape(model, data, g), diagonal / 2.0)
+            for g in range(model.ngeom)
+            if int(model.geom_bodyid[g]) not in scene.robot_body_ids
+            and model.geom_type[g] != ShapeType.PLANE
+            and ((model.geom_contype[g] & robot_affinity) or (model.geom_conaffinity[g] & robot_type))
+        ]
+        margin = float(model.geom_margin.max()) if model.ngeom else 0.0
+        band = HeightBand(robot.bottom_z_m - 0.05 - margin, robot.top_z_m + 0.05 + margin)
+        grid = rasterize_shapes(shapes, spec, band)
+        self._clearance = clearance_map(grid)
+        self._needed_m = robot.footprint_radius_m + diagonal + margin
+
+    def travel_m(self, data: mujoco.MjData, whole_robot: bool = True) -> float:
+        """An upper bound on how far the base (or, with ``whole_robot``, any point of the
+        robot) can move during the next tick, from the current velocity."""
+        velocity = data.qvel[self._free_dof : self._free_dof + 6]
+        speed = math.hypot(velocity[0], velocity[1])
+        if whole_robot:
+            speed += abs(velocity[5]) * self._footprint_m
+        tick = self._tick_s
+        return speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
+
+    def clear(self, data: mujoco.MjData, x_m: float, y_m: float) -> bool:
+        """True if no robot contact can begin within one tick from base position (x, y),
+        given the robot's current velocity."""
+        if not self.enabled:
+            return False
+        travel = self.travel_m(data)
+        spec = self._spec
+        col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
+        row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
+        if not (0 <= row < spec.rows and 0 <= col < spec.cols):
+            return False
+        return bool(self._clearance[row, col] > self._needed_m + travel)
