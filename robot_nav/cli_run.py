@@ -90,10 +90,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         observers = VideoSpec(params).observers
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
+    ran = sum(entry.result is not None for entry in entries)
     print(
-        f"results in {args.out}/ (summary.json, one .json and .trajectory.csv per scenario"
+        f"results in {args.out}/ (summary.json; one .json and .trajectory.csv for each of the {ran} "
+        f"scenario{'s' if ran != 1 else ''} that ran"
         + (", .mp4 and .png" if args.video else "")
-        + ", .scans.npz per run that took lidar scans)"
+        + ", .scans.npz where it took lidar scans)"
     )
     if not args.video:
         print("add --video to also write an MP4 and a still PNG per scenario (off-screen, through EGL)")

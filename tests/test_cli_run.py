@@ -34,6 +34,7 @@ def test_batch_goes_on_past_an_invalid_scenario(tmp_path: Path, capsys) -> None:
     assert (tmp_path / "out" / "a_hits_box.trajectory.csv").is_file()
     assert "b_broken.yaml: key 'start'" in captured.err
     assert "1/3 scenarios met their expectation" in captured.out and "--video" in captured.out
+    assert "for each of the 2 scenarios that ran" in captured.out  # not the invalid one
 
 
 def test_exit_code_is_1_when_a_run_misses_its_expectation(tmp_path: Path) -> None:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from robot_nav.errors import MapFormatError
+from robot_nav.errors import ParameterError
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
 
 
@@ -53,10 +53,10 @@ def inflate(grid: OccupancyGrid, radius_m: float) -> InflatedGrid:
     """Mark every free cell within ``radius_m`` (centre to centre) of an occupied cell
     INFLATED.
 
-    Raises MapFormatError for a negative or non-finite radius.
+    Raises ParameterError for a negative or non-finite radius.
     """
     if not (radius_m >= 0.0 and math.isfinite(radius_m)):
-        raise MapFormatError(f"inflation radius must be >= 0 metres, got {radius_m}")
+        raise ParameterError(f"inflation radius must be >= 0 metres, got {radius_m}")
     clearance_m = clearance_map(grid)
     classes = grid.cells.copy()
     # a tiny tolerance so a radius of exactly k cells inflates k cells, despite rounding

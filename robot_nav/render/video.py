@@ -36,6 +36,7 @@ _RGBA_GRID_PATH = (0.1, 0.35, 1.0, 1.0)
 _RGBA_SMOOTH_PATH = (0.0, 1.0, 1.0, 1.0)
 _RGBA_TRAIL = (1.0, 0.5, 0.0, 1.0)
 _RGBA_GOAL = (0.0, 1.0, 0.3, 1.0)
+_RGBA_START = (0.25, 0.25, 1.0, 1.0)
 _RGBA_COLLISION = (1.0, 0.0, 0.0, 0.9)
 _RGBA_HIDDEN = (1.0, 0.0, 1.0, 0.3)
 _RGBA_SCAN = (1.0, 0.15, 0.15, 0.5)
@@ -44,6 +45,9 @@ OVERLAY_EMISSION = 0.7
 """Overlays glow so their colours read the same under any lighting (cyan path being
 followed, blue first grid path, orange trail, green goal, red collisions and lidar rays,
 yellow cells the obstacle layer marked, magenta hidden obstacles)."""
+MARKER_POST_M = 3.0
+"""Height of the start's and the goal's posts: above the walls, so the overview shows
+both even inside a closed room."""
 MAX_DRAWN_RAYS = 120
 """Lidar rays drawn per frame (every k-th ray of a denser scan)."""
 MAX_DRAWN_MARKS = 600
@@ -193,6 +197,7 @@ class Overlay:
     goal_xy_m: tuple[float, float]
     goal_tolerance_m: float
     hidden_geoms: tuple[int, ...]
+    start_xy_m: tuple[float, float] | None = None
 
 
 def draw_overlay(
@@ -203,7 +208,18 @@ def draw_overlay(
     trail_m: np.ndarray,
     collisions_xy: list[tuple[float, float]],
 ) -> None:
-    """Add the plan, trail, goal, collision markers and hidden-obstacle halos to ``scene``."""
+    """Add the plan, trail, start (a blue disc and post), goal (a green disc and post),
+    collision markers and hidden-obstacle halos to ``scene``."""
+    if overlay.start_xy_m is not None:
+        x_m, y_m = overlay.start_xy_m
+        _add_geom(scene, mujoco.mjtGeom.mjGEOM_CYLINDER, [0.3, 0.006, 0], [x_m, y_m, 0.006], _RGBA_START)
+        _add_geom(
+            scene,
+            mujoco.mjtGeom.mjGEOM_CYLINDER,
+            [0.03, MARKER_POST_M / 2.0, 0],
+            [x_m, y_m, MARKER_POST_M / 2.0],
+            _RGBA_START,
+        )
     _add_polyline(scene, overlay.grid_path_m, 0.012, 2.0, _RGBA_GRID_PATH)
     _add_polyline(scene, overlay.smooth_path_m, 0.02, 4.0, _RGBA_SMOOTH_PATH)
     _add_polyline(scene, trail_m, 0.03, 3.0, _RGBA_TRAIL)
@@ -217,8 +233,8 @@ def draw_overlay(
     _add_geom(
         scene,
         mujoco.mjtGeom.mjGEOM_CYLINDER,
-        [0.02, 0.4, 0],
-        [overlay.goal_xy_m[0], overlay.goal_xy_m[1], 0.4],
+        [0.03, MARKER_POST_M / 2.0, 0],
+        [overlay.goal_xy_m[0], overlay.goal_xy_m[1], MARKER_POST_M / 2.0],
         _RGBA_GOAL,
     )
     for x_m, y_m in collisions_xy:
@@ -391,6 +407,7 @@ class VideoRecorder:
             goal_xy_m=episode.scenario.goal_xy_m,
             goal_tolerance_m=episode.scenario.episode.goal_tolerance_m,
             hidden_geoms=hidden,
+            start_xy_m=(episode.scenario.start.x_m, episode.scenario.start.y_m),
         )
         name = episode.scenario.name
         self.video_path = self.out_dir / f"{name}.mp4"

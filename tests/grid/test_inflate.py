@@ -4,7 +4,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from robot_nav.errors import MapFormatError
+from robot_nav.errors import ParameterError
 from robot_nav.grid import CellClass, GridSpec, OccupancyGrid, clearance_map, inflate
 
 
@@ -57,5 +57,5 @@ def test_clearance_and_inflation_match_brute_force(occupied: np.ndarray, radius_
 
 def test_negative_radius_raises() -> None:
     grid = OccupancyGrid.from_masks(GridSpec(2, 2, 1.0), np.zeros((2, 2), bool))
-    with pytest.raises(MapFormatError, match="radius"):
+    with pytest.raises(ParameterError, match="radius"):
         inflate(grid, -0.1)

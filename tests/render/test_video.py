@@ -209,3 +209,14 @@ def test_cli_video_writes_mp4_beside_the_result(tmp_path: Path) -> None:
     assert (tmp_path / "out" / "apartment_hidden_box_static.mp4").stat().st_size > 1000
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["passed"] == 1
+
+
+def test_the_still_of_a_no_path_run_shows_start_and_goal(tmp_path: Path) -> None:
+    scenario = load_scenario(REPO_ROOT / "scenarios" / "office_locked_closet.yaml")
+    recorder = VideoRecorder(VideoParams(width=640, height=480, fps=4.0), tmp_path)
+    result = run_episode(prepare_run(scenario), [recorder])
+    assert result.outcome == "no_path"
+    still = imageio.imread(tmp_path / f"{scenario.name}.png").astype(int)
+    red, green, blue = still[..., 0], still[..., 1], still[..., 2]
+    assert ((blue > 200) & (red < 120) & (green < 120)).sum() > 10, "the start (blue disc)"
+    assert ((green > 200) & (red < 100) & (blue < 150)).sum() > 10, "the goal (green disc)"
