@@ -43,7 +43,7 @@ _RGBA_SCAN = (1.0, 0.15, 0.15, 0.5)
 _RGBA_MARKED = (1.0, 0.9, 0.0, 0.9)
 OVERLAY_EMISSION = 0.7
 """Overlays glow so their colours read the same under any lighting (cyan path being
-followed, blue first grid path, orange trail, green goal, red collisions and lidar rays,
+followed, blue start and first grid path, orange trail, green goal, red collisions and lidar rays,
 yellow cells the obstacle layer marked, magenta hidden obstacles)."""
 MARKER_POST_M = 3.0
 """Height of the start's and the goal's posts: above the walls, so the overview shows

@@ -181,9 +181,14 @@ def test_egl_is_selected_unless_the_user_chose() -> None:
     assert _import_robot_nav(_clean_env(MUJOCO_GL="egl")) == "egl True"
 
 
-@pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")
-def test_a_backend_that_cannot_load_is_switched_off_with_its_reason() -> None:
-    assert _import_robot_nav(_clean_env(MUJOCO_GL="osmesa")) == "disable False"
+def test_a_backend_that_cannot_load_is_switched_off_with_its_reason(tmp_path: Path) -> None:
+    # MuJoCo refuses an unknown backend when it is imported: robot_nav imports it without GL
+    assert _import_robot_nav(_clean_env(MUJOCO_GL="nonsense")) == "disable False"
+    assert _cli(_clean_env(MUJOCO_GL="nonsense"), tmp_path / "plain", video=False).returncode == 0
+    completed = _cli(_clean_env(MUJOCO_GL="nonsense"), tmp_path / "video")
+    lines = completed.stderr.strip().splitlines()
+    assert completed.returncode == 2 and len(lines) == 1
+    assert "MUJOCO_GL='nonsense' cannot load" in lines[0] and "MUJOCO_GL=egl works here" in lines[0]
 
 
 def test_a_headless_run_never_needs_a_gl_backend(tmp_path: Path) -> None:
@@ -199,7 +204,8 @@ def test_unavailable_backend_is_one_line_and_exit_2(tmp_path: Path) -> None:
     assert completed.returncode == 2
     lines = completed.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in completed.stderr
-    assert "MUJOCO_GL='osmesa' cannot load" in lines[0] and "MUJOCO_GL=egl works here" in lines[0]
+    # depending on PyOpenGL, OSMesa fails when MuJoCo is imported or when a context is made
+    assert "MUJOCO_GL='osmesa'" in lines[0] and "MUJOCO_GL=egl works here" in lines[0]
     assert not list(tmp_path.glob("out/*.json")), "nothing runs when rendering cannot start"
 
 
