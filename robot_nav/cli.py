@@ -12,11 +12,15 @@ import random
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from robot_nav import __version__
 from robot_nav.cli_codes import EXIT_OK, EXIT_USAGE
 from robot_nav.errors import RobotNavError
+
+if TYPE_CHECKING:
+    from robot_nav.grid.inflate import InflatedGrid
+    from robot_nav.grid.loaders import LoadedMap
 
 
 class _Parser(argparse.ArgumentParser):
@@ -121,6 +125,39 @@ def _write_json(path: Path, payload: object) -> None:
     path.write_text(json.dumps(payload, indent=2) + "\n")
 
 
+def _check_endpoints(
+    loaded: LoadedMap,
+    grid: InflatedGrid,
+    endpoints: dict[str, tuple[Sequence[float], tuple[int, int]]],
+    inflate_m: float,
+) -> None:
+    """Say in the user's own terms (the file's column and row, or metres) when a start or
+    goal is not a free cell. Raises StartOccupied or GoalOccupied."""
+    from robot_nav.errors import GoalOccupied, StartOccupied
+    from robot_nav.grid.loaders import PointUnits
+    from robot_nav.grid.occupancy import CellClass
+
+    for role, (given, cell) in endpoints.items():
+        found = grid.class_at(*cell)
+        if found == CellClass.FREE:
+            continue
+        if loaded.units is PointUnits.METRES:
+            where = f"({given[0]:g}, {given[1]:g}) m"
+        else:
+            counted = "from the top" if loaded.rows_down else "from the bottom"
+            where = f"(column {given[0]:g}, row {given[1]:g} {counted}, as {loaded.source.name} counts them)"
+        problem = {
+            CellClass.OCCUPIED: "an obstacle",
+            CellClass.UNKNOWN: "unknown",
+            CellClass.INFLATED: f"within the inflation radius ({inflate_m:g} m) of an obstacle",
+        }[found]
+        error = StartOccupied if role == "start" else GoalOccupied
+        raise error(
+            f"--{role} {where} is {problem}; choose a free cell"
+            + (" or lower --inflate" if found == CellClass.INFLATED else "")
+        )
+
+
 def _cmd_plan(args: argparse.Namespace) -> int:
     from robot_nav.grid import inflate
     from robot_nav.grid.loaders import load_map
@@ -132,6 +169,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     grid = inflate(loaded.grid, args.inflate)
     start = loaded.point_to_cell(*args.start)
     goal = loaded.point_to_cell(*args.goal)
+    _check_endpoints(loaded, grid, {"start": (args.start, start), "goal": (args.goal, goal)}, args.inflate)
     config = PlannerConfig(
         args.method,
         args.heuristic,

@@ -84,7 +84,14 @@ def test_bench_writes_records(small_map: Path, tmp_path: Path, capsys) -> None:
     ("argv", "message"),
     [
         (["plan", "MAP", "--start", "0", "3", "--goal", "9", "9"], "outside"),
-        (["plan", "MAP", "--start", "1", "1", "--goal", "5", "0"], "obstacle"),
+        (
+            ["plan", "MAP", "--start", "1", "1", "--goal", "5", "0"],
+            "--start (column 1, row 1 from the top, as m.map counts them) is an obstacle",
+        ),
+        (
+            ["plan", "MAP", "--start", "0", "3", "--goal", "0", "1", "--inflate", "1"],
+            "--goal (column 0, row 1 from the top, as m.map counts them) is within the inflation radius",
+        ),
         (
             ["plan", "MAP", "--start", "0", "3", "--goal", "5", "0", "--method", "rrt"],
             "argument --method: invalid choice: 'rrt' (choose from 'dijkstra', 'astar'",
