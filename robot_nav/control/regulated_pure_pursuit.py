@@ -35,6 +35,7 @@ from robot_nav.control.pure_pursuit import (
 from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
+from robot_nav.validation import require_non_negative
 
 COLLISION_AHEAD = "collision ahead"
 """The stop reason when the projected motion meets a lethal or inscribed cell."""
@@ -109,12 +110,8 @@ class RegulatedPurePursuitParams:
     }
 
     def __post_init__(self) -> None:
-        for key, name in self.KEYS.items():
-            value = getattr(self, name)
-            if isinstance(value, bool):
-                continue
-            if not (math.isfinite(value) and value >= 0.0):
-                raise ParameterError(f"controller {key} must be a finite number >= 0, got {value}")
+        numbers = {key: name for key, name in self.KEYS.items() if not isinstance(getattr(self, name), bool)}
+        require_non_negative("controller", self, numbers)
         for key in ("desired_linear_vel", "lookahead_dist", "min_lookahead_dist", "max_angular_vel"):
             if getattr(self, self.KEYS[key]) <= 0.0:
                 raise ParameterError(f"controller {key} must be positive")

@@ -29,6 +29,7 @@ import numpy as np
 from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec
+from robot_nav.validation import require_non_negative
 
 FREE = 0
 """Cost of a cell farther than the inflation radius from every obstacle."""
@@ -72,13 +73,8 @@ class InflationParams:
     cost_scaling_factor: float = 5.0
 
     def __post_init__(self) -> None:
-        for label, value in (
-            ("inscribed_radius_m", self.inscribed_radius_m),
-            ("inflation_radius_m", self.inflation_radius_m),
-            ("cost_scaling_factor", self.cost_scaling_factor),
-        ):
-            if not (isinstance(value, int | float) and value >= 0.0 and math.isfinite(value)):
-                raise ParameterError(f"costmap {label} must be a finite number >= 0, got {value!r}")
+        names = ("inscribed_radius_m", "inflation_radius_m", "cost_scaling_factor")
+        require_non_negative("costmap", self, {name: name for name in names})
         if self.inflation_radius_m < self.inscribed_radius_m:
             raise ParameterError(
                 f"costmap inflation_radius_m ({self.inflation_radius_m} m) must be at least "
@@ -156,7 +152,7 @@ class Costmap:
         col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
         row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
         cells = math.ceil((reach_m + self.params.inscribed_radius_m) / spec.resolution_m) + 1
-        return not _any_marked_within(self.marks, row, col, cells)
+        return not any_marked_within(self.marks, row, col, cells)
 
     def cost_at_world(self, x_m: float, y_m: float) -> int:
         """The cost of the cell containing world point (x_m, y_m).
@@ -179,7 +175,9 @@ class Costmap:
 
 
 @numba.njit(cache=True)
-def _any_marked_within(marks, row, col, radius_cells):  # type: ignore[no-untyped-def]
+def any_marked_within(marks, row, col, radius_cells):  # type: ignore[no-untyped-def]
+    """Whether a cell within ``radius_cells`` rows and columns of (row, col) is marked
+    (cells off the grid are not)."""
     rows, cols = marks.shape
     for near_row in range(max(0, row - radius_cells), min(rows - 1, row + radius_cells) + 1):
         for near_col in range(max(0, col - radius_cells), min(cols - 1, col + radius_cells) + 1):

@@ -29,7 +29,7 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav.costmap.inflation import LETHAL, Costmap, inflation_cost
+from robot_nav.costmap.inflation import LETHAL, Costmap, any_marked_within, inflation_cost
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.validation import require_non_negative
@@ -44,23 +44,24 @@ class ObstacleLayerParams:
     (``mark_depth_cells`` beyond it along the ray) and how near a mapped obstacle a
     return is taken for that obstacle (``static_match_cells``, cell centre to centre).
 
-    Defaults, measured on the bundled clutter sweeps (``docs/results.md``):
+    Defaults, measured on the bundled sweeps (``docs/results.md`` section 10 gives the
+    commands and figures):
 
     * ``obstacle_max_range`` 2.5 m as in Nav2, but ``raytrace_max_range`` 2.5 m, not
       Nav2's 3.0 m: with clearing reaching farther than marking, the rays that return
       from a box 2.5-3 m away clear the cells they pass and mark nothing, so the box's
       edges wear away as the robot backs off and the gap beside it opens again; the
-      robot then swung between the route through that gap and the way round (4 of 200
-      warehouse clutter tasks ran out of time).
+      robot then swung between the route through that gap and the way round (timeouts in
+      the warehouse clutter sweep; the figures are in ``docs/results.md`` section 10).
     * ``mark_depth_cells`` 0.5: the map calls a cell occupied when its centre lies inside
       an obstacle, while a return lies on the surface, in a cell whose centre is outside
       about half the time; marking the cell half a cell behind the return follows the
       map's rule (with 0, marks stood a cell proud of the boxes and closed goals 0.3 m
-      from one: 2 of 400 tasks).
+      from one).
     * ``static_match_cells`` 2.0: a wall's surface lies up to a cell and a half from the
       cells the rasterisation marked occupied for it, and a return near a wall's corner,
       taken half a cell on along its ray, up to two (with 1.5, single cells at wall ends
-      were marked in 10 of 800 tasks of the mapped sweeps).
+      were marked on the mapped sweeps).
 
     Raises ParameterError for a negative or non-finite value or a minimum above its maximum.
     """
@@ -350,9 +351,7 @@ class LiveCostmap:
         spec = self.grid.spec
         col = math.floor((origin_xy_m[0] - spec.origin_x_m) / spec.resolution_m)
         row = math.floor((origin_xy_m[1] - spec.origin_y_m) / spec.resolution_m)
-        reach = math.ceil(reach_m / spec.resolution_m) + 1
-        window = self.marked[max(0, row - reach) : row + reach + 1, max(0, col - reach) : col + reach + 1]
-        return bool(window.any())
+        return bool(any_marked_within(self.marked, row, col, math.ceil(reach_m / spec.resolution_m) + 1))
 
     @property
     def marked_cells(self) -> int:
@@ -379,7 +378,8 @@ class LiveCostmap:
         return len(rows)
 
     def _refresh(self, changed_flat: np.ndarray) -> None:
-        self._marked_cells = int(np.count_nonzero(self.marked))
+        # every cell listed flipped once: a mark gained or lost
+        self._marked_cells += 2 * int(np.count_nonzero(self.marked.flat[changed_flat])) - len(changed_flat)
         cols = self.grid.spec.cols
         rows_changed, cols_changed = np.divmod(changed_flat, cols)
         _reinflate(

@@ -18,30 +18,20 @@ from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import run_scenario
 from tests.conftest import grid_from_rows
+from tests.sweep.scenes import walled_room
 
 # a 6 m x 4 m room split by a wall at x = 0 with two 0.9 m gaps, at y 0.75-1.65 and -1.65 to -0.75
-ROOM = """
-<mujoco model="two_gaps">
-  <option timestep="0.002" integrator="implicitfast"/>
-  <worldbody>
-    <geom name="floor" type="plane" size="4 3 0.1"/>
-    <geom name="north" type="box" size="3.1 0.05 0.3" pos="0 2.05 0.3"/>
-    <geom name="south" type="box" size="3.1 0.05 0.3" pos="0 -2.05 0.3"/>
-    <geom name="east" type="box" size="0.05 2.1 0.3" pos="3.05 0 0.3"/>
-    <geom name="west" type="box" size="0.05 2.1 0.3" pos="-3.05 0 0.3"/>
+DIVIDER = """
     <geom name="divider_north" type="box" size="0.05 0.175 0.3" pos="0 1.825 0.3"/>
     <geom name="divider_middle" type="box" size="0.05 0.75 0.3" pos="0 0 0.3"/>
     <geom name="divider_south" type="box" size="0.05 0.175 0.3" pos="0 -1.825 0.3"/>
-    {boxes}
-  </worldbody>
-</mujoco>
 """
 NORTH_BOX = '<geom name="box_north" type="box" size="0.2 0.5 0.3" pos="0 1.2 0.3" group="3"/>'
 SOUTH_BOX = '<geom name="box_south" type="box" size="0.2 0.5 0.3" pos="0 -1.2 0.3" group="3"/>'
 
 
 def _scenario(folder: Path, boxes: str = "", extra: str = "", name: str = "gaps"):
-    (folder / f"{name}.xml").write_text(ROOM.format(boxes=boxes))
+    (folder / f"{name}.xml").write_text(walled_room("two_gaps", 3.0, 2.0, DIVIDER + boxes))
     path = folder / f"{name}.yaml"
     path.write_text(
         f"scene: {name}.xml\nstart: [-2.0, 1.2, 0.0]\ngoal: [2.0, 1.2]\nlimits: {{time: 60}}\n{extra}"

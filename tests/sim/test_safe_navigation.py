@@ -20,20 +20,11 @@ from robot_nav.sim.world import build_world
 from robot_nav.sweep.sampling import TaskSampler
 from robot_nav.sweep.spec import TaskParams
 from tests.conftest import REPO_ROOT
+from tests.sweep.scenes import walled_room
 
-CORRIDOR = """
-<mujoco model="corridor">
-  <option timestep="0.002" integrator="implicitfast"/>
-  <worldbody>
-    <geom name="floor" type="plane" size="4 2 0.1"/>
-    <geom name="north" type="box" size="3.1 0.05 0.3" pos="0 1.05 0.3"/>
-    <geom name="south" type="box" size="3.1 0.05 0.3" pos="0 -1.05 0.3"/>
-    <geom name="east" type="box" size="0.05 1.1 0.3" pos="3.05 0 0.3"/>
-    <geom name="west" type="box" size="0.05 1.1 0.3" pos="-3.05 0 0.3"/>
-    <geom name="block" type="box" size="0.2 0.3 0.3" pos="1.0 0 0.3"/>
-  </worldbody>
-</mujoco>
-"""
+CORRIDOR = walled_room(
+    "corridor", 3.0, 1.0, '<geom name="block" type="box" size="0.2 0.3 0.3" pos="1.0 0 0.3"/>'
+)
 
 
 def test_followed_paths_keep_off_inscribed_cells_and_report_their_clearance() -> None:

@@ -4,19 +4,27 @@ from __future__ import annotations
 
 from pathlib import Path
 
-ROOM_XML = """
-<mujoco model="room">
+
+def walled_room(name: str, half_x_m: float, half_y_m: float, inside: str = "") -> str:
+    """MJCF of a room centred on the origin, ``2 half_x_m`` by ``2 half_y_m`` inside its
+    0.1 m walls (0.6 m high), with the geoms ``inside`` added."""
+    wall_x_m, wall_y_m = half_x_m + 0.05, half_y_m + 0.05
+    return f"""
+<mujoco model="{name}">
   <option timestep="0.002" integrator="implicitfast"/>
   <worldbody>
-    <geom name="floor" type="plane" size="4 3 0.1"/>
-    <geom name="north" type="box" size="3.1 0.05 0.3" pos="0 2.05 0.3"/>
-    <geom name="south" type="box" size="3.1 0.05 0.3" pos="0 -2.05 0.3"/>
-    <geom name="east" type="box" size="0.05 2.1 0.3" pos="3.05 0 0.3"/>
-    <geom name="west" type="box" size="0.05 2.1 0.3" pos="-3.05 0 0.3"/>
-    <geom name="crate" type="box" size="0.4 0.4 0.3" pos="0 0 0.3"/>
+    <geom name="floor" type="plane" size="{half_x_m + 1:g} {half_y_m + 1:g} 0.1"/>
+    <geom name="north" type="box" size="{half_x_m + 0.1:g} 0.05 0.3" pos="0 {wall_y_m:g} 0.3"/>
+    <geom name="south" type="box" size="{half_x_m + 0.1:g} 0.05 0.3" pos="0 {-wall_y_m:g} 0.3"/>
+    <geom name="east" type="box" size="0.05 {half_y_m + 0.1:g} 0.3" pos="{wall_x_m:g} 0 0.3"/>
+    <geom name="west" type="box" size="0.05 {half_y_m + 0.1:g} 0.3" pos="{-wall_x_m:g} 0 0.3"/>
+    {inside}
   </worldbody>
 </mujoco>
 """
+
+
+ROOM_XML = walled_room("room", 3.0, 2.0, '<geom name="crate" type="box" size="0.4 0.4 0.3" pos="0 0 0.3"/>')
 
 
 def write_room_sweep(folder: Path, body: str = "", name: str = "room") -> Path:
