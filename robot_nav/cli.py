@@ -10,7 +10,7 @@ import argparse
 import json
 import random
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, NoReturn
 
@@ -239,9 +239,21 @@ def _select_problems(problems: list, args: argparse.Namespace) -> list:
     return problems
 
 
-def _progress(done: int, total: int) -> None:
-    if done == total or done % max(1, total // 20) == 0:
-        print(f"\r  {done}/{total} problems", end="\n" if done == total else "", file=sys.stderr, flush=True)
+BENCH_TERMINAL_PROGRESS_EVERY_S = 0.1
+"""Seconds between redraws of bench's progress line on a terminal."""
+
+
+def _problems_progress() -> Callable[[int, int], None]:
+    """Bench's ``progress(done, total)``: ``  done/total problems`` on stderr, redrawn in
+    place on a terminal, plain lines otherwise (see :class:`ProgressLine`)."""
+    from robot_nav.cli_console import ProgressLine
+
+    line = ProgressLine(terminal_every_s=BENCH_TERMINAL_PROGRESS_EVERY_S)
+
+    def progress(done: int, total: int) -> None:
+        line.show(f"  {done}/{total} problems", last=done == total)
+
+    return progress
 
 
 def format_summary_table(summaries: Sequence) -> str:
@@ -277,7 +289,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     grid = load_movingai_map(args.map)
     problems = _select_problems(load_movingai_scen(scen, grid), args)
     inflated = inflate(grid, args.inflate)
-    records = run_benchmark(inflated, problems, configs, progress=_progress)
+    records = run_benchmark(inflated, problems, configs, progress=_problems_progress())
     summaries = summarise(records)
     print(f"{args.map.name}: {len(problems)} problems")
     print(format_summary_table(summaries))
@@ -290,8 +302,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``robot-nav``; returns the exit code."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    from robot_nav.cli_console import compile_notice
+
     try:
-        return int(args.handler(args))
+        with compile_notice():
+            return int(args.handler(args))
     except RobotNavError as exc:
         print(f"robot-nav {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE

@@ -4,11 +4,20 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK, EXIT_USAGE
+from robot_nav.cli_console import ProgressLine, first_time_for_user
 from robot_nav.errors import ParameterError
+
+if TYPE_CHECKING:
+    from robot_nav.render.recording import RecordingProgress
+
+VIDEO_HINT = "run-video"
+"""The marker of the ``add --video`` hint, shown after the first run without --video only."""
 
 
 def add_run_command(subparsers: argparse._SubParsersAction) -> None:
@@ -47,6 +56,35 @@ def _progress(index: int, total: int, entry) -> None:
         print(f"robot-nav run: error: {entry.invalid}", file=sys.stderr, flush=True)
 
 
+class VideoProgress:
+    """Shows on stderr how far each video has got (sim seconds of the time limit, frames so
+    far) on a :class:`~robot_nav.cli_console.ProgressLine`: redrawn in place on a terminal,
+    otherwise a plain line at most every ``plain_every_s`` seconds of wall time; and a last
+    line when the video is written."""
+
+    def __init__(self, plain_every_s: float = 10.0, clock: Callable[[], float] = time.monotonic) -> None:
+        self.plain_every_s, self.clock = plain_every_s, clock
+        self._line: ProgressLine | None = None
+
+    def __call__(self, progress: RecordingProgress) -> None:
+        """Show one progress report of the recorder."""
+        if self._line is None:  # one line per video
+            every_s = self.plain_every_s
+            self._line = ProgressLine(plain_every_s=every_s, terminal_every_s=0.2, clock=self.clock)
+        name, frames, sim_s, limit_s = (
+            progress.scenario,
+            progress.frames,
+            progress.sim_time_s,
+            progress.time_limit_s,
+        )
+        if progress.finished:
+            plural = "s" if frames != 1 else ""
+            self._line.show(f"{name}: video written, {frames} frame{plural}, {sim_s:.1f} s sim", last=True)
+            self._line = None
+        else:
+            self._line.show(f"{name}: video at {sim_s:.1f} of {limit_s:g} s sim, frame {frames}")
+
+
 def format_run_table(entries: Sequence) -> str:
     """The summary table printed after a batch."""
     header = (
@@ -83,11 +121,13 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"{names} {'need' if len(given) > 1 else 'needs'} --video: they set up the video"
         )
     if args.video:
+        from functools import partial
+
         from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
 
         params = VideoParams(**given)
         check_rendering()
-        observers = VideoSpec(params).observers
+        observers = partial(VideoSpec(params).observers, on_progress=VideoProgress())
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
     ran = sum(entry.result is not None for entry in entries)
@@ -97,7 +137,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         + (", .mp4 and .png" if args.video else "")
         + ", .scans.npz where it took lidar scans)"
     )
-    if not args.video:
+    if not args.video and first_time_for_user(VIDEO_HINT):
         print("add --video to also write an MP4 and a still PNG per scenario (off-screen, through EGL)")
     if any(e.invalid is not None for e in entries):
         return EXIT_USAGE

@@ -9,12 +9,10 @@ from pathlib import Path
 from typing import Any
 
 from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK
+from robot_nav.cli_console import ProgressLine, warm_planners
 from robot_nav.sweep import BACKENDS
 
 OUTPUT_FILES = ("results.jsonl", "summary.json", "summary.md", "trajectories.png", "outcomes.png")
-
-PLAIN_PROGRESS_EVERY_S = 5.0
-"""Seconds between progress lines when stderr is not a terminal (CI logs)."""
 
 
 def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
@@ -51,13 +49,14 @@ def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
 
 
 class _ProgressDisplay:
-    """A tqdm bar on a terminal; one plain line every few seconds otherwise."""
+    """A tqdm bar on a terminal; one plain line every few seconds otherwise (the rule of
+    :class:`~robot_nav.cli_console.ProgressLine`)."""
 
     def __init__(self, label: str) -> None:
         self.label = label
         self._bar: Any = None
-        self._last_line_s = 0.0
-        self._interactive = sys.stderr.isatty()
+        self._line = ProgressLine()
+        self._interactive = self._line.interactive
         self._begin_s = time.monotonic()
         self._first_done: int | None = None
 
@@ -72,19 +71,13 @@ class _ProgressDisplay:
                 self._bar.update(done - self._bar.n)
             self._bar.set_postfix_str(f"success {rate}", refresh=False)
             return
-        now = time.monotonic()
         if self._first_done is None:
             self._first_done = done
-        if done == total or now - self._last_line_s >= PLAIN_PROGRESS_EVERY_S:
-            self._last_line_s = now
-            elapsed = now - self._begin_s
-            ran = done - self._first_done
-            eta = f", about {elapsed / ran * (total - done):.0f} s left" if ran > 0 and done < total else ""
-            print(
-                f"{self.label}: {done}/{total} tasks, success {rate}, {elapsed:.0f} s{eta}",
-                file=sys.stderr,
-                flush=True,
-            )
+        elapsed = time.monotonic() - self._begin_s
+        ran = done - self._first_done
+        eta = f", about {elapsed / ran * (total - done):.0f} s left" if ran > 0 and done < total else ""
+        text = f"{self.label}: {done}/{total} tasks, success {rate}, {elapsed:.0f} s{eta}"
+        self._line.show(text, last=done == total)
 
     def close(self) -> None:
         if self._bar is not None:
@@ -97,6 +90,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from robot_nav.sweep.report import summary_table, sweeps_table
     from robot_nav.sweep.runner import run_sweep
     from robot_nav.sweep.spec import find_sweeps, load_sweep
+    from robot_nav.sweep.worker import YARDSTICK_PLANNER
 
     sweeps = [
         load_sweep(path).with_overrides(args.tasks, args.seed) for path in find_sweeps(list(args.sweeps))
@@ -113,6 +107,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
         video = VideoSpec(VideoParams(args.camera, args.width, args.height, args.fps), args.video_every)
         check_rendering()
+    # the search kernels compiled here (announced when they have to be), before any worker
+    # starts: the workers then load them from numba's cache instead of each compiling them
+    warm_planners([sweep.episode.planner for sweep in sweeps] + [YARDSTICK_PLANNER])
     backend = make_backend(args.backend, args.workers, args.ray_address)
     runs = []
     try:

@@ -3,8 +3,8 @@
 The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
 
     name: apartment_kitchen_to_bedroom   # default: the file name without suffix
-    scene: ../assets/scenes/apartment.xml # MJCF, relative to this file
-    robot: ../assets/robots/diffbot.xml   # default: the built-in diffbot
+    scene: ../assets/scenes/apartment.xml # MJCF, relative to this file, or builtin:scenes/apartment.xml
+    robot: ../assets/robots/diffbot.xml   # default: the built-in diffbot, builtin:robots/diffbot.xml
     start: [1.0, 1.5, 0.0]                # x, y (m), yaw (rad)
     goal: [8.0, 6.5]                      # x, y (m)
     grid: {resolution: 0.05, margin: 0.1, border: 0.5}  # m per cell; m added to the footprint
@@ -20,6 +20,11 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
     limits: {time: 120, control_rate: 20}  # sim seconds, Hz
     stop_on_collision: true
     expect: reached                       # reached | collision | timeout | no_path
+
+``robot`` is a file whose parts have the built-in robot's names, or a mapping that
+names them: ``{file, base, left_wheel, right_wheel, left_actuator, right_actuator,
+motor_kv}`` (:class:`~robot_nav.robot.spec.RobotSpec`; ``motor_kv`` only for wheels
+driven by motor actuators).
 
 Every default has one home: the ``...Params`` and ``...Settings`` dataclasses (and
 :data:`DEFAULT_COST_WEIGHT`, :data:`DEFAULT_SHORTCUT_MAX_COST`). ``planner`` takes the
@@ -51,6 +56,7 @@ from robot_nav.outcomes import EXPECTABLE, Outcome
 from robot_nav.planning.heuristics import HEURISTIC_KINDS
 from robot_nav.planning.registry import PlannerConfig, make_planner, planner_names
 from robot_nav.planning.smoothing import SmootherParams
+from robot_nav.robot.spec import RobotSpec
 from robot_nav.sensors.lidar import LidarParams
 
 DEFAULT_COST_WEIGHT = 3.0
@@ -112,7 +118,7 @@ class WorldSettings:
     absolute."""
 
     scene: Path
-    robot: Path | None = None
+    robot: RobotSpec = field(default_factory=RobotSpec)
     grid: GridSettings = field(default_factory=GridSettings)
     costmap: CostmapSettings = field(default_factory=CostmapSettings)
     control_rate_hz: float = 20.0
@@ -229,6 +235,14 @@ class DocumentReader:
     def file(self, value: Any, key: str) -> Path:
         if not isinstance(value, str) or not value:
             raise self.fail(key, f"expected a file path, got {value!r}")
+        from robot_nav.assets import BUILTIN_PREFIX, builtin_path
+        from robot_nav.errors import SceneError
+
+        if value.startswith(BUILTIN_PREFIX):  # a file robot_nav ships: builtin:scenes/office.xml
+            try:
+                return builtin_path(value)
+            except SceneError as exc:
+                raise self.fail(key, str(exc)) from None
         path = (self.folder / value).resolve()
         if not path.is_file():
             raise self.fail(key, f"file {path} not found (relative paths are relative to the scenario file)")
@@ -409,6 +423,29 @@ def _unmapped(reader: DocumentReader, raw: Any) -> UnmappedSettings | None:
     return UnmappedSettings(count, size, seed)
 
 
+_ROBOT_KEYS = {"file", "motor_kv", *RobotSpec.NAME_KEYS}
+
+
+def _robot(reader: DocumentReader, raw: Any) -> RobotSpec:
+    """``robot``: a file (the built-in robot's part names), or a mapping naming the parts."""
+    if raw is None:
+        return RobotSpec()
+    if isinstance(raw, str):
+        return RobotSpec(file=reader.file(raw, "robot"))
+    doc = reader.mapping(raw, "robot", _ROBOT_KEYS)
+    names = {}
+    for key in RobotSpec.NAME_KEYS:
+        if key in doc:
+            if not isinstance(doc[key], str) or not doc[key]:
+                raise reader.fail(f"robot.{key}", f"expected a name in the robot file, got {doc[key]!r}")
+            names[key] = doc[key]
+    return RobotSpec(
+        file=reader.file(doc["file"], "robot.file") if "file" in doc else None,
+        motor_kv=reader.number(doc["motor_kv"], "robot.motor_kv") if "motor_kv" in doc else None,
+        **names,
+    )
+
+
 SHARED_KEYS = _TOP_KEYS - {"name", "start", "goal", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
 
@@ -432,7 +469,7 @@ def read_settings(reader: DocumentReader, doc: dict[str, Any]) -> tuple[WorldSet
     world_defaults, episode_defaults = WorldSettings(Path()), EpisodeSettings()
     world = WorldSettings(
         scene=reader.file(doc["scene"], "scene"),
-        robot=reader.file(doc["robot"], "robot") if doc.get("robot") is not None else None,
+        robot=_robot(reader, doc.get("robot")),
         grid=GridSettings(**grid_values),
         costmap=_costmap(reader, doc.get("costmap")),
         control_rate_hz=reader.number(limits["control_rate"], "limits.control_rate")

@@ -124,7 +124,7 @@ def _lidar_cost(repeats: int) -> tuple[float, float, float]:
                 flat,
                 None,
                 1,
-                world.scene.base_body_id,
+                world.robot.base_body_id,
                 geom_ids,
                 distances,
                 None,

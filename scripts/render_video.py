@@ -13,7 +13,8 @@ import sys
 from pathlib import Path
 
 from robot_nav.errors import RobotNavError
-from robot_nav.render.video import CAMERAS, VideoParams, VideoRecorder, check_rendering
+from robot_nav.render.recording import VideoRecorder
+from robot_nav.render.video import CAMERAS, VideoParams, check_rendering
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.runner import run_scenario
 

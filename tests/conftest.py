@@ -30,6 +30,13 @@ def grid_from_mask(occupied: np.ndarray, resolution_m: float = 1.0) -> InflatedG
     return inflate(OccupancyGrid.from_masks(spec, occupied), 0.0)
 
 
+@pytest.fixture(autouse=True)
+def user_cache_in_tmp(tmp_path_factory: pytest.TempPathFactory, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Hints shown once per user remember it under $XDG_CACHE_HOME: keep that out of the
+    real home and fresh for every test."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("xdg_cache")))
+
+
 @pytest.fixture
 def maps_dir() -> Path:
     """The in-repo benchmark maps folder (assets/maps); a missing folder fails the test."""

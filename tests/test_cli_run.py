@@ -18,7 +18,8 @@ def _write(folder: Path, name: str, body: str) -> Path:
     return path
 
 
-def test_batch_goes_on_past_an_invalid_scenario(tmp_path: Path, capsys) -> None:
+def test_batch_goes_on_past_an_invalid_scenario(tmp_path: Path, capsys, monkeypatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))  # the --video hint shows once per user
     scenarios = tmp_path / "scenarios"
     scenarios.mkdir()
     _write(scenarios, "a_hits_box.yaml", "start: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nexpect: collision\n")

@@ -5,6 +5,7 @@ from pathlib import Path
 import pytest
 
 from robot_nav.errors import ScenarioError
+from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import find_scenarios, load_scenario
 from tests.conftest import REPO_ROOT
 
@@ -25,7 +26,7 @@ def test_defaults_and_relative_paths(tmp_path: Path) -> None:
     scenario = load_scenario(path)
     world, episode = scenario.world, scenario.episode
     assert scenario.name == "mine" and world.scene == (tmp_path / "scenes" / "s.xml").resolve()
-    assert world.robot is None and scenario.expect == "reached" and episode.stop_on_collision
+    assert world.robot == RobotSpec() and scenario.expect == "reached" and episode.stop_on_collision
     assert episode.planner.method == "improved_astar" and episode.smooth
     assert world.grid.resolution_m == 0.05 and episode.time_limit_s == 120.0
     assert scenario.start.yaw_rad == 0.5 and scenario.goal_xy_m == (3.0, 4.0)

@@ -19,6 +19,13 @@ from robot_nav.control.base import VelocityCommand
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D, wrap_angle
 
+PROJECTION_WINDOW_SEGMENTS = 8
+"""How many path segments, from the one the robot was last projected onto, the
+:class:`PurePursuitController` searches each tick for the robot's projection (so its
+progress never jumps to a far part of a path that passes close by). The first slice's
+fixed window, counted in segments; the regulated controller's is Nav2's
+``max_robot_pose_search_dist``, in metres."""
+
 
 @dataclass(frozen=True)
 class PurePursuitParams:
@@ -287,7 +294,7 @@ class PurePursuitController:
         self._segment = 0
 
     def _target(self, pose: Pose2D) -> tuple[np.ndarray, float]:
-        window_end = min(len(self._points), self._segment + 8)
+        window_end = min(len(self._points), self._segment + PROJECTION_WINDOW_SEGMENTS)
         segment, fraction = project_onto_path(self._points, pose.x_m, pose.y_m, self._segment, window_end)
         self._segment = min(segment, len(self._points) - 2)
         lookahead = corner_limited_lookahead(

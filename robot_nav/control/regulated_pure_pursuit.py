@@ -40,6 +40,17 @@ from robot_nav.validation import require_non_negative
 COLLISION_AHEAD = "collision ahead"
 """The stop reason when the projected motion meets a lethal or inscribed cell."""
 
+COLLISION_RETRY_LOOKAHEAD_FRACTIONS = (1.0, 0.5, 0.25)
+"""The carrots tried, as fractions of the lookahead, while the motion towards the
+previous one would meet a known obstacle (with ``use_collision_detection``); when the last
+one collides too, the robot stops driving and turns towards it."""
+
+ARC_STEP_M_PER_RAD = 0.2
+"""Metres of travel one radian of turn counts as when the projected motion is sampled
+about a costmap cell apart, so that a tight arc, whose centre travels little while the
+robot turns much, is sampled finely too (0.2 m is about the bundled robot's footprint
+radius, 0.19 m: how far a point on its rim moves per radian)."""
+
 
 @dataclass(frozen=True)
 class RegulatedPurePursuitParams:
@@ -239,11 +250,11 @@ def projected_poses(
     pose: Pose2D, linear_mps: float, angular_radps: float, horizon_s: float, step_m: float
 ) -> np.ndarray:
     """(N, 2) positions of the robot driving the arc (linear, angular) from ``pose`` for
-    ``horizon_s``, about ``step_m`` apart (in travel or in swept angle times 0.2 m),
-    the first after one step, the last at the horizon."""
+    ``horizon_s``, about ``step_m`` apart (in travel or in swept angle times
+    :data:`ARC_STEP_M_PER_RAD`), the first after one step, the last at the horizon."""
     travel_m = abs(linear_mps) * horizon_s
     turn_rad = abs(angular_radps) * horizon_s
-    count = max(1, math.ceil(max(travel_m, turn_rad * 0.2) / step_m))
+    count = max(1, math.ceil(max(travel_m, turn_rad * ARC_STEP_M_PER_RAD) / step_m))
     times = np.arange(1, count + 1) * (horizon_s / count)
     headings = pose.yaw_rad + angular_radps * times
     if abs(angular_radps) < 1e-9:
@@ -307,7 +318,8 @@ def arc_collides(  # type: ignore[no-untyped-def]
     """Compiled ``collision_imminent(costmap, projected_poses(...), current_cost)``: the
     same points, the same verdict, without building arrays (the controller asks every
     tick). ``cost`` is the costmap's (rows, cols) array."""
-    count = max(1, math.ceil(max(abs(linear_mps) * horizon_s, abs(angular_radps) * horizon_s * 0.2) / step_m))
+    turn_m = abs(angular_radps) * horizon_s * ARC_STEP_M_PER_RAD
+    count = max(1, math.ceil(max(abs(linear_mps) * horizon_s, turn_m) / step_m))
     rows, cols = cost.shape
     last = 0
     for index in range(1, count + 1):
@@ -413,7 +425,7 @@ class RegulatedPurePursuitController:
             params,
         )
         tries = (
-            (lookahead_m, lookahead_m / 2.0, lookahead_m / 4.0)
+            tuple(lookahead_m * fraction for fraction in COLLISION_RETRY_LOOKAHEAD_FRACTIONS)
             if params.use_collision_detection
             else (lookahead_m,)
         )

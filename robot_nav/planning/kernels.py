@@ -35,16 +35,23 @@ no dispatch; the heap operations are inlined into it; indices into the big array
 unsigned, because numba adds a negative-index wrap-around to every access with a
 signed index (about 15 % of the search time here); the smaller child in a sift is chosen without
 a branch.
+
+Compiling: with an empty numba cache the first plan compiles its kernel variant (and the
+smaller kernels it calls) before it runs; later processes load the machine code from
+numba's on-disk cache. :func:`compile_listener` tells a caller (the CLI) when a compile
+actually happens, so that it can say why the first run is slow; this module prints nothing.
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import numba
 import numpy as np
+from numba.core import event as numba_event
 
 HEURISTIC_ZERO = 0
 HEURISTIC_MANHATTAN = 1
@@ -248,9 +255,14 @@ def pad_mask(free: np.ndarray, rows: int, cols: int, passable: np.ndarray) -> No
 
 def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
     """The search kernel with the heuristic ``kind`` and the variant a compile-time
-    constant each, so that only the variant's branches are left in its loops."""
+    constant each, so that only the variant's branches are left in its loops.
 
-    @numba.njit(cache=True)
+    Each variant gets a qualified name of its own (``...search_best_first_h3``): numba
+    names a compiled function's symbols after its qualified name and a per-process
+    counter, so variants sharing one name, compiled in different processes and then
+    loaded from the disk cache into one process, could take each other's symbols (a
+    crash, "'descr' is NULL", when a benchmark loads two variants)."""
+
     def search(
         passable: np.ndarray,
         best_g: np.ndarray,
@@ -445,7 +457,9 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
             _write_chain(parent_step, cells, width, goal_p, meet, path, forward_count - 1, 1)
         return STATUS_FOUND, expanded, path, diagonal
 
-    return search
+    search.__name__ = f"search_{'bidirectional' if bidirectional else 'best_first'}_h{kind}"
+    search.__qualname__ = f"_search_source.<locals>.{search.__name__}"
+    return numba.njit(cache=True)(search)
 
 
 def _warmed(kernel: SearchKernel) -> SearchKernel:
@@ -500,3 +514,41 @@ def search_kernel(heuristic_kind: int, bidirectional: bool) -> SearchKernel:
     if heuristic_kind not in _KINDS:
         raise KeyError(f"unknown heuristic kind {heuristic_kind}")
     return _warmed(_search_source(heuristic_kind, bidirectional))
+
+
+COMPILE_EVENT = "numba:compile"
+"""numba's event (numba.core.event) broadcast around each compile of a dispatcher: after
+a miss in its on-disk cache, never for a load from that cache or a signature already
+compiled in this process."""
+
+
+class _CompileListener(numba_event.Listener):
+    """Passes the start of each compile of a ``package`` function on to a callback."""
+
+    def __init__(self, on_compile: Callable[[str], None], package: str) -> None:
+        self._on_compile = on_compile
+        self._package = package
+
+    def on_start(self, event: numba_event.Event) -> None:
+        data = event.data if isinstance(event.data, dict) else {}
+        py_func = getattr(data.get("dispatcher"), "py_func", None)
+        module = getattr(py_func, "__module__", None) or ""
+        if module == self._package or module.startswith(self._package + "."):
+            self._on_compile(f"{module}.{py_func.__qualname__}")
+
+    def on_end(self, event: numba_event.Event) -> None:
+        """Nothing: the callback hears of the start only."""
+
+
+@contextlib.contextmanager
+def compile_listener(on_compile: Callable[[str], None], package: str = "robot_nav") -> Iterator[None]:
+    """While the block runs, call ``on_compile(name)`` (module and qualified name of the
+    function) each time numba begins compiling a function of ``package`` in this
+    process: a search kernel variant (see :func:`search_kernel`), or any other of the
+    package's compiled kernels (costmap, smoothing, control). Nothing is called when a
+    kernel loads from numba's on-disk cache or is already compiled in this process, so a
+    call means the cache was empty (a first run) or stale (the kernel's source changed).
+    A kernel compiled inside another kernel's compile is reported too, after it; compiles
+    in other processes (sweep workers) are not seen."""
+    with numba_event.install_listener(COMPILE_EVENT, _CompileListener(on_compile, package)):
+        yield

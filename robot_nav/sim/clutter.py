@@ -186,7 +186,7 @@ def known_occupancy(
     hidden = [
         g
         for g in np.flatnonzero(model.geom_group == UNMAPPED_GROUP).tolist()
-        if int(model.geom_bodyid[g]) not in scene.robot_body_ids and int(model.geom_type[g]) in _MAPPABLE
+        if int(model.geom_bodyid[g]) not in scene.robot.body_ids and int(model.geom_type[g]) in _MAPPABLE
     ]
     if not hidden:
         return occupancy

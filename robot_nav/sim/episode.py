@@ -18,7 +18,7 @@ from typing import Protocol
 import mujoco
 import numpy as np
 
-from robot_nav.control.base import VelocityCommand, wheel_speeds
+from robot_nav.control.base import VelocityCommand
 from robot_nav.control.registry import make_controller
 from robot_nav.errors import (
     GoalOccupied,
@@ -28,7 +28,7 @@ from robot_nav.errors import (
     ScenarioError,
     StartOccupied,
 )
-from robot_nav.geometry import Pose2D, yaw_of
+from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
@@ -36,6 +36,7 @@ from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord
 from robot_nav.outcomes import Outcome
 from robot_nav.planning.metrics import clearance_along, path_metrics
 from robot_nav.planning.pipeline import PlannedRoute
+from robot_nav.robot.model import Robot
 from robot_nav.scenario import EpisodeSettings, Scenario
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.guard import ProximityGuard
@@ -46,7 +47,7 @@ from robot_nav.sim.monitors import (
     StabilityMonitor,
 )
 from robot_nav.sim.result import ControllerStop, NavigationSummary, PlanSummary, RunResult
-from robot_nav.sim.scene import ComposedScene, RobotGeometry
+from robot_nav.sim.scene import ComposedScene
 from robot_nav.sim.world import World
 
 
@@ -77,8 +78,8 @@ class Episode:
         return self.world.data
 
     @property
-    def robot(self) -> RobotGeometry:
-        """The robot's dimensions."""
+    def robot(self) -> Robot:
+        """The robot: its parts, dimensions, pose, velocity and wheels."""
         return self.world.robot
 
     @property
@@ -164,7 +165,7 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
-        footprint_m, margin_m = world.robot.footprint_radius_m, scenario.world.grid.margin_m
+        footprint_m, margin_m = world.robot.geometry.footprint_radius_m, scenario.world.grid.margin_m
         raise ScenarioError(
             f"{scenario.source}: key '{key}': {exc} (the inflation radius is the robot's footprint "
             f"{footprint_m:.3f} m plus grid.margin {margin_m:g} m)"
@@ -178,8 +179,7 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
 
 
 def _pose(episode: Episode) -> Pose2D:
-    data, base = episode.data, episode.scene.base_body_id
-    return Pose2D(float(data.xpos[base, 0]), float(data.xpos[base, 1]), yaw_of(data.xquat[base]))
+    return episode.robot.pose(episode.data)
 
 
 def _plan_summary(episode: Episode) -> PlanSummary:
@@ -229,8 +229,6 @@ class _Driver:
         self.steps_per_tick = episode.steps_per_tick
         self.tick_s = episode.world.tick_s
         self.max_steps = math.ceil(settings.time_limit_s / timestep - 1e-9)
-        dof = int(scene.model.jnt_dofadr[int(scene.model.body_jntadr[scene.base_body_id])])
-        self.free_dof = dof
         self.rows: list[tuple[float, ...]] = []
         self.measured = VelocityCommand(0.0, 0.0)
         """Body velocity at the last logged row (what the controller is given)."""
@@ -241,9 +239,7 @@ class _Driver:
         """Append a trajectory row for the current state; returns the pose."""
         data = self.episode.data
         pose = _pose(self.episode) if pose is None else pose
-        velocity = data.qvel[self.free_dof : self.free_dof + 6]
-        forward = math.cos(pose.yaw_rad) * velocity[0] + math.sin(pose.yaw_rad) * velocity[1]
-        self.measured = VelocityCommand(float(forward), float(velocity[5]))
+        self.measured = self.episode.robot.velocity(data, pose.yaw_rad)
         measured = self.measured
         self.rows.append(
             (float(data.time), pose.x_m, pose.y_m, pose.yaw_rad, measured.linear_mps, measured.angular_radps)
@@ -267,10 +263,7 @@ class _Driver:
         return command
 
     def _apply(self, command: VelocityCommand) -> None:
-        robot, scene, data = self.episode.robot, self.episode.scene, self.episode.data
-        left, right = wheel_speeds(command, robot.wheel_radius_m, robot.track_width_m)
-        data.ctrl[scene.left_actuator_id] = left
-        data.ctrl[scene.right_actuator_id] = right
+        self.episode.robot.apply(self.episode.data, command)
         self.state.command = command
 
     def _notify(self) -> None:
@@ -408,9 +401,10 @@ def run_episode(
         final_pose=final,
         error=driver.error,
         scene=str(scenario.world.scene),
+        robot=str(episode.robot.path),
         start=scenario.start,
         goal_xy_m=scenario.goal_xy_m,
-        footprint_radius_m=episode.robot.footprint_radius_m,
+        footprint_radius_m=episode.robot.geometry.footprint_radius_m,
         inflation_radius_m=episode.grid.radius_m,
         rasterize_time_s=episode.world.rasterize_time_s,
         planned_cells_m=route.plan.world_points(episode.grid.spec) if route is not None else np.zeros((0, 2)),

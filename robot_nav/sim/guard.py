@@ -12,7 +12,7 @@ from robot_nav.grid.inflate import clearance_map
 from robot_nav.grid.occupancy import GridSpec
 from robot_nav.grid.rasterize import HeightBand, geom_shape, rasterize_shapes
 from robot_nav.grid.shapes import ShapeType, dilated
-from robot_nav.sim.scene import ComposedScene, RobotGeometry
+from robot_nav.sim.scene import ComposedScene
 
 
 class ProximityGuard:
@@ -28,22 +28,23 @@ class ProximityGuard:
     ACCELERATION_BOUND_MPS2 = 20.0
     """No point of a robot on a floor and touching nothing else accelerates faster than
     this (2 g; floor friction and motor torque allow far less)."""
+    HEIGHT_MARGIN_M = 0.05
+    """Geoms this far below the robot's lowest or above its highest collision point are
+    mapped too, so that a robot that pitches or bounces a little is still covered."""
 
-    def __init__(
-        self, scene: ComposedScene, data: mujoco.MjData, robot: RobotGeometry, spec: GridSpec, tick_s: float
-    ) -> None:
-        model = scene.model
-        robot_geoms = scene.robot_geom_ids()
+    def __init__(self, scene: ComposedScene, data: mujoco.MjData, spec: GridSpec, tick_s: float) -> None:
+        model, robot = scene.model, scene.robot
+        robot_geoms = list(robot.collision_geom_ids)
         movable = [
             b
             for b in range(1, model.nbody)
-            if b not in scene.robot_body_ids and (model.body_jntnum[b] > 0 or model.body_mocapid[b] >= 0)
+            if b not in robot.body_ids and (model.body_jntnum[b] > 0 or model.body_mocapid[b] >= 0)
         ]
         self.enabled = not movable
+        self._robot = robot
         self._spec = spec
         self._tick_s = tick_s
-        self._footprint_m = robot.footprint_radius_m
-        self._free_dof = int(model.jnt_dofadr[int(model.body_jntadr[scene.base_body_id])])
+        self._footprint_m = robot.geometry.footprint_radius_m
         if not self.enabled:
             return
         robot_type = np.bitwise_or.reduce(model.geom_contype[robot_geoms])
@@ -52,23 +53,23 @@ class ProximityGuard:
         shapes = [
             dilated(geom_shape(model, data, g), diagonal / 2.0)
             for g in range(model.ngeom)
-            if int(model.geom_bodyid[g]) not in scene.robot_body_ids
+            if int(model.geom_bodyid[g]) not in robot.body_ids
             and model.geom_type[g] != ShapeType.PLANE
             and ((model.geom_contype[g] & robot_affinity) or (model.geom_conaffinity[g] & robot_type))
         ]
         margin = float(model.geom_margin.max()) if model.ngeom else 0.0
-        band = HeightBand(robot.bottom_z_m - 0.05 - margin, robot.top_z_m + 0.05 + margin)
+        reach_m = self.HEIGHT_MARGIN_M + margin
+        band = HeightBand(robot.geometry.bottom_z_m - reach_m, robot.geometry.top_z_m + reach_m)
         grid = rasterize_shapes(shapes, spec, band)
         self._clearance = clearance_map(grid)
-        self._needed_m = robot.footprint_radius_m + diagonal + margin
+        self._needed_m = self._footprint_m + diagonal + margin
 
     def travel_m(self, data: mujoco.MjData, whole_robot: bool = True) -> float:
         """An upper bound on how far the base (or, with ``whole_robot``, any point of the
         robot) can move during the next tick, from the current velocity."""
-        velocity = data.qvel[self._free_dof : self._free_dof + 6]
-        speed = math.hypot(velocity[0], velocity[1])
+        speed = self._robot.planar_speed_mps(data)
         if whole_robot:
-            speed += abs(velocity[5]) * self._footprint_m
+            speed += abs(self._robot.yaw_rate_radps(data)) * self._footprint_m
         tick = self._tick_s
         return speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
 

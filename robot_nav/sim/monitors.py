@@ -52,13 +52,13 @@ class CollisionMonitor:
     def __init__(self, scene: ComposedScene) -> None:
         model = scene.model
         robot = np.zeros(model.ngeom, dtype=bool)
-        robot[scene.robot_geom_ids()] = True
+        robot[list(scene.robot.geom_ids)] = True
         floor = model.geom_type == ShapeType.PLANE
         obstacle = ~robot & ~floor
         self._collides = (robot[:, None] & obstacle[None, :]) | (obstacle[:, None] & robot[None, :])
         self._robot = robot
         self._model = model
-        self._base = scene.base_body_id
+        self._position_xy = scene.robot.position_xy
         self._active: set[tuple[int, int]] = set()
         self._cache: dict[bytes, bool] = {b"": False}
         self._data: mujoco.MjData | None = None
@@ -112,13 +112,14 @@ class CollisionMonitor:
         self._active = set(touching)
         events = []
         model = self._model
+        x_m, y_m = self._position_xy(data)
         for robot_geom, other_geom in sorted(new):
             other_body = int(model.geom_bodyid[other_geom])
             events.append(
                 CollisionEvent(
                     time_s=float(data.time),
-                    x_m=float(data.xpos[self._base, 0]),
-                    y_m=float(data.xpos[self._base, 1]),
+                    x_m=x_m,
+                    y_m=y_m,
                     robot_geom=model.geom(robot_geom).name,
                     other_geom=model.geom(other_geom).name or f"geom {other_geom}",
                     other_body=model.body(other_body).name
@@ -133,15 +134,15 @@ class GoalMonitor:
     """True from the first step at which the base is within the goal tolerance."""
 
     def __init__(self, scene: ComposedScene, goal_xy_m: tuple[float, float], tolerance_m: float) -> None:
-        self._base = scene.base_body_id
+        self._position_xy = scene.robot.position_xy
         self._goal_x, self._goal_y = goal_xy_m
         self._tolerance_sq = tolerance_m * tolerance_m
 
     def reached(self, data: mujoco.MjData) -> bool:
         """Whether the base is within tolerance now."""
-        position = data.xpos[self._base]
-        dx = position[0] - self._goal_x
-        dy = position[1] - self._goal_y
+        x_m, y_m = self._position_xy(data)
+        dx = x_m - self._goal_x
+        dy = y_m - self._goal_y
         return dx * dx + dy * dy <= self._tolerance_sq
 
 

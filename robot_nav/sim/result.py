@@ -102,6 +102,8 @@ class RunResult:
     final_pose: Pose2D
     error: str | None
     scene: str
+    robot: str
+    """The robot's MJCF file."""
     start: Pose2D
     goal_xy_m: tuple[float, float]
     footprint_radius_m: float
@@ -142,6 +144,7 @@ class RunResult:
             },
             "error": self.error,
             "scene": self.scene,
+            "robot": self.robot,
             "start": [self.start.x_m, self.start.y_m, self.start.yaw_rad],
             "goal": list(self.goal_xy_m),
             "footprint_radius_m": self.footprint_radius_m,

@@ -9,12 +9,10 @@ it in the same world.
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 
 import mujoco
-import numpy as np
 
 from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap
@@ -24,11 +22,12 @@ from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
 from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig, make_planner
+from robot_nav.robot.model import Robot
 from robot_nav.scenario import WorldSettings
 from robot_nav.sensors.lidar import Lidar, find_lidar_site
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
 from robot_nav.sim.guard import ProximityGuard
-from robot_nav.sim.scene import ROBOT_PREFIX, ComposedScene, RobotGeometry, compose_scene, robot_geometry
+from robot_nav.sim.scene import ROBOT_PREFIX, ComposedScene, compose_scene
 
 Cell = tuple[int, int]
 
@@ -50,7 +49,7 @@ class World:
     settings: WorldSettings
     scene: ComposedScene
     data: mujoco.MjData
-    robot: RobotGeometry
+    robot: Robot
     grid: InflatedGrid
     known_grid: InflatedGrid
     boxes: tuple[UnmappedBox, ...]
@@ -59,7 +58,6 @@ class World:
     steps_per_tick: int
     rasterize_time_s: float
     build_time_s: float
-    base_qpos_address: int
     live_costmap: LiveCostmap
     lidar: Lidar | None
     _planners: dict[PlannerConfig, Planner] = field(default_factory=dict, repr=False)
@@ -74,19 +72,7 @@ class World:
         robot file, turned by the start yaw and moved to the start position)."""
         model, data = self.scene.model, self.data
         mujoco.mj_resetData(model, data)
-        address = self.base_qpos_address
-        x0_m, y0_m, z0_m = (float(v) for v in model.qpos0[address : address + 3])
-        cos_yaw, sin_yaw = math.cos(start.yaw_rad), math.sin(start.yaw_rad)
-        data.qpos[address : address + 3] = (
-            start.x_m + cos_yaw * x0_m - sin_yaw * y0_m,
-            start.y_m + sin_yaw * x0_m + cos_yaw * y0_m,
-            z0_m,
-        )
-        half_yaw = start.yaw_rad / 2.0
-        turn = np.array([math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw)])
-        quat = np.empty(4)
-        mujoco.mju_mulQuat(quat, turn, model.qpos0[address + 3 : address + 7])
-        data.qpos[address + 3 : address + 7] = quat
+        self.robot.place(model, data, start)
         mujoco.mj_forward(model, data)
         self.live_costmap.reset()
         if self.lidar is not None:
@@ -109,51 +95,48 @@ def build_world(settings: WorldSettings) -> World:
     """Compose, compile, rasterise and inflate a scene with its robot.
 
     Raises ParameterError for a costmap inflation radius below the robot's inscribed
-    radius, SceneError for a bad scene or robot, when the robot's base has no free joint
-    (a world resets its pose through that joint), or when the lidar is on and the robot
-    has no site of the lidar's name; ParameterError naming ``unmapped.count`` when the
+    radius, SceneError for a bad scene or robot (see
+    :func:`robot_nav.robot.model.bind_robot`) or when the lidar is on and the robot has
+    no site of the lidar's name; ParameterError naming ``unmapped.count`` when the
     unmapped boxes do not fit.
     """
     begin = time.perf_counter()
     scene = compose_scene(settings.scene, settings.robot, Pose2D(0.0, 0.0, 0.0))
     model = scene.model
-    joint = int(model.body_jntadr[scene.base_body_id])
-    if joint < 0 or int(model.jnt_type[joint]) != mujoco.mjtJoint.mjJNT_FREE:
-        raise SceneError(f"{scene.robot_path}: the robot's 'base' body needs a free joint")
     data = scene.new_data()
-    robot = robot_geometry(scene, data)
+    geometry = scene.robot.geometry
     raster_begin = time.perf_counter()
     occupancy = rasterize_model(
         model,
         data,
-        robot.height_band,
-        scene.robot_body_ids,
+        geometry.height_band,
+        scene.robot.body_ids,
         RasterParams(settings.grid.resolution_m, settings.grid.border_m),
     )
     rasterize_time_s = time.perf_counter() - raster_begin
-    grid = inflate(occupancy, robot.footprint_radius_m + settings.grid.margin_m)
-    clutter = scatter_clutter(settings, scene, data, robot.height_band, occupancy, grid)
+    grid = inflate(occupancy, geometry.footprint_radius_m + settings.grid.margin_m)
+    clutter = scatter_clutter(settings, scene, data, geometry.height_band, occupancy, grid)
     scene, data, model = clutter.scene, clutter.data, clutter.scene.model
     # a cell is occupied when its centre is inside an obstacle, so a centre distance can
     # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
     # (centre distances at which the footprint may touch) is the footprint plus one cell
-    inscribed_radius_m = robot.footprint_radius_m + settings.grid.resolution_m
+    inscribed_radius_m = geometry.footprint_radius_m + settings.grid.resolution_m
     try:
         inflation = settings.costmap.params(inscribed_radius_m)
     except ParameterError:
         raise ParameterError(
             f"key 'costmap.inflation_radius': must be at least the robot's inscribed radius "
-            f"{inscribed_radius_m:.3f} m (footprint {robot.footprint_radius_m:.3f} m plus one cell)"
+            f"{inscribed_radius_m:.3f} m (footprint {geometry.footprint_radius_m:.3f} m plus one cell)"
         ) from None
     costmap = inflation_costmap(grid, inflation)
     timestep = float(model.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (settings.control_rate_hz * timestep)))
-    guard = ProximityGuard(scene, data, robot, grid.spec, steps_per_tick * timestep)
+    guard = ProximityGuard(scene, data, grid.spec, steps_per_tick * timestep)
     return World(
         settings=settings,
         scene=scene,
         data=data,
-        robot=robot,
+        robot=scene.robot,
         grid=grid,
         known_grid=clutter.known_grid,
         boxes=clutter.boxes,
@@ -162,7 +145,6 @@ def build_world(settings: WorldSettings) -> World:
         steps_per_tick=steps_per_tick,
         rasterize_time_s=rasterize_time_s,
         build_time_s=time.perf_counter() - begin,
-        base_qpos_address=int(model.jnt_qposadr[joint]),
         live_costmap=LiveCostmap(grid, costmap, settings.costmap.obstacle_layer),
         lidar=_lidar(scene, settings),
     )
@@ -175,7 +157,7 @@ def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
     site = find_lidar_site(scene.model, params.site, ROBOT_PREFIX)
     if site < 0:
         raise SceneError(
-            f"{scene.robot_path}: key 'sensors.lidar.site': the robot has no site named {params.site!r}; "
+            f"{scene.robot.path}: key 'sensors.lidar.site': the robot has no site named {params.site!r}; "
             "add one where the scanner sits, or set sensors: {lidar: {enabled: false}}"
         )
-    return Lidar(scene.model, site, scene.robot_body_ids, params)
+    return Lidar(scene.model, site, scene.robot.body_ids, params)

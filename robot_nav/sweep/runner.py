@@ -136,6 +136,7 @@ def summarise(
         "sweep": sweep.name,
         "source": str(sweep.source) if sweep.source is not None else None,
         "scene": str(sweep.world.scene),
+        "robot": str(sweep.world.robot.file) if sweep.world.robot.file is not None else "built-in diffbot",
         "seed": sweep.tasks.seed,
         "task_recipe": {
             "count": sweep.tasks.count,

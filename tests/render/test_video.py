@@ -1,6 +1,7 @@
 """Videos are rendered here, on the CPU, through EGL (Mesa)."""
 
 import ctypes.util
+import io
 import json
 import os
 import subprocess
@@ -13,7 +14,12 @@ import mujoco
 import numpy as np
 import pytest
 
-from robot_nav.render.video import VideoParams, VideoRecorder, draw_sensing, make_renderer, overview_camera
+from robot_nav.cli import main
+from robot_nav.cli_console import COMPILE_NOTICE
+from robot_nav.cli_run import VideoProgress
+from robot_nav.render.overlays import draw_sensing
+from robot_nav.render.recording import RecordingProgress, VideoRecorder, overview_camera
+from robot_nav.render.video import VideoParams, make_renderer
 from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.episode import run_episode
@@ -50,7 +56,7 @@ class RobotMasks:
             )
         self._renderer.update_scene(prepared.data, self._camera)
         segmentation = self._renderer.render()
-        robot_geoms = prepared.scene.robot_geom_ids()
+        robot_geoms = list(prepared.robot.geom_ids)
         return (segmentation[:, :, 1] == mujoco.mjtObj.mjOBJ_GEOM) & np.isin(
             segmentation[:, :, 0], robot_geoms
         )
@@ -107,13 +113,85 @@ def test_recording_does_not_change_the_result(recorded) -> None:
     assert without_wall_clock(with_video.to_dict()) == without_wall_clock(plain.to_dict())
 
 
-def test_both_cameras_side_by_side(tmp_path: Path) -> None:
+def test_both_cameras_side_by_side_and_progress_of_each_frame(tmp_path: Path) -> None:
     scenario = load_scenario(SCENARIO)
     scenario = replace(scenario, episode=replace(scenario.episode, time_limit_s=0.5))
-    recorder = VideoRecorder(VideoParams(camera="both", width=320, height=120, fps=4.0), tmp_path)
+    progress: list[RecordingProgress] = []
+    recorder = VideoRecorder(
+        VideoParams(camera="both", width=320, height=120, fps=4.0), tmp_path, on_progress=progress.append
+    )
     run_episode(prepare_run(scenario), [recorder])
     frames = [frame for frame in imageio.get_reader(tmp_path / f"{scenario.name}.mp4")]
     assert frames[0].shape == (120, 320, 3) and len(frames) == 3
+    assert [p.frames for p in progress] == [1, 2, 3, 3] and [p.finished for p in progress][-2:] == [
+        False,
+        True,
+    ]
+    assert all(p.scenario == scenario.name and p.time_limit_s == 0.5 for p in progress)
+    assert progress[0].sim_time_s == 0.0 and progress[-1].sim_time_s == pytest.approx(0.5, abs=0.01)
+    assert progress[-1].frames == recorder.frames_written == len(frames)
+
+
+class _Stream(io.StringIO):
+    def __init__(self, tty: bool) -> None:
+        super().__init__()
+        self.tty = tty
+
+    def isatty(self) -> bool:
+        return self.tty
+
+
+def _show_progress(monkeypatch: pytest.MonkeyPatch, tty: bool, wall_s: list[float]) -> str:
+    """What VideoProgress writes for a frame at each wall time (sim 0.5 s apart), then the end."""
+    stream, clock = _Stream(tty), iter([*wall_s, wall_s[-1]])
+    monkeypatch.setattr(sys, "stderr", stream)
+    show = VideoProgress(clock=lambda: next(clock))
+    for index in range(len(wall_s)):
+        show(RecordingProgress("room", index + 1, index * 0.5, 60.0))
+    show(RecordingProgress("room", len(wall_s), (len(wall_s) - 1) * 0.5, 60.0, finished=True))
+    return stream.getvalue()
+
+
+def test_progress_off_a_terminal_is_a_plain_line_every_ten_seconds_and_at_the_end(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    text = _show_progress(monkeypatch, tty=False, wall_s=[0.0, 4.0, 9.9, 10.0, 15.0, 20.5, 21.0])
+    assert "\r" not in text
+    assert text.splitlines() == [
+        "room: video at 0.0 of 60 s sim, frame 1",
+        "room: video at 1.5 of 60 s sim, frame 4",
+        "room: video at 2.5 of 60 s sim, frame 6",
+        "room: video written, 7 frames, 3.0 s sim",
+    ]
+
+
+def test_progress_on_a_terminal_redraws_one_line(monkeypatch: pytest.MonkeyPatch) -> None:
+    text = _show_progress(monkeypatch, tty=True, wall_s=[0.0, 0.1, 0.3, 0.6])
+    assert text.count("\n") == 1 and text.endswith("\n")
+    assert text.rstrip("\n").split("\r")[1:] == [
+        "room: video at 0.0 of 60 s sim, frame 1",
+        "room: video at 1.0 of 60 s sim, frame 3",
+        "room: video at 1.5 of 60 s sim, frame 4",
+        "room: video written, 4 frames, 1.5 s sim",
+    ]
+
+
+def test_cli_video_shows_progress_as_plain_lines_off_a_terminal(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    scene = REPO_ROOT / "assets" / "scenes" / "apartment_hidden_box.xml"
+    short = tmp_path / "short.yaml"
+    short.write_text(
+        f"scene: {scene}\nstart: [5.3, 3.6, -0.6]\ngoal: [8.0, 1.6]\nlimits: {{time: 1}}\nexpect: timeout\n"
+    )
+    options = ["--video", "--width", "32", "--height", "24", "--fps", "4"]
+    assert main(["run", str(short), "--out", str(tmp_path / "out"), *options]) == 0
+    err = capsys.readouterr().err
+    lines = [line for line in err.splitlines() if line != COMPILE_NOTICE]  # shown on a cold numba cache
+    assert "\r" not in err
+    assert lines[0] == "short: video at 0.0 of 1 s sim, frame 1"
+    assert all(line.startswith("short: video at ") for line in lines[1:-2])  # one per 10 s of a slow machine
+    assert lines[-2:] == ["short: video written, 5 frames, 1.0 s sim", "[1/1] ok   short: timeout"]
 
 
 def test_video_draws_the_scan_and_the_live_path(tmp_path: Path) -> None:

@@ -160,7 +160,7 @@ def test_the_robot_collides_with_a_box_and_the_guard_sees_it(tmp_path: Path, clu
     cluttered.reset(Pose2D(box.x_m, box.y_m, 0.0))
     model, data = cluttered.scene.model, cluttered.data
     geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, f"{BOX_NAME_PREFIX}0")
-    robot_geoms = set(cluttered.scene.robot_geom_ids())
+    robot_geoms = set(cluttered.scene.robot.geom_ids)
     pairs = {tuple(pair) for pair in data.contact.geom[: data.ncon].tolist()}
     assert any(geom in pair and robot_geoms & set(pair) for pair in pairs)
     assert not cluttered.guard.clear(data, box.x_m, box.y_m)

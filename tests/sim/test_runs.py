@@ -10,11 +10,12 @@ import pytest
 
 from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.geometry import Pose2D
+from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import find_scenarios, load_scenario, scenario_from_dict
 from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import prepare_run, run_scenario
-from robot_nav.sim.scene import compose_scene, robot_geometry
+from robot_nav.sim.scene import compose_scene
 from tests.conftest import REPO_ROOT
 
 SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
@@ -101,19 +102,7 @@ def test_bad_mjcf_is_a_scene_error(tmp_path: Path) -> None:
     scene = tmp_path / "broken.xml"
     scene.write_text("<mujoco><worldbody><geom type='box'/></worldbody>")
     with pytest.raises(SceneError, match="broken.xml"):
-        compose_scene(scene, None, Pose2D(0, 0, 0))
-
-
-def test_robot_dimensions_come_from_the_model() -> None:
-    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "apartment.xml", None, Pose2D(1.5, 2.0, 0.7))
-    data = scene.new_data()
-    geometry = robot_geometry(scene, data)
-    assert geometry.wheel_radius_m == pytest.approx(0.035)
-    assert geometry.track_width_m == pytest.approx(0.23)
-    assert 0.15 <= geometry.footprint_radius_m <= 0.2
-    assert geometry.top_z_m == pytest.approx(0.19) and abs(geometry.bottom_z_m) < 1e-6
-    base = data.xpos[scene.base_body_id]
-    assert base[:2] == pytest.approx([1.5, 2.0])  # the scenario's start pose placed the robot
+        compose_scene(scene, RobotSpec(), Pose2D(0, 0, 0))
 
 
 @pytest.mark.parametrize("name", ["apartment_hidden_box", "office_north_to_open_plan"])
@@ -133,16 +122,16 @@ def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
         "<geom name='foil' type='box' size='0.0005 1 0.5' pos='2 0 0.5' group='3'/>"
         "<geom name='post' type='box' size='0.1 0.1 0.5' pos='-3 -3 0.5'/></worldbody></mujoco>"
     )
-    composed = compose_scene(scene, None, Pose2D(0.0, 0.0, 0.0))
+    composed = compose_scene(scene, RobotSpec(), Pose2D(0.0, 0.0, 0.0))
     data = composed.new_data()
-    geometry = robot_geometry(composed, data)
+    geometry = composed.robot.geometry
     from robot_nav.grid.rasterize import RasterParams, rasterize_model
     from robot_nav.sim.guard import ProximityGuard
 
     grid = rasterize_model(
-        composed.model, data, geometry.height_band, composed.robot_body_ids, RasterParams()
+        composed.model, data, geometry.height_band, composed.robot.body_ids, RasterParams()
     )
-    guard = ProximityGuard(composed, data, geometry, grid.spec, 0.05)
+    guard = ProximityGuard(composed, data, grid.spec, 0.05)
     assert guard.clear(data, 0.0, 0.0)
     # 0.2 m from a 1 mm foil the footprint (0.19 m) is within a tick of touching it
     assert not guard.clear(data, 2.0 - 0.2, 0.0)

@@ -1,0 +1,102 @@
+"""The data robot_nav ships beside its code: the built-in robots and the bundled scenes.
+
+In a checkout (and an editable install) they are the repository's top-level ``assets/``
+folder; an installed wheel carries ``assets/robots/`` and ``assets/scenes/`` as the
+package data ``robot_nav/_assets/`` (pyproject.toml maps the one onto the other; the
+benchmark maps under ``assets/maps/`` stay out of the wheel). :func:`asset_path` finds a
+file in whichever of the two this copy of robot_nav has, the packaged one first.
+
+Scenario files name a shipped file as ``builtin:`` + its path here, for example
+``scene: builtin:scenes/office.xml`` (:data:`BUILTIN_PREFIX`).
+"""
+
+from __future__ import annotations
+
+from importlib.resources import files
+from pathlib import Path, PurePosixPath
+
+from robot_nav.errors import SceneError
+
+BUILTIN_PREFIX = "builtin:"
+"""The prefix that makes a scenario's file value a path under :func:`assets_root`."""
+
+ASSET_FOLDERS = ("robots", "scenes")
+"""The folders robot_nav ships (``assets/maps/`` is benchmark data, not shipped)."""
+
+PACKAGED_ASSETS = "_assets"
+"""The folder inside the installed ``robot_nav`` package that holds a wheel's assets."""
+
+_CHECKOUT_ASSETS = Path(__file__).resolve().parents[1] / "assets"
+
+
+def _has_assets(folder: Path) -> bool:
+    return all((folder / name).is_dir() for name in ASSET_FOLDERS)
+
+
+def _packaged_assets() -> Path | None:
+    root = files("robot_nav") / PACKAGED_ASSETS
+    # A wheel installed by pip is a folder on disk; MuJoCo needs real files, so a package
+    # imported from a zip archive counts as having none.
+    return root if isinstance(root, Path) and _has_assets(root) else None
+
+
+def assets_root() -> Path:
+    """The folder holding ``robots/`` and ``scenes/``: an installed wheel's
+    ``robot_nav/_assets/``, else the checkout's ``assets/``. Raises SceneError when this
+    copy of robot_nav has neither."""
+    packaged = _packaged_assets()
+    if packaged is not None:
+        return packaged
+    if _has_assets(_CHECKOUT_ASSETS):
+        return _CHECKOUT_ASSETS
+    looked = Path(str(files("robot_nav"))) / PACKAGED_ASSETS
+    raise SceneError(
+        f"robot_nav's assets are missing (looked in {looked} and {_CHECKOUT_ASSETS}); "
+        "reinstall robot_nav ('pip install .' or 'pip install -e .' from a checkout)"
+    )
+
+
+def shipped_assets(folder: str | None = None) -> list[str]:
+    """The shipped files' paths under :func:`assets_root` (``robots/diffbot.xml``, ...),
+    sorted; only those in ``folder`` (``robots`` or ``scenes``) when given."""
+    root = assets_root()
+    folders = ASSET_FOLDERS if folder is None else (folder,)
+    return sorted(
+        path.relative_to(root).as_posix()
+        for name in folders
+        for path in (root / name).glob("*.xml")
+        if path.is_file()
+    )
+
+
+def builtin_path(value: str) -> Path:
+    """The shipped file a scenario names as ``builtin:`` + its path (``builtin:scenes/office.xml``).
+    Raises SceneError, listing what is shipped in those words, when there is no such file."""
+    relative = value.removeprefix(BUILTIN_PREFIX)
+    try:
+        return asset_path(relative)
+    except SceneError:
+        folder = PurePosixPath(relative).parts[:1]
+        shipped = shipped_assets(folder[0] if folder and folder[0] in ASSET_FOLDERS else None)
+        raise SceneError(
+            f"unknown {BUILTIN_PREFIX}{relative}; robot_nav ships "
+            + ", ".join(BUILTIN_PREFIX + name for name in shipped)
+        ) from None
+
+
+def asset_path(relative: str) -> Path:
+    """The shipped file at ``relative`` (for example ``robots/diffbot.xml``). Raises
+    SceneError, listing what is shipped, when there is no such file."""
+    parts = PurePosixPath(relative).parts
+    if not parts or parts[0] not in ASSET_FOLDERS or ".." in parts or "\\" in relative:
+        raise SceneError(
+            f"{relative!r} is not a shipped asset: name one as robots/NAME.xml or scenes/NAME.xml "
+            f"(robot_nav ships {', '.join(shipped_assets())})"
+        )
+    path = assets_root().joinpath(*parts)
+    if not path.is_file():
+        raise SceneError(
+            f"{relative!r}: robot_nav ships no such file (it ships {', '.join(shipped_assets(parts[0]))}); "
+            "if it should, reinstall robot_nav"
+        )
+    return path

@@ -1,0 +1,269 @@
+"""Recording a run: the cameras, the step observer that decides when a frame is taken, and
+what each frame shows (the scene, its overlays and a caption).
+
+Frames are taken at fixed sim-time intervals (1 / fps), whatever the physics step; the
+recorder only reads the simulation, so a recorded run gives the same result as an
+unrecorded one. Frames are encoded on a separate thread (:mod:`robot_nav.render.encoding`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+
+from robot_nav.grid.rasterize import UNMAPPED_GROUP
+from robot_nav.render.encoding import ClipFiles
+from robot_nav.render.overlays import Overlay, caption, draw_overlay, draw_sensing
+from robot_nav.render.video import VideoParams, make_renderer
+
+if TYPE_CHECKING:
+    from robot_nav.sim.episode import Episode, RunState
+
+
+@dataclass(frozen=True)
+class OverviewCameraPreset:
+    """A fixed high camera framing the map: looking down at ``elevation_deg`` from
+    ``azimuth_deg``, as far away as a ``fovy_deg`` view needs to fit the map with
+    ``margin_factor`` to spare, plus ``extra_distance_m``."""
+
+    fovy_deg: float = 45.0
+    """The free camera's vertical field of view: MuJoCo's default ``visual/global/fovy``,
+    which the bundled scenes keep."""
+    margin_factor: float = 1.08
+    """The framed half-height over the map's (1.08: 8 % spare)."""
+    extra_distance_m: float = 1.0
+    elevation_deg: float = -75.0
+    azimuth_deg: float = 90.0
+    lookat_z_m: float = 0.0
+
+
+@dataclass(frozen=True)
+class FollowCameraPreset:
+    """A chase camera ``distance_m`` behind the robot, looking down at ``elevation_deg`` on a
+    point ``lookat_z_m`` above the robot's base, along its heading."""
+
+    distance_m: float = 2.2
+    elevation_deg: float = -28.0
+    lookat_z_m: float = 0.2
+
+
+OVERVIEW_CAMERA = OverviewCameraPreset()
+"""The ``overview`` camera (and the still's)."""
+FOLLOW_CAMERA = FollowCameraPreset()
+"""The ``follow`` camera."""
+
+
+def overview_camera(
+    extent: tuple[float, float, float, float], aspect: float, preset: OverviewCameraPreset = OVERVIEW_CAMERA
+) -> mujoco.MjvCamera:
+    """A fixed high camera framing the rectangle (x0, y0, x1, y1)."""
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    x0, y0, x1, y1 = extent
+    camera.lookat[:] = [(x0 + x1) / 2.0, (y0 + y1) / 2.0, preset.lookat_z_m]
+    fovy = math.radians(preset.fovy_deg)
+    half_height = max((y1 - y0) / 2.0, (x1 - x0) / 2.0 / aspect) * preset.margin_factor
+    camera.distance = half_height / math.tan(fovy / 2.0) + preset.extra_distance_m
+    camera.elevation = preset.elevation_deg
+    camera.azimuth = preset.azimuth_deg
+    return camera
+
+
+def follow_camera(
+    x_m: float, y_m: float, yaw_rad: float, preset: FollowCameraPreset = FOLLOW_CAMERA
+) -> mujoco.MjvCamera:
+    """A chase camera behind and above the robot, looking along its heading."""
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+    camera.lookat[:] = [x_m, y_m, preset.lookat_z_m]
+    camera.distance = preset.distance_m
+    camera.elevation = preset.elevation_deg
+    camera.azimuth = math.degrees(yaw_rad)
+    return camera
+
+
+@dataclass(frozen=True)
+class RecordingProgress:
+    """How far a recording has got: ``frames`` taken so far, at ``sim_time_s`` of the run's
+    ``time_limit_s`` (a run may end before its limit, so the frame total is not known
+    until ``finished``, when the MP4 and the still are written)."""
+
+    scenario: str
+    frames: int
+    sim_time_s: float
+    time_limit_s: float
+    finished: bool = False
+
+
+ProgressCallback = Callable[[RecordingProgress], None]
+"""Called after every frame a recorder takes and once when its files are written."""
+
+
+class VideoRecorder:
+    """A run observer that writes ``<scenario>.mp4`` and ``<scenario>.png`` into a folder.
+
+    Frame k shows the state at sim time k / fps (the first physics step at or after it);
+    the last frame shows the end of the run with its outcome, so the video lasts the
+    run's sim time to within one frame. ``on_progress``, if given, hears of every frame
+    taken and of the end (:class:`RecordingProgress`).
+    """
+
+    def __init__(
+        self, params: VideoParams, out_dir: str | Path, on_progress: ProgressCallback | None = None
+    ) -> None:
+        self.params = params
+        self.out_dir = Path(out_dir)
+        self.on_progress = on_progress
+        self._renderer: mujoco.Renderer | None = None
+        self._pending: np.ndarray | None = None
+        self._frames = 0
+        self._trail: list[tuple[float, float]] = []
+        self._files: ClipFiles | None = None
+
+    @property
+    def video_path(self) -> Path | None:
+        """The MP4 (known once the run has started)."""
+        return self._files.video_path if self._files is not None else None
+
+    @property
+    def still_path(self) -> Path | None:
+        """The still PNG (known once the run has started)."""
+        return self._files.still_path if self._files is not None else None
+
+    @property
+    def frames_written(self) -> int:
+        """Frames handed to the encoder so far."""
+        return self._frames
+
+    def _setup(self, episode: Episode) -> None:
+        params = self.params
+        views = 2 if params.camera == "both" else 1
+        self._view_width = params.width // views
+        model = episode.scene.model
+        self._renderer = make_renderer(model, self._view_width, params.height)
+        self._option = mujoco.MjvOption()
+        self._option.geomgroup[UNMAPPED_GROUP] = 1
+        spec = episode.grid.spec
+        self._extent = (
+            spec.origin_x_m,
+            spec.origin_y_m,
+            spec.origin_x_m + spec.width_m,
+            spec.origin_y_m + spec.height_m,
+        )
+        route = episode.route
+        hidden = tuple(
+            g
+            for g in range(model.ngeom)
+            if int(model.geom_group[g]) == UNMAPPED_GROUP
+            and int(model.geom_bodyid[g]) not in episode.robot.body_ids
+        )
+        self._overlay = Overlay(
+            grid_path_m=route.plan.world_points(spec) if route is not None else np.zeros((0, 2)),
+            smooth_path_m=episode.path_m,
+            goal_xy_m=episode.scenario.goal_xy_m,
+            goal_tolerance_m=episode.scenario.episode.goal_tolerance_m,
+            hidden_geoms=hidden,
+            start_xy_m=(episode.scenario.start.x_m, episode.scenario.start.y_m),
+        )
+        self._files = ClipFiles(self.out_dir, episode.scenario.name, params.fps, params.quality)
+
+    def _view(self, episode: Episode, camera: mujoco.MjvCamera, state: RunState) -> np.ndarray:
+        assert self._renderer is not None
+        self._renderer.update_scene(episode.data, camera, self._option)
+        overlay = self._overlay
+        if len(state.path_m):
+            overlay = replace(overlay, smooth_path_m=state.path_m)
+        draw_overlay(
+            self._renderer.scene,
+            episode.scene.model,
+            episode.data,
+            overlay,
+            np.array(self._trail).reshape(-1, 2),
+            [(c.x_m, c.y_m) for c in state.collisions],
+        )
+        live = episode.world.live_costmap
+        marked = (
+            live.grid.spec.cells_to_world(np.argwhere(live.marked)) if live.marked_cells else np.zeros((0, 2))
+        )
+        draw_sensing(self._renderer.scene, state.scan, marked, live.grid.spec.resolution_m)
+        return self._renderer.render()
+
+    def _frame(self, episode: Episode, state: RunState, outcome: str | None) -> np.ndarray:
+        data = episode.data
+        pose = episode.robot.pose(data)
+        cameras = []
+        if self.params.camera in ("overview", "both"):
+            cameras.append(overview_camera(self._extent, self._view_width / self.params.height))
+        if self.params.camera in ("follow", "both"):
+            cameras.append(follow_camera(pose.x_m, pose.y_m, pose.yaw_rad))
+        views = [self._view(episode, camera, state) for camera in cameras]
+        frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
+        lines = [
+            f"{episode.scenario.name}",
+            f"t = {data.time:6.2f} s   v = {state.command.linear_mps:4.2f} m/s",
+        ]
+        if state.collisions:
+            lines.append(f"collisions: {len(state.collisions)}")
+        if outcome is not None:
+            lines.append(f"outcome: {outcome}")
+        if self._overlay.hidden_geoms:
+            lines.append("magenta: hidden from map")
+        if state.scan is not None:
+            lines.append("red: lidar rays, yellow: cells seen as obstacles")
+        return caption(frame, lines)
+
+    def _report(self, episode: Episode, finished: bool) -> None:
+        if self.on_progress is not None:
+            self.on_progress(
+                RecordingProgress(
+                    scenario=episode.scenario.name,
+                    frames=self._frames,
+                    sim_time_s=float(episode.data.time),
+                    time_limit_s=float(episode.scenario.episode.time_limit_s),
+                    finished=finished,
+                )
+            )
+
+    def on_step(self, episode: Episode, state: RunState) -> None:
+        """Render a frame when the sim time reaches the next frame time."""
+        if self._renderer is None:
+            self._setup(episode)
+        data = episode.data
+        if data.time + 1e-9 < self._frames / self.params.fps:
+            return
+        self._trail.append(episode.robot.position_xy(data))
+        assert self._files is not None
+        if self._pending is not None:
+            self._files.add_frame(self._pending)
+        self._pending = self._frame(episode, state, None)
+        self._frames += 1
+        self._report(episode, finished=False)
+
+    def on_end(self, episode: Episode, state: RunState) -> None:
+        """Finish the video with the final state and outcome, and write the still."""
+        if self._renderer is None:
+            self._setup(episode)
+            self._frames += 1
+        assert self._files is not None
+        self._trail.append(episode.robot.position_xy(episode.data))
+        self._files.add_frame(self._frame(episode, state, state.outcome))
+        self._pending = None
+        self._files.close_video()
+        self._write_still(episode, state)
+        if self._renderer is not None:
+            self._renderer.close()
+        self._renderer = None
+        self._report(episode, finished=True)
+
+    def _write_still(self, episode: Episode, state: RunState) -> None:
+        aspect = self._view_width / self.params.height
+        still = self._view(episode, overview_camera(self._extent, aspect), state)
+        lines = [episode.scenario.name, f"outcome: {state.outcome}   t = {episode.data.time:.2f} s"]
+        assert self._files is not None
+        self._files.write_still(caption(still, lines))

@@ -1,0 +1,3 @@
+"""The robot: which bodies, joints and actuators of an MJCF file make a differential-drive
+robot (:mod:`~robot_nav.robot.spec`), and the one object that reads its geometry, pose and
+velocity and drives its wheels (:mod:`~robot_nav.robot.model`)."""

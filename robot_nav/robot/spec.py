@@ -1,0 +1,42 @@
+"""Which parts of a robot file make the differential-drive robot: the scenario's ``robot``
+key, read without MuJoCo (the names are checked when a world compiles the robot)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import ClassVar
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """A robot file and the names of its parts.
+
+    ``file`` is the MJCF file (None: the built-in diffbot). ``base`` is the robot's root
+    body, which needs a free joint (+x forward); ``left_wheel`` and ``right_wheel`` are
+    the wheels' hinge joints and ``left_actuator`` and ``right_actuator`` the velocity
+    (or motor) actuators that drive them. The defaults are the built-in robot's names.
+    ``motor_kv`` (N m s/rad) is the gain of the wheel-speed servo robot_nav runs on motor
+    (torque) actuators; it is needed only for those.
+    """
+
+    file: Path | None = None
+    base: str = "base"
+    left_wheel: str = "left_wheel"
+    right_wheel: str = "right_wheel"
+    left_actuator: str = "left_motor"
+    right_actuator: str = "right_motor"
+    motor_kv: float | None = None
+
+    NAME_KEYS: ClassVar[tuple[str, ...]] = (
+        "base",
+        "left_wheel",
+        "right_wheel",
+        "left_actuator",
+        "right_actuator",
+    )
+    """The scenario keys under ``robot`` that name a part (besides ``file``)."""
+
+    def names(self) -> dict[str, str]:
+        """Each part's key and its name in the robot file."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name in self.NAME_KEYS}

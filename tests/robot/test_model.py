@@ -1,0 +1,196 @@
+"""The robot module: parts found by the names a scenario gives, dimensions from the
+collision geoms, wheel drive of velocity and motor actuators, and one clear error for
+each way a robot file can fail to be a differential-drive robot."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from robot_nav.control.base import VelocityCommand
+from robot_nav.errors import SceneError
+from robot_nav.geometry import Pose2D
+from robot_nav.robot.model import WheelDrive
+from robot_nav.robot.spec import RobotSpec
+from robot_nav.sim.scene import compose_scene
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+FLOOR = (
+    "<mujoco><option timestep='0.002' integrator='implicitfast'/>"
+    "<worldbody><geom type='plane' size='20 20 0.1'/></worldbody></mujoco>"
+)
+CARRIER = RobotSpec(
+    file=REPO_ROOT / "assets" / "robots" / "carrier.xml",
+    base="carrier",
+    left_wheel="wheel_l",
+    right_wheel="wheel_r",
+    left_actuator="drive_l",
+    right_actuator="drive_r",
+)
+
+
+def robot_xml(
+    *,
+    freejoint: str = "<freejoint/>",
+    left_axis: str = "0 1 0",
+    left_y: float = 0.1,
+    actuators: str = "<velocity name='m_l' joint='j_l' kv='0.5' forcerange='-0.4 0.4'/>"
+    "<velocity name='m_r' joint='j_r' kv='0.5' forcerange='-0.4 0.4'/>",
+    extra_geom: str = "",
+) -> str:
+    """A small two-wheeled robot: a 0.3 m x 0.2 m box body named 'body', wheel hinges
+    'j_l' and 'j_r' (radius 0.04 m) and the given actuators."""
+    return f"""
+<mujoco><worldbody><body name='body'>{freejoint}
+  <geom name='shell' type='box' size='0.15 0.1 0.03' pos='0 0 0.07' mass='2'/>{extra_geom}
+  <geom type='sphere' size='0.02' pos='0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
+  <geom type='sphere' size='0.02' pos='-0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
+  <body pos='0 {left_y} 0.04'><joint name='j_l' type='hinge' axis='{left_axis}' damping='0.002'/>
+    <geom type='cylinder' size='0.04 0.01' zaxis='0 1 0' mass='0.2' friction='1.2 0.01 0.0002'/></body>
+  <body pos='0 -0.1 0.04'><joint name='j_r' type='hinge' axis='0 1 0' damping='0.002'/>
+    <geom type='cylinder' size='0.04 0.01' zaxis='0 1 0' mass='0.2' friction='1.2 0.01 0.0002'/></body>
+</body></worldbody><actuator>{actuators}</actuator></mujoco>"""
+
+
+def small_robot(folder: Path, xml: str | None = None, **names: object) -> tuple[Path, RobotSpec]:
+    """The floor scene and a spec of the robot ``xml`` (default :func:`robot_xml`),
+    written to ``folder``."""
+    folder.mkdir(parents=True, exist_ok=True)
+    scene, robot = folder / "floor.xml", folder / "robot.xml"
+    scene.write_text(FLOOR)
+    robot.write_text(xml if xml is not None else robot_xml())
+    spec = dict(base="body", left_wheel="j_l", right_wheel="j_r", left_actuator="m_l", right_actuator="m_r")
+    spec.update(names)  # type: ignore[arg-type]
+    return scene, RobotSpec(file=robot, **spec)  # type: ignore[arg-type]
+
+
+def drive(scene: Path, spec: RobotSpec, command: VelocityCommand, seconds: float) -> np.ndarray:
+    """Drive the robot at ``command`` from the origin; the base's (x, y, yaw) after."""
+    composed = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+    data = composed.new_data()
+    for _ in range(round(seconds / composed.model.opt.timestep)):
+        composed.robot.apply(data, command)
+        mujoco.mj_step(composed.model, data)
+    pose = composed.robot.pose(data)
+    return np.array([pose.x_m, pose.y_m, pose.yaw_rad])
+
+
+def test_builtin_robot_dimensions_come_from_the_model() -> None:
+    scene = compose_scene(
+        REPO_ROOT / "assets" / "scenes" / "apartment.xml", RobotSpec(), Pose2D(1.5, 2.0, 0.7)
+    )
+    data = scene.new_data()
+    geometry = scene.robot.geometry
+    assert geometry.wheel_radius_m == pytest.approx(0.035)
+    assert geometry.track_width_m == pytest.approx(0.23)
+    assert 0.15 <= geometry.footprint_radius_m <= 0.2
+    assert geometry.top_z_m == pytest.approx(0.19) and abs(geometry.bottom_z_m) < 1e-6
+    pose = scene.robot.pose(data)
+    assert (pose.x_m, pose.y_m, pose.yaw_rad) == pytest.approx((1.5, 2.0, 0.7))  # placed at the start
+
+
+def test_carrier_is_a_box_of_its_own_size() -> None:
+    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "warehouse.xml", CARRIER, Pose2D(1.0, 3.65, 0.0))
+    geometry = scene.robot.geometry
+    assert geometry.footprint_radius_m == pytest.approx(math.hypot(0.28, 0.22))  # the chassis' corner
+    assert geometry.wheel_radius_m == pytest.approx(0.075)
+    assert geometry.track_width_m == pytest.approx(0.38)
+    assert geometry.top_z_m == pytest.approx(0.24)  # the deck; the beacon above it draws only
+    assert scene.robot.drive is WheelDrive.VELOCITY
+
+
+def test_footprint_counts_collision_geoms_only(tmp_path: Path) -> None:
+    visual = "<geom type='box' size='0.05 0.05 0.05' pos='0.6 0 0.1' contype='0' conaffinity='0'/>"
+    scene, spec = small_robot(tmp_path, robot_xml(extra_geom=visual))
+    geometry = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0)).robot.geometry
+    assert geometry.footprint_radius_m == pytest.approx(math.hypot(0.15, 0.1))
+    assert geometry.top_z_m == pytest.approx(0.1)
+
+
+def test_commands_drive_the_robot_they_describe(tmp_path: Path) -> None:
+    scene, spec = small_robot(tmp_path)
+    straight = drive(scene, spec, VelocityCommand(0.3, 0.0), 2.0)
+    assert straight[0] == pytest.approx(0.3 * 2.0, rel=0.1) and abs(straight[1]) < 0.01
+    turning = drive(scene, spec, VelocityCommand(0.0, 1.0), 1.0)
+    assert turning[2] == pytest.approx(1.0, rel=0.15) and math.hypot(*turning[:2]) < 0.02
+
+
+def test_wheel_axis_direction_and_gear_are_taken_into_account(tmp_path: Path) -> None:
+    """A wheel whose hinge points to the robot's right, and actuators with a gear, still
+    drive the robot forward at the commanded speed."""
+    geared = (
+        "<velocity name='m_l' joint='j_l' kv='0.25' gear='2' forcerange='-0.4 0.4'/>"
+        "<velocity name='m_r' joint='j_r' kv='0.25' gear='2' forcerange='-0.4 0.4'/>"
+    )
+    scene, spec = small_robot(tmp_path, robot_xml(left_axis="0 -1 0", actuators=geared))
+    pose = drive(scene, spec, VelocityCommand(0.3, 0.0), 2.0)
+    assert pose[0] == pytest.approx(0.6, rel=0.1) and abs(pose[2]) < 0.05
+
+
+def test_a_motor_is_driven_as_the_velocity_servo_of_its_gain(tmp_path: Path) -> None:
+    motors = (
+        "<motor name='m_l' joint='j_l' ctrlrange='-0.4 0.4'/>"
+        "<motor name='m_r' joint='j_r' ctrlrange='-0.4 0.4'/>"
+    )
+    scene, velocity_spec = small_robot(tmp_path / "velocity")
+    motor_scene, motor_spec = small_robot(tmp_path / "motor", robot_xml(actuators=motors), motor_kv=0.5)
+    assert compose_scene(motor_scene, motor_spec, Pose2D(0, 0, 0)).robot.drive is WheelDrive.MOTOR
+    command = VelocityCommand(0.4, 0.5)
+    np.testing.assert_allclose(
+        drive(motor_scene, motor_spec, command, 1.5), drive(scene, velocity_spec, command, 1.5), atol=1e-9
+    )
+
+
+@pytest.mark.parametrize(
+    ("xml", "names", "key", "text"),
+    [
+        (None, {"base": "chassis"}, "robot.base", "no body named 'chassis'.*its body names: body"),
+        (robot_xml(freejoint=""), {}, "robot.base", "needs a free joint"),
+        (None, {"left_wheel": "axle"}, "robot.left_wheel", "no joint named 'axle'.*j_l, j_r"),
+        (None, {"right_actuator": "m_x"}, "robot.right_actuator", "no actuator named 'm_x'"),
+        (
+            None,
+            {"left_actuator": "m_r"},
+            "robot.left_actuator",
+            "does not drive the joint of robot.left_wheel",
+        ),
+        (
+            None,
+            {"left_wheel": "j_r", "right_wheel": "j_l", "left_actuator": "m_r", "right_actuator": "m_l"},
+            "robot.left_wheel",
+            "on the robot's right",
+        ),
+        (robot_xml(left_axis="0 0 1"), {}, "robot.left_wheel", "hinge axis must point across"),
+        (
+            robot_xml(
+                actuators="<position name='m_l' joint='j_l' kp='1'/><position name='m_r' joint='j_r' kp='1'/>"
+            ),
+            {},
+            "robot.left_actuator",
+            "neither a velocity nor a motor actuator",
+        ),
+        (
+            robot_xml(actuators="<motor name='m_l' joint='j_l'/><motor name='m_r' joint='j_r'/>"),
+            {},
+            "robot.motor_kv",
+            "is a motor",
+        ),
+        (
+            robot_xml(actuators="<velocity name='m_l' joint='j_l' kv='1'/><motor name='m_r' joint='j_r'/>"),
+            {"motor_kv": 1.0},
+            "robot.right_actuator",
+            "driven the same way",
+        ),
+    ],
+)
+def test_each_broken_robot_is_one_line_naming_the_key(
+    tmp_path: Path, xml: str | None, names: dict[str, object], key: str, text: str
+) -> None:
+    scene, spec = small_robot(tmp_path, xml, **names)
+    with pytest.raises(SceneError, match=rf"robot\.xml: key '{key}': .*{text}") as caught:
+        compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+    assert "\n" not in str(caught.value)
