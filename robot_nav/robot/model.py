@@ -33,7 +33,14 @@ FLOOR_CLEARANCE_M = 0.01
 """The height band starts this far above the robot's lowest point (the floor), so rugs
 and thresholds lower than this are not obstacles."""
 
-_WHEEL_SHAPES = (ShapeType.CYLINDER, ShapeType.SPHERE, ShapeType.ELLIPSOID)
+AXLE_TOLERANCE_M = 0.005
+"""How far the wheels' axle may pass from the base's origin (the point whose pose the
+robot reports and about which a differential drive turns), along and across the robot."""
+AXIS_ALIGNMENT_MIN = 0.99
+"""Least |cos| between a wheel's hinge axis and the base's +y (about 8 degrees), and
+between a cylinder wheel's own axis and its hinge."""
+WHEEL_RADIUS_TOLERANCE_M = 1e-6
+"""Two wheel radii closer than this are the same radius."""
 
 
 @dataclass(frozen=True)
@@ -79,8 +86,10 @@ class Robot:
     right_joint_id: int
     left_ctrl_index: int
     right_ctrl_index: int
-    left_gear: float
-    right_gear: float
+    left_ctrl_per_radps: float
+    """Control units per rad/s of the left wheel rolling forward: the actuator's gear,
+    negative when the hinge's positive turn rolls the robot backward."""
+    right_ctrl_per_radps: float
     drive: WheelDrive
     qpos_address: int
     """Address of the base's free joint in ``qpos`` (position, then quaternion)."""
@@ -117,53 +126,60 @@ class Robot:
         """Set the wheel controls that drive the base at ``command`` (no slip)."""
         geometry = self.geometry
         left, right = wheel_speeds(command, geometry.wheel_radius_m, geometry.track_width_m)
-        data.ctrl[self.left_ctrl_index] = left * self.left_gear
-        data.ctrl[self.right_ctrl_index] = right * self.right_gear
+        data.ctrl[self.left_ctrl_index] = left * self.left_ctrl_per_radps
+        data.ctrl[self.right_ctrl_index] = right * self.right_ctrl_per_radps
 
     def place(self, model: mujoco.MjModel, data: mujoco.MjData, start: Pose2D) -> None:
-        """Put the base at ``start``: its pose in the robot file turned by the start yaw and
-        moved to the start position (the height is kept). Call ``mj_forward`` after."""
+        """Put the base's origin at ``start``'s position, heading along its yaw; the height
+        and any roll or pitch are those of the robot file. Call ``mj_forward`` after."""
         address = self.qpos_address
-        x0_m, y0_m, z0_m = (float(v) for v in model.qpos0[address : address + 3])
-        cos_yaw, sin_yaw = math.cos(start.yaw_rad), math.sin(start.yaw_rad)
-        data.qpos[address : address + 3] = (
-            start.x_m + cos_yaw * x0_m - sin_yaw * y0_m,
-            start.y_m + sin_yaw * x0_m + cos_yaw * y0_m,
-            z0_m,
-        )
-        half_yaw = start.yaw_rad / 2.0
-        turn = np.array([math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw)])
+        data.qpos[address : address + 3] = (start.x_m, start.y_m, float(model.qpos0[address + 2]))
+        file_quat = model.qpos0[address + 3 : address + 7]
+        half_turn = (start.yaw_rad - yaw_of(file_quat)) / 2.0
+        turn = np.array([math.cos(half_turn), 0.0, 0.0, math.sin(half_turn)])
         quat = np.empty(4)
-        mujoco.mju_mulQuat(quat, turn, model.qpos0[address + 3 : address + 7])
+        mujoco.mju_mulQuat(quat, turn, file_quat)
         data.qpos[address + 3 : address + 7] = quat
 
 
+def missing_part(path: Path, key: str, name: str, noun: str, known: list[str]) -> SceneError:
+    """The error for a robot file without the part a ``robot.`` key names, listing the
+    names the file has for that kind of part."""
+    listing = ", ".join(known) if known else "none (no " + noun + " has a name)"
+    return SceneError(
+        f"{path}: key 'robot.{key}': this robot file has no {noun} named {name!r}; "
+        f"set robot.{key} in the scenario to one of: {listing}"
+    )
+
+
 class _Binder:
-    """Looks up the spec's names in a compiled model; every failure names its key."""
+    """Looks up the spec's names in a compiled model; every failure is one SceneError
+    naming the robot file and the ``robot.`` key."""
 
     def __init__(self, model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) -> None:
         self.model, self.spec, self.path, self.prefix = model, spec, path, prefix
 
     def fail(self, key: str, problem: str) -> SceneError:
+        """A SceneError about the part ``robot.<key>`` names."""
         return SceneError(f"{self.path}: key 'robot.{key}': {problem}")
 
     def named(self, kind: mujoco.mjtObj, key: str) -> int:
+        """The id of the part of ``kind`` that ``robot.<key>`` names. Raises SceneError
+        listing the robot's names for that kind when it has none of that name."""
         name = getattr(self.spec, key)
         index = mujoco.mj_name2id(self.model, kind, self.prefix + name)
         if index >= 0:
             return index
         noun = kind.name[6:].lower()
         count = {"body": self.model.nbody, "joint": self.model.njnt, "actuator": self.model.nu}[noun]
+        names = (mujoco.mj_id2name(self.model, kind, i) or "" for i in range(count))
         known = [
-            full[len(self.prefix) :]
-            for full in (mujoco.mj_id2name(self.model, kind, i) or "" for i in range(count))
-            if full.startswith(self.prefix) and len(full) > len(self.prefix)
+            full[len(self.prefix) :] for full in names if full.startswith(self.prefix) and full != self.prefix
         ]
-        listing = ", ".join(known) if known else "none with a name"
-        raise self.fail(key, f"the robot has no {noun} named {name!r} (its {noun} names: {listing})")
+        raise missing_part(self.path, key, name, noun, known)
 
     def base(self) -> tuple[int, int]:
-        """The base body and its free joint."""
+        """The base body and its free joint. Raises SceneError for a base without one."""
         body = self.named(mujoco.mjtObj.mjOBJ_BODY, "base")
         joint = int(self.model.body_jntadr[body])
         if joint < 0 or int(self.model.jnt_type[joint]) != mujoco.mjtJoint.mjJNT_FREE:
@@ -174,17 +190,21 @@ class _Binder:
             )
         return body, joint
 
-    def wheel(self, key: str, body_ids: frozenset[int]) -> int:
+    def wheel(self, key: str) -> int:
+        """The hinge ``robot.<key>`` names (the robot's names are those of the base's
+        subtree, the only part of the file attached). Raises SceneError for another
+        joint type."""
         joint = self.named(mujoco.mjtObj.mjOBJ_JOINT, key)
         if int(self.model.jnt_type[joint]) != mujoco.mjtJoint.mjJNT_HINGE:
             raise self.fail(
                 key, f"joint {getattr(self.spec, key)!r} is not a hinge; a wheel turns on a hinge"
             )
-        if int(self.model.jnt_bodyid[joint]) not in body_ids:
-            raise self.fail(key, f"joint {getattr(self.spec, key)!r} is not on a body under the robot's base")
         return joint
 
     def actuator(self, key: str, joint: int, wheel_key: str) -> tuple[int, WheelDrive]:
+        """The actuator ``robot.<key>`` names and how it drives. Raises SceneError for one
+        that does not drive the wheel's joint or is neither a velocity nor a motor
+        actuator."""
         model = self.model
         actuator = self.named(mujoco.mjtObj.mjOBJ_ACTUATOR, key)
         name = getattr(self.spec, key)
@@ -200,13 +220,23 @@ class _Binder:
                 f"actuator {name!r} is neither a velocity nor a motor actuator; "
                 "drive each wheel with a <velocity> or <motor> actuator",
             )
+        return actuator, drive
+
+    def check_motor_gain(self, drive: WheelDrive) -> None:
+        """Raises SceneError when ``motor_kv`` is missing for motors or given for
+        velocity actuators (where it would do nothing)."""
         if drive is WheelDrive.MOTOR and self.spec.motor_kv is None:
             raise self.fail(
                 "motor_kv",
-                f"actuator {name!r} is a motor (torque): give robot.motor_kv, the wheel-speed "
-                "servo gain in N m s/rad, or drive the wheel with a <velocity> actuator",
+                "the wheels have motor (torque) actuators: give robot.motor_kv, the wheel-speed "
+                "servo gain in N m s/rad, or drive them with <velocity> actuators",
             )
-        return actuator, drive
+        if drive is WheelDrive.VELOCITY and self.spec.motor_kv is not None:
+            raise self.fail(
+                "motor_kv",
+                "the wheels have velocity actuators, whose own kv applies; motor_kv is for "
+                "motor actuators only: remove it",
+            )
 
 
 def _drive_of(model: mujoco.MjModel, actuator: int) -> WheelDrive | None:
@@ -249,21 +279,23 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
     servos in ``model`` (see the module docstring).
 
     Raises SceneError naming the ``robot.`` key for a missing name, a base without a free
-    joint, a wheel that is not a hinge under the base, an actuator that does not drive its
-    wheel or is neither a velocity nor a motor actuator, a motor without ``motor_kv``,
-    wheels of different radii, or a wheel body without a round collision geom.
+    joint, a wheel that is not a hinge with its axis across the robot, on its side, with
+    the axle under the base's origin, an actuator that does not drive its
+    wheel or is neither a velocity nor a motor actuator, wheels driven differently, a
+    ``motor_kv`` missing for motors or given for velocity actuators, wheels of different
+    radii, a wheel body without a round collision geom turning with it, or a robot with
+    no collision geom.
     """
     binder = _Binder(model, spec, path, prefix)
     base, free_joint = binder.base()
-    bodies = frozenset(b for b in range(model.nbody) if int(model.body_rootid[b]) == base)
-    geoms = tuple(g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies)
-    colliding = tuple(g for g in geoms if model.geom_contype[g] or model.geom_conaffinity[g])
-    if not colliding:
+    bodies = np.flatnonzero(model.body_rootid == base)
+    on_robot = np.flatnonzero(np.isin(model.geom_bodyid, bodies))
+    colliding = on_robot[(model.geom_contype[on_robot] != 0) | (model.geom_conaffinity[on_robot] != 0)]
+    if not len(colliding):
         raise SceneError(f"{path}: the robot has no collision geom (all have contype and conaffinity 0)")
-    joints = {key: binder.wheel(key, bodies) for key in ("left_wheel", "right_wheel")}
+    joints = {side: binder.wheel(f"{side}_wheel") for side in ("left", "right")}
     actuators = {
-        side: binder.actuator(f"{side}_actuator", joints[f"{side}_wheel"], f"{side}_wheel")
-        for side in ("left", "right")
+        side: binder.actuator(f"{side}_actuator", joints[side], f"{side}_wheel") for side in ("left", "right")
     }
     drives = {drive for _, drive in actuators.values()}
     if len(drives) > 1:
@@ -271,92 +303,115 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
             "right_actuator", "the two wheels must be driven the same way (both velocity or motor)"
         )
     drive = drives.pop()
-    for actuator, _ in actuators.values():
-        if drive is WheelDrive.MOTOR:
-            assert spec.motor_kv is not None
+    binder.check_motor_gain(drive)
+    if drive is WheelDrive.MOTOR:
+        assert spec.motor_kv is not None
+        for actuator, _ in actuators.values():
             _as_velocity_servo(model, actuator, spec.motor_kv)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    geometry = _measure(model, data, binder, colliding, joints, base)
-    forward = {side: _forward_sign(model, data, binder, joints, base, side) for side in ("left", "right")}
+    wheels = _Wheels(model, data, binder, base, joints)
     (left, _), (right, _) = actuators["left"], actuators["right"]
     return Robot(
         spec=spec,
         path=path,
         base_body_id=base,
-        body_ids=bodies,
-        geom_ids=geoms,
-        collision_geom_ids=colliding,
-        left_joint_id=joints["left_wheel"],
-        right_joint_id=joints["right_wheel"],
+        body_ids=frozenset(bodies.tolist()),
+        geom_ids=tuple(on_robot.tolist()),
+        collision_geom_ids=tuple(colliding.tolist()),
+        left_joint_id=joints["left"],
+        right_joint_id=joints["right"],
         left_ctrl_index=int(model.actuator_ctrladr[left]),
         right_ctrl_index=int(model.actuator_ctrladr[right]),
-        left_gear=forward["left"] * float(model.actuator_gear[left, 0]),
-        right_gear=forward["right"] * float(model.actuator_gear[right, 0]),
+        left_ctrl_per_radps=wheels.forward_sign["left"] * float(model.actuator_gear[left, 0]),
+        right_ctrl_per_radps=wheels.forward_sign["right"] * float(model.actuator_gear[right, 0]),
         drive=drive,
         qpos_address=int(model.jnt_qposadr[free_joint]),
         dof_address=int(model.jnt_dofadr[free_joint]),
-        geometry=geometry,
+        geometry=_measure(model, data, base, colliding, wheels.radius_m(colliding), wheels.track_m),
     )
 
 
-def _forward_sign(
-    model: mujoco.MjModel, data: mujoco.MjData, binder: _Binder, joints: dict[str, int], base: int, side: str
-) -> float:
-    """+1 when turning the wheel's hinge positively rolls the robot forward (+x of the
-    base), -1 when it rolls it backward. Raises SceneError for a wheel whose axle is not
-    across the robot or that sits on the other side."""
-    base_frame = data.xmat[base].reshape(3, 3)
-    across = base_frame[:, 1]  # the base's +y: its left
-    joint = joints[f"{side}_wheel"]
-    alignment = float(np.dot(data.xaxis[joint], across))
-    if abs(alignment) < 0.9:
-        raise binder.fail(f"{side}_wheel", "the wheel's hinge axis must point across the robot (along its y)")
-    offset = float(np.dot(data.xanchor[joint] - data.xpos[base], across))
-    if (offset <= 0.0) == (side == "left"):
-        other = "right" if side == "left" else "left"
-        raise binder.fail(f"{side}_wheel", f"this wheel is on the robot's {other} (+x is forward, +y left)")
-    return 1.0 if alignment > 0 else -1.0
+class _Wheels:
+    """The two wheels in the base's frame at the model's initial state: which way each
+    hinge rolls the robot, the track, the radius. Construction checks the layout."""
 
+    def __init__(
+        self, model: mujoco.MjModel, data: mujoco.MjData, binder: _Binder, base: int, joints: dict[str, int]
+    ) -> None:
+        self.model, self.data, self.binder, self.joints = model, data, binder, joints
+        frame = data.xmat[base].reshape(3, 3)  # columns: the base's +x (forward), +y (left), +z
+        offsets = {side: frame.T @ (data.xanchor[j] - data.xpos[base]) for side, j in joints.items()}
+        self.forward_sign: dict[str, float] = {}
+        for side, joint in joints.items():
+            alignment = float(np.dot(data.xaxis[joint], frame[:, 1]))
+            if abs(alignment) < AXIS_ALIGNMENT_MIN:
+                binder_key = f"{side}_wheel"
+                raise binder.fail(
+                    binder_key, "the wheel's hinge axis must point across the robot (along its y)"
+                )
+            self.forward_sign[side] = 1.0 if alignment > 0 else -1.0
+            if (offsets[side][1] > 0.0) != (side == "left"):
+                other = "right" if side == "left" else "left"
+                raise binder.fail(
+                    f"{side}_wheel", f"this wheel is on the robot's {other} (+x is forward, +y left)"
+                )
+        left, right = offsets["left"], offsets["right"]
+        if max(abs(left[0]), abs(right[0]), abs(left[1] + right[1])) > AXLE_TOLERANCE_M:
+            raise binder.fail(
+                "left_wheel",
+                f"the wheels' axle must pass under the base's origin, the point a differential drive "
+                f"turns about (wheels at x, y = ({left[0]:.3f}, {left[1]:.3f}) and ({right[0]:.3f}, "
+                f"{right[1]:.3f}) m in the base's frame): put the base's origin midway between the wheels",
+            )
+        self.track_m = float(left[1] - right[1])
 
-def _wheel_radius(model: mujoco.MjModel, binder: _Binder, key: str, joint: int, colliding: set[int]) -> float:
-    body = int(model.jnt_bodyid[joint])
-    radii = [
-        float(model.geom_size[g][0])
-        for g in colliding
-        if int(model.geom_bodyid[g]) == body and int(model.geom_type[g]) in _WHEEL_SHAPES
-    ]
-    if not radii:
-        raise binder.fail(
-            key, f"the body of joint {getattr(binder.spec, key)!r} has no cylinder or sphere collision geom"
-        )
-    return max(radii)
+    def radius_m(self, colliding: np.ndarray) -> float:
+        """The wheels' common radius: the largest round collision geom on each wheel's
+        body that turns with it (a sphere, or a cylinder along the hinge). Raises
+        SceneError for a wheel without one or wheels of different radii."""
+        radii = {side: self._radius(side, joint, colliding) for side, joint in self.joints.items()}
+        if abs(radii["left"] - radii["right"]) > WHEEL_RADIUS_TOLERANCE_M:
+            raise self.binder.fail(
+                "right_wheel", f"the wheels differ in radius ({radii['left']:g} m and {radii['right']:g} m)"
+            )
+        return radii["left"]
+
+    def _radius(self, side: str, joint: int, colliding: np.ndarray) -> float:
+        model, data = self.model, self.data
+        body = int(model.jnt_bodyid[joint])
+        axis = data.xaxis[joint]
+        radii = [
+            float(model.geom_size[g, 0])
+            for g in colliding[model.geom_bodyid[colliding] == body].tolist()
+            if int(model.geom_type[g]) == ShapeType.SPHERE
+            or (
+                int(model.geom_type[g]) == ShapeType.CYLINDER
+                and abs(float(np.dot(data.geom_xmat[g].reshape(3, 3)[:, 2], axis))) >= AXIS_ALIGNMENT_MIN
+            )
+        ]
+        if not radii:
+            name = getattr(self.binder.spec, f"{side}_wheel")
+            raise self.binder.fail(
+                f"{side}_wheel",
+                f"the body of joint {name!r} has no sphere, nor a cylinder along the hinge, among its "
+                "collision geoms: nothing rolls",
+            )
+        return max(radii)
 
 
 def _measure(
     model: mujoco.MjModel,
     data: mujoco.MjData,
-    binder: _Binder,
-    colliding: tuple[int, ...],
-    joints: dict[str, int],
     base: int,
+    colliding: np.ndarray,
+    wheel_radius_m: float,
+    track_m: float,
 ) -> RobotGeometry:
-    """Wheel radius (the wheel bodies' round collision geoms), track width (distance
-    between the wheel joints' anchors), footprint radius and height span (the collision
-    geoms' surfaces)."""
-    colliding_set = set(colliding)
-    left_radius = _wheel_radius(model, binder, "left_wheel", joints["left_wheel"], colliding_set)
-    right_radius = _wheel_radius(model, binder, "right_wheel", joints["right_wheel"], colliding_set)
-    if abs(left_radius - right_radius) > 1e-9:
-        raise binder.fail(
-            "right_wheel", f"the wheels differ in radius ({left_radius:g} m and {right_radius:g} m)"
-        )
-    track = float(np.linalg.norm(data.xanchor[joints["left_wheel"]] - data.xanchor[joints["right_wheel"]]))
-    if track <= 0.0:
-        raise binder.fail(
-            "right_wheel", "the two wheel joints sit at the same point; a track needs two sides"
-        )
-    points = np.concatenate([surface_points(geom_shape(model, data, g)) for g in colliding])
+    """The geometry: footprint radius and height span from the collision geoms' surfaces."""
+    points = np.concatenate([surface_points(geom_shape(model, data, g)) for g in colliding.tolist()])
     centre = data.xpos[base]
     footprint = float(np.hypot(points[:, 0] - centre[0], points[:, 1] - centre[1]).max())
-    return RobotGeometry(left_radius, track, footprint, float(points[:, 2].min()), float(points[:, 2].max()))
+    return RobotGeometry(
+        wheel_radius_m, track_m, footprint, float(points[:, 2].min()), float(points[:, 2].max())
+    )

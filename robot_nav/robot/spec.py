@@ -3,9 +3,11 @@ key, read without MuJoCo (the names are checked when a world compiles the robot)
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
+
+from robot_nav.errors import ParameterError
 
 
 @dataclass(frozen=True)
@@ -37,6 +39,10 @@ class RobotSpec:
     )
     """The scenario keys under ``robot`` that name a part (besides ``file``)."""
 
-    def names(self) -> dict[str, str]:
-        """Each part's key and its name in the robot file."""
-        return {f.name: getattr(self, f.name) for f in fields(self) if f.name in self.NAME_KEYS}
+    def __post_init__(self) -> None:
+        """Raises ParameterError for an empty name or a motor gain that is not positive."""
+        for key in self.NAME_KEYS:
+            if not getattr(self, key):
+                raise ParameterError(f"robot.{key}: expected the name of a part of the robot file")
+        if self.motor_kv is not None and not self.motor_kv > 0.0:
+            raise ParameterError(f"robot.motor_kv: must be positive, got {self.motor_kv}")

@@ -17,7 +17,7 @@ import mujoco
 from robot_nav.assets import asset_path
 from robot_nav.errors import SceneError
 from robot_nav.geometry import Pose2D
-from robot_nav.robot.model import Robot, bind_robot
+from robot_nav.robot.model import Robot, bind_robot, missing_part
 from robot_nav.robot.spec import RobotSpec
 
 ROBOT_PREFIX = "robot/"
@@ -70,13 +70,8 @@ def compose_scene(
     robot_spec = _load_spec(robot_path, "robot")
     base = robot_spec.body(robot.base)
     if base is None:
-        bodies = (
-            ", ".join(b.name for b in robot_spec.bodies if b.name and b.name != "world") or "none with a name"
-        )
-        raise SceneError(
-            f"{robot_path}: key 'robot.base': the robot has no body named {robot.base!r} "
-            f"(its body names: {bodies})"
-        )
+        known = [b.name for b in robot_spec.bodies if b.name and b.name != "world"]
+        raise missing_part(robot_path, "base", robot.base, "body", known)
     if edit_scene is not None:
         edit_scene(scene)
     half_yaw = start.yaw_rad / 2.0

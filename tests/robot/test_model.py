@@ -36,22 +36,33 @@ CARRIER = RobotSpec(
 def robot_xml(
     *,
     freejoint: str = "<freejoint/>",
+    base_pose: str = "",
     left_axis: str = "0 1 0",
-    left_y: float = 0.1,
+    left_joint: str = "hinge",
+    left_x: float = 0.0,
+    right_x: float = 0.0,
+    left_radius: float = 0.04,
+    left_zaxis: str = "0 1 0",
+    contype: int = 1,
     actuators: str = "<velocity name='m_l' joint='j_l' kv='0.5' forcerange='-0.4 0.4'/>"
     "<velocity name='m_r' joint='j_r' kv='0.5' forcerange='-0.4 0.4'/>",
     extra_geom: str = "",
 ) -> str:
     """A small two-wheeled robot: a 0.3 m x 0.2 m box body named 'body', wheel hinges
-    'j_l' and 'j_r' (radius 0.04 m) and the given actuators."""
+    'j_l' and 'j_r' (radius 0.04 m, 0.1 m either side of the origin) and the given
+    actuators; the arguments break it in one way each."""
     return f"""
-<mujoco><worldbody><body name='body'>{freejoint}
+<mujoco><default><geom contype='{contype}' conaffinity='{contype}'/></default>
+<worldbody><body name='body' {base_pose}>{freejoint}
   <geom name='shell' type='box' size='0.15 0.1 0.03' pos='0 0 0.07' mass='2'/>{extra_geom}
   <geom type='sphere' size='0.02' pos='0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
   <geom type='sphere' size='0.02' pos='-0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
-  <body pos='0 {left_y} 0.04'><joint name='j_l' type='hinge' axis='{left_axis}' damping='0.002'/>
-    <geom type='cylinder' size='0.04 0.01' zaxis='0 1 0' mass='0.2' friction='1.2 0.01 0.0002'/></body>
-  <body pos='0 -0.1 0.04'><joint name='j_r' type='hinge' axis='0 1 0' damping='0.002'/>
+  <body pos='{left_x} 0.1 0.04'>
+    <joint name='j_l' type='{left_joint}' axis='{left_axis}' damping='0.002'/>
+    <geom type='cylinder' size='{left_radius} 0.01' zaxis='{left_zaxis}' mass='0.2'
+          friction='1.2 0.01 0.0002'/>
+  </body>
+  <body pos='{right_x} -0.1 0.04'><joint name='j_r' type='hinge' axis='0 1 0' damping='0.002'/>
     <geom type='cylinder' size='0.04 0.01' zaxis='0 1 0' mass='0.2' friction='1.2 0.01 0.0002'/></body>
 </body></worldbody><actuator>{actuators}</actuator></mujoco>"""
 
@@ -148,7 +159,7 @@ def test_a_motor_is_driven_as_the_velocity_servo_of_its_gain(tmp_path: Path) -> 
 @pytest.mark.parametrize(
     ("xml", "names", "key", "text"),
     [
-        (None, {"base": "chassis"}, "robot.base", "no body named 'chassis'.*its body names: body"),
+        (None, {"base": "chassis"}, "robot.base", "no body named 'chassis'.*in the scenario to one of: body"),
         (robot_xml(freejoint=""), {}, "robot.base", "needs a free joint"),
         (None, {"left_wheel": "axle"}, "robot.left_wheel", "no joint named 'axle'.*j_l, j_r"),
         (None, {"right_actuator": "m_x"}, "robot.right_actuator", "no actuator named 'm_x'"),
@@ -177,8 +188,24 @@ def test_a_motor_is_driven_as_the_velocity_servo_of_its_gain(tmp_path: Path) -> 
             robot_xml(actuators="<motor name='m_l' joint='j_l'/><motor name='m_r' joint='j_r'/>"),
             {},
             "robot.motor_kv",
-            "is a motor",
+            r"motor \(torque\) actuators: give robot.motor_kv",
         ),
+        (None, {"motor_kv": 1.0}, "robot.motor_kv", "motor actuators only"),
+        (robot_xml(left_joint="slide"), {}, "robot.left_wheel", "not a hinge"),
+        (
+            robot_xml(left_x=-0.1, right_x=-0.1),
+            {},
+            "robot.left_wheel",
+            "axle must pass under the base's origin",
+        ),
+        (
+            robot_xml(left_x=0.05, right_x=-0.05),
+            {},
+            "robot.left_wheel",
+            "axle must pass under the base's origin",
+        ),
+        (robot_xml(left_radius=0.05), {}, "robot.right_wheel", "differ in radius"),
+        (robot_xml(left_zaxis="0 0 1"), {}, "robot.left_wheel", "nothing rolls"),
         (
             robot_xml(actuators="<velocity name='m_l' joint='j_l' kv='1'/><motor name='m_r' joint='j_r'/>"),
             {"motor_kv": 1.0},
@@ -194,3 +221,22 @@ def test_each_broken_robot_is_one_line_naming_the_key(
     with pytest.raises(SceneError, match=rf"robot\.xml: key '{key}': .*{text}") as caught:
         compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
     assert "\n" not in str(caught.value)
+
+
+def test_a_robot_without_collision_geoms_is_one_line(tmp_path: Path) -> None:
+    scene, spec = small_robot(tmp_path, robot_xml(contype=0))
+    with pytest.raises(SceneError, match="robot.xml: the robot has no collision geom"):
+        compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+
+
+def test_the_start_pose_is_the_base_pose_whatever_the_robot_file_says(tmp_path: Path) -> None:
+    """A base placed off the origin and turned in its file still starts exactly at the
+    scenario's start, heading along its yaw (its height is the file's)."""
+    scene, spec = small_robot(tmp_path, robot_xml(base_pose="pos='1 0.5 0.02' euler='0 0 0.7'"))
+    composed = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+    data = composed.new_data()
+    composed.robot.place(composed.model, data, Pose2D(3.0, 2.0, math.pi / 2))
+    mujoco.mj_forward(composed.model, data)
+    pose = composed.robot.pose(data)
+    assert (pose.x_m, pose.y_m, pose.yaw_rad) == pytest.approx((3.0, 2.0, math.pi / 2))
+    assert data.xpos[composed.robot.base_body_id, 2] == pytest.approx(0.02)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from robot_nav.errors import ScenarioError
+from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import load_scenario
 from tests.conftest import REPO_ROOT
@@ -36,7 +36,14 @@ def test_a_mapping_names_the_parts(tmp_path: Path) -> None:
 
 
 def test_a_mapping_without_file_renames_the_builtin_robot(tmp_path: Path) -> None:
-    assert load(tmp_path, "{base: base}") == RobotSpec()
+    assert load(tmp_path, "{base: chassis}") == RobotSpec(base="chassis")
+
+
+def test_the_spec_checks_its_own_values() -> None:
+    with pytest.raises(ParameterError, match="robot.motor_kv"):
+        RobotSpec(motor_kv=0.0)
+    with pytest.raises(ParameterError, match="robot.left_wheel"):
+        RobotSpec(left_wheel="")
 
 
 @pytest.mark.parametrize(
@@ -53,3 +60,18 @@ def test_a_mapping_without_file_renames_the_builtin_robot(tmp_path: Path) -> Non
 def test_a_bad_robot_entry_names_its_key(tmp_path: Path, robot: str, key: str) -> None:
     with pytest.raises(ScenarioError, match=rf"case\.yaml: key '{key}'"):
         load(tmp_path, robot)
+
+
+@pytest.mark.parametrize(
+    "path",
+    [
+        *sorted((REPO_ROOT / "scenarios").glob("warehouse_carrier_*.yaml")),
+        REPO_ROOT / "scenarios" / "sweeps" / "warehouse_carrier_random.yaml",
+    ],
+    ids=lambda path: path.stem,
+)
+def test_the_bundled_carrier_files_name_its_parts(path: Path) -> None:
+    from robot_nav.sweep.spec import load_sweep
+
+    world = load_sweep(path).world if path.parent.name == "sweeps" else load_scenario(path).world
+    assert world.robot == RobotSpec(CARRIER, "carrier", "wheel_l", "wheel_r", "drive_l", "drive_r")
