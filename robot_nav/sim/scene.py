@@ -50,6 +50,12 @@ def _load_spec(path: Path, role: str) -> mujoco.MjSpec:
         raise SceneError(f"{path}: invalid MJCF {role}: {message}") from None
 
 
+def robot_file(robot: RobotSpec) -> Path:
+    """The robot's MJCF file: ``robot.file``, else the built-in robot's. Raises
+    SceneError when robot_nav's assets are missing."""
+    return robot.file if robot.file is not None else asset_path(BUILTIN_ROBOT_ASSET)
+
+
 def compose_scene(
     scene_path: str | Path,
     robot: RobotSpec,
@@ -65,7 +71,7 @@ def compose_scene(
     :func:`robot_nav.robot.model.bind_robot`).
     """
     scene_path = Path(scene_path)
-    robot_path = robot.file if robot.file is not None else asset_path(BUILTIN_ROBOT_ASSET)
+    robot_path = robot_file(robot)
     scene = _load_spec(scene_path, "scene")
     robot_spec = _load_spec(robot_path, "robot")
     base = robot_spec.body(robot.base)

@@ -106,13 +106,16 @@ def build_world(settings: WorldSettings) -> World:
     data = scene.new_data()
     geometry = scene.robot.geometry
     raster_begin = time.perf_counter()
-    occupancy = rasterize_model(
-        model,
-        data,
-        geometry.height_band,
-        scene.robot.body_ids,
-        RasterParams(settings.grid.resolution_m, settings.grid.border_m),
-    )
+    try:
+        occupancy = rasterize_model(
+            model,
+            data,
+            geometry.height_band,
+            scene.robot.body_ids,
+            RasterParams(settings.grid.resolution_m, settings.grid.border_m),
+        )
+    except SceneError as exc:
+        raise SceneError(f"{settings.scene}: {exc}") from None
     rasterize_time_s = time.perf_counter() - raster_begin
     grid = inflate(occupancy, geometry.footprint_radius_m + settings.grid.margin_m)
     clutter = scatter_clutter(settings, scene, data, geometry.height_band, occupancy, grid)

@@ -18,6 +18,7 @@ from typing import Any
 
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.render.video import VideoSpec
+from robot_nav.sim.scene import robot_file
 from robot_nav.sim.world import World, build_world
 from robot_nav.sweep.backends import Backend
 from robot_nav.sweep.metrics import sweep_stats
@@ -136,7 +137,7 @@ def summarise(
         "sweep": sweep.name,
         "source": str(sweep.source) if sweep.source is not None else None,
         "scene": str(sweep.world.scene),
-        "robot": str(sweep.world.robot.file) if sweep.world.robot.file is not None else "built-in diffbot",
+        "robot": str(robot_file(sweep.world.robot)),
         "seed": sweep.tasks.seed,
         "task_recipe": {
             "count": sweep.tasks.count,

@@ -105,6 +105,16 @@ def test_bad_mjcf_is_a_scene_error(tmp_path: Path) -> None:
         compose_scene(scene, RobotSpec(), Pose2D(0, 0, 0))
 
 
+def test_a_scene_with_nothing_to_map_names_its_file(tmp_path: Path) -> None:
+    from robot_nav.scenario import WorldSettings
+    from robot_nav.sim.world import build_world
+
+    scene = tmp_path / "bare.xml"  # an infinite floor and nothing else
+    scene.write_text("<mujoco><worldbody><geom type='plane' size='0 0 0.1'/></worldbody></mujoco>")
+    with pytest.raises(SceneError, match=r"bare\.xml: the scene has no geoms to map"):
+        build_world(WorldSettings(scene))
+
+
 @pytest.mark.parametrize("name", ["apartment_hidden_box", "office_north_to_open_plan"])
 def test_fast_stepping_away_from_obstacles_changes_nothing(name: str) -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")
