@@ -1,0 +1,37 @@
+"""scripts/check_optimality.py: one map on request, and docs/results.md is rewritten only
+with --write."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+from tests.conftest import REPO_ROOT
+
+RESULTS = REPO_ROOT / "docs" / "results.md"
+
+
+def test_one_map_is_checked_and_the_results_file_is_left_alone() -> None:
+    before = RESULTS.read_bytes()
+    done = subprocess.run(
+        [sys.executable, str(REPO_ROOT / "scripts" / "check_optimality.py"), "--map", "dao/arena"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=REPO_ROOT,
+    )
+    assert done.returncode == 0, done.stderr
+    rows = [line for line in done.stdout.splitlines() if line.startswith("| dao/")]
+    assert rows == ["| dao/arena.map | 160 | 160/160 optimal | 160/160 optimal | 160/160 optimal | 0 |"]
+    assert RESULTS.read_bytes() == before
+
+
+def test_write_with_one_map_is_refused() -> None:
+    done = subprocess.run(
+        [sys.executable, str(REPO_ROOT / "scripts" / "check_optimality.py"), "--map", "dao/arena", "--write"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=REPO_ROOT,
+    )
+    assert done.returncode != 0 and "--write" in done.stderr
