@@ -46,10 +46,11 @@ from typing import Any, ClassVar
 
 import yaml
 
+from robot_nav.assets import BUILTIN_PREFIX, builtin_path
 from robot_nav.control.registry import ControllerConfig, controller_entry, controller_names
 from robot_nav.costmap import InflationParams
 from robot_nav.costmap.layers import ObstacleLayerParams
-from robot_nav.errors import ParameterError, ScenarioError, UnknownName
+from robot_nav.errors import ParameterError, ScenarioError, SceneError, UnknownName
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import MODES, NavigationParams
 from robot_nav.outcomes import EXPECTABLE, Outcome
@@ -235,9 +236,6 @@ class DocumentReader:
     def file(self, value: Any, key: str) -> Path:
         if not isinstance(value, str) or not value:
             raise self.fail(key, f"expected a file path, got {value!r}")
-        from robot_nav.assets import BUILTIN_PREFIX, builtin_path
-        from robot_nav.errors import SceneError
-
         if value.startswith(BUILTIN_PREFIX):  # a file robot_nav ships: builtin:scenes/office.xml
             try:
                 return builtin_path(value)

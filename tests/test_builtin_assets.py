@@ -9,7 +9,7 @@ import pytest
 
 import robot_nav
 from robot_nav import assets
-from robot_nav.assets import asset_path, assets_root, builtin_path, shipped_assets
+from robot_nav.assets import asset_path, assets_root, builtin_path, include_fragments, shipped_assets
 from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.scenario import DocumentReader, scenario_from_dict
 from tests.conftest import REPO_ROOT
@@ -31,6 +31,58 @@ def test_a_checkout_finds_its_top_level_assets_folder() -> None:
     assert "robots/diffbot.xml" in shipped and "scenes/office.xml" in shipped
     assert not [name for name in shipped if name.startswith("maps/")]
     assert shipped_assets("robots") == [name for name in shipped if name.startswith("robots/")]
+
+
+def test_the_listing_leaves_out_include_fragments_which_still_resolve() -> None:
+    # common.xml has no worldbody and the scenes include it; apartment.xml and office.xml are
+    # included by their variants but are scenes of their own.
+    assert list(include_fragments()) == ["scenes/common.xml"]
+    assert "scenes/common.xml" not in shipped_assets() and "scenes/common.xml" not in shipped_assets("scenes")
+    assert {"scenes/apartment.xml", "scenes/office.xml", "scenes/apartment_hidden_box.xml"} <= set(
+        shipped_assets("scenes")
+    )
+    assert asset_path("scenes/common.xml") == REPO_ROOT / "assets" / "scenes" / "common.xml"
+
+
+def test_a_fragment_is_an_included_file_without_a_worldbody(tmp_path: Path, monkeypatch) -> None:
+    root = tmp_path / "robot_nav" / "_assets"
+    files = {
+        "robots/bot.xml": '<mujoco><include file="parts/wheel.xml"/><worldbody/></mujoco>',
+        "robots/parts/wheel.xml": "<mujoco><default/></mujoco>",
+        "scenes/room.xml": '<mujoco><include file="look.xml"/><worldbody><geom/></worldbody></mujoco>',
+        "scenes/look.xml": "<mujoco><asset/></mujoco>",
+        "scenes/room_cluttered.xml": '<mujoco><include file="room.xml"/><worldbody/></mujoco>',
+        "scenes/unused.xml": "<mujoco><asset/></mujoco>",  # included by nothing: listed
+        "scenes/broken.xml": "<mujoco><include file='look.xml'>",  # not XML: listed, includes nothing
+        "scenes/textures/floor.png": "",
+    }
+    for name, text in files.items():
+        (root / name).parent.mkdir(parents=True, exist_ok=True)
+        (root / name).write_text(text)
+    monkeypatch.setattr(assets, "files", lambda name: root.parent)
+    assert include_fragments() == {
+        "robots/parts/wheel.xml": ["robots/bot.xml"],
+        "scenes/look.xml": ["scenes/room.xml"],
+    }
+    assert shipped_assets() == [
+        "robots/bot.xml",
+        "scenes/broken.xml",
+        "scenes/room.xml",
+        "scenes/room_cluttered.xml",
+        "scenes/unused.xml",
+    ]
+
+
+def test_a_builtin_include_fragment_is_refused_in_one_line(tmp_path: Path) -> None:
+    with pytest.raises(ScenarioError) as exc:
+        scenario_from_dict({"scene": "builtin:scenes/common.xml", **TASK}, tmp_path / "mine.yaml")
+    message = _one_line(exc)
+    assert message.startswith(
+        f"{tmp_path / 'mine.yaml'}: key 'scene': builtin:scenes/common.xml is an include fragment "
+        "(included by scenes/apartment.xml, scenes/office.xml, scenes/warehouse.xml), "
+        "not a scene or robot of its own; robot_nav ships builtin:scenes/apartment.xml, "
+    )
+    assert message.count("common.xml") == 1
 
 
 def test_packaged_assets_come_before_the_checkout(tmp_path: Path, monkeypatch) -> None:
@@ -82,7 +134,7 @@ def test_an_unknown_builtin_scene_names_the_key_and_lists_the_shipped_scenes(tmp
     assert message.startswith(f"{tmp_path / 'mine.yaml'}: key 'scene': unknown builtin:scenes/nope.xml;")
     for name in shipped_assets("scenes"):
         assert f"builtin:{name}" in message
-    assert "robots/" not in message
+    assert "robots/" not in message and "common.xml" not in message
 
 
 def test_an_unknown_builtin_robot_lists_the_shipped_robots(tmp_path: Path) -> None:
@@ -104,13 +156,16 @@ def test_a_builtin_outside_the_shipped_folders_lists_everything(tmp_path: Path, 
     message = _one_line(exc)
     assert f"key 'scene': unknown {value};" in message
     assert "builtin:robots/diffbot.xml" in message and "builtin:scenes/office.xml" in message
+    assert "common.xml" not in message
 
 
 @pytest.mark.parametrize("relative", ["scenes/../../pyproject.toml", "/etc/hostname", "robots\\diffbot.xml"])
 def test_asset_path_stays_inside_the_assets(relative: str) -> None:
     with pytest.raises(SceneError) as exc:
         asset_path(relative)
-    assert "is not a shipped asset" in _one_line(exc)
+    message = _one_line(exc)
+    assert "is not a shipped asset" in message and "scenes/office.xml" in message
+    assert "common.xml" not in message
 
 
 def test_builtin_path_takes_the_prefix_or_not() -> None:

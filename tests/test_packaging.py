@@ -2,9 +2,12 @@
 (as ``robot_nav/_assets/``), and an installed wheel runs a scenario outside the checkout.
 
 The wheel is built with ``--no-build-isolation`` from this environment's setuptools (the
-``test`` extra brings one that builds wheels itself) and from a copy of the checkout, so
-that the build's ``build/`` and ``*.egg-info`` stay out of the checkout and no stale build
-folder leaks into the wheel.
+``test`` extra brings one that builds wheels itself) and from a copy of the files git
+lists in the checkout (tracked, plus untracked ones that are not ignored), so that the
+build's ``build/`` and ``*.egg-info`` stay out of the checkout and nothing ignored (a
+``.venv``, outputs, caches) leaks into the build. The copy also gets a mesh and a texture
+in subfolders of ``assets/robots/`` and ``assets/scenes/`` (and a file under
+``assets/maps/``), which the wheel must (and must not) carry.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tomllib
 import zipfile
 from pathlib import Path
 
@@ -22,24 +26,67 @@ import pytest
 from tests.conftest import REPO_ROOT
 
 PACKAGED = "robot_nav/_assets"
-_ANYWHERE = shutil.ignore_patterns("__pycache__", "*.egg-info", "*.nbi", "*.nbc")
-# The checkout's ignored top-level outputs (.gitignore): not copied, however big they grow.
-_TOP_LEVEL = {".git", "build", "dist", "out", "results", "sweep_results", "sweeps"}
-_TOP_LEVEL |= {".pytest_cache", ".ruff_cache", ".hypothesis"}
+VERSION = tomllib.loads((REPO_ROOT / "pyproject.toml").read_text())["project"]["version"]
+# Files that only the build's copy of the checkout has: a robot's mesh, a scene's texture
+# (both in subfolders, which the package-data globs must reach) and a map (never shipped).
+_PROBES = {
+    "assets/robots/meshes/packaging_probe.stl": "solid probe\nendsolid probe\n",
+    "assets/scenes/textures/packaging_probe.png": "not really a png\n",
+    "assets/maps/packaging_probe/probe.xml": "<mujoco/>\n",
+}
 
 
-def _copy_checkout(target: Path) -> None:
-    """The checkout without its outputs (nor the target's folder, should pytest's temporary
-    folders lie inside the checkout)."""
-    skip = set(_TOP_LEVEL)
-    if target.resolve().is_relative_to(REPO_ROOT):
-        skip.add(target.resolve().relative_to(REPO_ROOT).parts[0])
+def _git_listed(root: Path = REPO_ROOT) -> list[str]:
+    """The files of the checkout at ``root`` as git lists them (tracked, and untracked but
+    not ignored), less any the working tree has deleted. Skips the tests that need them
+    when this is no git checkout."""
+    try:
+        done = subprocess.run(
+            ["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+    except FileNotFoundError:
+        pytest.skip("git is not installed: the wheel is built from the files git lists")
+    if done.returncode != 0:
+        pytest.skip(f"{root} is no git checkout: {done.stderr.strip()}")
+    return sorted({name for name in done.stdout.split("\0") if name and os.path.lexists(root / name)})
 
-    def ignore(folder: str, names: list[str]) -> set[str]:
-        top = {name for name in names if name in skip} if Path(folder) == REPO_ROOT else set()
-        return top | _ANYWHERE(folder, names)
 
-    shutil.copytree(REPO_ROOT, target, ignore=ignore)
+@pytest.fixture(scope="module")
+def listed() -> list[str]:
+    return _git_listed()
+
+
+def _copy_checkout(root: Path, names: list[str], target: Path) -> None:
+    """The listed files of the checkout at ``root`` into ``target`` (none from the target's
+    own folder, should pytest's temporary folders lie, unignored, inside the checkout)."""
+    inside = target.resolve().is_relative_to(root.resolve())
+    skip = target.resolve().relative_to(root.resolve()).parts[0] if inside else None
+    for name in names:
+        source = root / name
+        if Path(name).parts[0] == skip or source.is_dir():  # a submodule: robot_nav has none
+            continue
+        (target / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(source, target / name, follow_symlinks=False)
+
+
+def test_the_build_copy_is_what_git_lists(tmp_path: Path) -> None:
+    checkout = tmp_path / "checkout"
+    for name in ("pkg/mod.py", "pkg/new.py", "gone.txt", ".venv/lib/site.py", "out/run.json"):
+        (checkout / name).parent.mkdir(parents=True, exist_ok=True)
+        (checkout / name).write_text(name)
+    (checkout / ".gitignore").write_text(".venv/\nout/\n")
+    for command in (["init", "-q"], ["add", "pkg/mod.py", "gone.txt", ".gitignore"]):
+        subprocess.run(["git", *command], cwd=checkout, check=True, capture_output=True, timeout=60)
+    (checkout / "gone.txt").unlink()  # tracked, deleted in the working tree
+    names = _git_listed(checkout)
+    assert names == [".gitignore", "pkg/mod.py", "pkg/new.py"]
+    _copy_checkout(checkout, names, tmp_path / "copy")
+    copied = sorted(path.relative_to(tmp_path / "copy").as_posix() for path in (tmp_path / "copy").rglob("*"))
+    assert copied == [".gitignore", "pkg", "pkg/mod.py", "pkg/new.py"]  # no .venv/, out/ nor .git/
 
 
 # Two hops out of the apartment's kitchen, one with the default robot, one naming it.
@@ -64,49 +111,51 @@ def _pip(*args: str, cwd: Path) -> None:
 
 
 @pytest.fixture(scope="module")
-def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A wheel built from a copy of this checkout."""
+def wheel(tmp_path_factory: pytest.TempPathFactory, listed: list[str]) -> Path:
+    """A wheel built from a copy of this checkout (with the probes)."""
     root = tmp_path_factory.mktemp("packaging")
     source = root / "src"
-    _copy_checkout(source)
+    _copy_checkout(REPO_ROOT, listed, source)
+    for name, text in _PROBES.items():
+        (source / name).parent.mkdir(parents=True, exist_ok=True)
+        (source / name).write_text(text)
     _pip("wheel", str(source), "--no-deps", "--no-build-isolation", "--no-index", "-w", str(root), cwd=root)
     wheels = sorted(root.glob("robot_nav-*.whl"))
-    assert len(wheels) == 1, f"expected one wheel in {root}, found {wheels}"
+    versions = [path.name.split("-")[1] for path in wheels]
+    assert versions == [VERSION], f"expected one robot_nav {VERSION} wheel (pyproject.toml), found {wheels}"
     return wheels[0]
 
 
 @pytest.fixture(scope="module")
 def wheel_names(wheel: Path) -> set[str]:
     with zipfile.ZipFile(wheel) as archive:
-        return set(archive.namelist())
+        return {name for name in archive.namelist() if not name.endswith("/")}
 
 
-def test_wheel_ships_the_robots_and_every_bundled_scene(wheel_names: set[str]) -> None:
-    shipped = sorted(
-        path.relative_to(REPO_ROOT / "assets").as_posix()
-        for folder in ("robots", "scenes")
-        for path in (REPO_ROOT / "assets" / folder).glob("*.xml")
-    )
-    assert "robots/diffbot.xml" in shipped and "scenes/common.xml" in shipped
-    missing = [name for name in shipped if f"{PACKAGED}/{name}" not in wheel_names]
-    assert not missing, f"the wheel lacks {missing}"
+def test_wheel_ships_every_file_under_the_robots_and_scenes(wheel_names: set[str], listed: list[str]) -> None:
+    expected = {
+        name.removeprefix("assets/")
+        for name in [*listed, *_PROBES]
+        if name.startswith(("assets/robots/", "assets/scenes/"))
+    }
+    assert {"robots/diffbot.xml", "scenes/common.xml", "scenes/office.xml"} <= expected
+    assert {"robots/meshes/packaging_probe.stl", "scenes/textures/packaging_probe.png"} <= expected
     packaged = {name.removeprefix(f"{PACKAGED}/") for name in wheel_names if name.startswith(f"{PACKAGED}/")}
-    assert packaged == set(shipped)  # nothing else under _assets: no maps/, no README
+    assert not expected - packaged, f"the wheel lacks {sorted(expected - packaged)} under {PACKAGED}/"
+    assert not packaged - expected, f"the wheel has more than the checkout: {sorted(packaged - expected)}"
 
 
 def test_wheel_ships_no_maps_tests_scripts_or_caches(wheel_names: set[str]) -> None:
     tops = {name.split("/", 1)[0] for name in wheel_names}
-    assert tops == {"robot_nav", "robot_nav-0.1.0.dist-info"}  # no assets/, tests/, scripts/
+    assert tops == {"robot_nav", f"robot_nav-{VERSION}.dist-info"}  # no assets/, tests/, scripts/
     assert not [name for name in wheel_names if "maps/" in name or name.endswith((".nbi", ".nbc", ".pyc"))]
+    assert not [name for name in wheel_names if "packaging_probe/" in name]  # the probe map
     assert "robot_nav/py.typed" in wheel_names
 
 
-def test_wheel_ships_every_module_of_the_checkout(wheel_names: set[str]) -> None:
-    modules = {
-        path.relative_to(REPO_ROOT).as_posix()
-        for path in (REPO_ROOT / "robot_nav").rglob("*.py")
-        if "__pycache__" not in path.parts
-    }
+def test_wheel_ships_every_module_of_the_checkout(wheel_names: set[str], listed: list[str]) -> None:
+    modules = {name for name in listed if name.startswith("robot_nav/") and name.endswith(".py")}
+    assert "robot_nav/assets.py" in modules
     missing = sorted(modules - wheel_names)
     packages = sorted({name.rsplit("/", 1)[0].replace("/", ".") for name in missing})
     assert not missing, (
