@@ -10,12 +10,9 @@ import contextlib
 import os
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, TextIO
-
-if TYPE_CHECKING:
-    from robot_nav.planning.registry import PlannerConfig
+from typing import TextIO
 
 PLAIN_PROGRESS_EVERY_S = 5.0
 """Seconds between progress lines when stderr is not a terminal (CI logs)."""
@@ -96,24 +93,6 @@ def compile_notice(stream: TextIO | None = None, notice: str = COMPILE_NOTICE) -
 
     with compile_listener(announce):
         yield
-
-
-def warm_planners(configs: Iterable[PlannerConfig]) -> None:
-    """Plan once on a 3 x 3 free grid with each planner, so that their search kernels
-    are compiled (or loaded from numba's cache) in this process now: before worker
-    processes start, where this process's :func:`compile_notice` can tell, and so that
-    the workers then load them from the cache rather than each compiling them. Costs
-    (``cost_weight``) are left out: they change no kernel, and there is no costmap here."""
-    from dataclasses import replace
-
-    import numpy as np
-
-    from robot_nav.grid import GridSpec, OccupancyGrid, inflate
-    from robot_nav.planning.registry import make_planner
-
-    grid = inflate(OccupancyGrid.from_masks(GridSpec(3, 3, 1.0), np.zeros((3, 3), dtype=bool)), 0.0)
-    for config in dict.fromkeys(replace(config, cost_weight=0.0) for config in configs):
-        make_planner(config).plan(grid, (0, 0), (2, 2))
 
 
 def user_cache_dir() -> Path:

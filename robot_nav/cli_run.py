@@ -11,13 +11,19 @@ from typing import TYPE_CHECKING
 
 from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK, EXIT_USAGE
 from robot_nav.cli_console import ProgressLine, first_time_for_user
-from robot_nav.errors import ParameterError
+from robot_nav.cli_video import add_video_options, video_spec
 
 if TYPE_CHECKING:
     from robot_nav.render.recording import RecordingProgress
 
 VIDEO_HINT = "run-video"
 """The marker of the ``add --video`` hint, shown after the first run without --video only."""
+
+VIDEO_PLAIN_PROGRESS_EVERY_S = 10.0
+"""Seconds of wall time between a video's progress lines when stderr is not a terminal."""
+
+VIDEO_TERMINAL_PROGRESS_EVERY_S = 0.2
+"""Seconds of wall time between redraws of a video's progress line on a terminal."""
 
 
 def add_run_command(subparsers: argparse._SubParsersAction) -> None:
@@ -30,20 +36,7 @@ def add_run_command(subparsers: argparse._SubParsersAction) -> None:
     )
     run.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
     run.add_argument("--out", type=Path, default=Path("results"), help="output folder (default ./results)")
-    run.add_argument("--video", action="store_true", help="also write an MP4 and a PNG per scenario")
-    from robot_nav.render.video import CAMERAS, VideoParams
-
-    video = VideoParams()
-    run.add_argument(
-        "--camera", default=None, choices=CAMERAS, help=f"video camera, with --video (default {video.camera})"
-    )
-    run.add_argument("--width", type=int, default=None, help=f"video width in pixels (default {video.width})")
-    run.add_argument(
-        "--height", type=int, default=None, help=f"video height in pixels (default {video.height})"
-    )
-    run.add_argument(
-        "--fps", type=float, default=None, help=f"video frames per sim second (default {video.fps:g})"
-    )
+    add_video_options(run, "also write an MP4 and a PNG per scenario")
     run.set_defaults(handler=cmd_run)
 
 
@@ -62,15 +55,20 @@ class VideoProgress:
     otherwise a plain line at most every ``plain_every_s`` seconds of wall time; and a last
     line when the video is written."""
 
-    def __init__(self, plain_every_s: float = 10.0, clock: Callable[[], float] = time.monotonic) -> None:
+    def __init__(
+        self, plain_every_s: float = VIDEO_PLAIN_PROGRESS_EVERY_S, clock: Callable[[], float] = time.monotonic
+    ) -> None:
         self.plain_every_s, self.clock = plain_every_s, clock
         self._line: ProgressLine | None = None
 
     def __call__(self, progress: RecordingProgress) -> None:
         """Show one progress report of the recorder."""
         if self._line is None:  # one line per video
-            every_s = self.plain_every_s
-            self._line = ProgressLine(plain_every_s=every_s, terminal_every_s=0.2, clock=self.clock)
+            self._line = ProgressLine(
+                plain_every_s=self.plain_every_s,
+                terminal_every_s=VIDEO_TERMINAL_PROGRESS_EVERY_S,
+                clock=self.clock,
+            )
         name, frames, sim_s, limit_s = (
             progress.scenario,
             progress.frames,
@@ -113,21 +111,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     from robot_nav.sim.batch import run_batch
 
     observers = None
-    given = {name: getattr(args, name) for name in ("camera", "width", "height", "fps")}
-    given = {name: value for name, value in given.items() if value is not None}
-    if given and not args.video:
-        names = " and ".join(f"--{name}" for name in given)
-        raise ParameterError(
-            f"{names} {'need' if len(given) > 1 else 'needs'} --video: they set up the video"
-        )
-    if args.video:
+    video = video_spec(args)
+    if video is not None:
         from functools import partial
 
-        from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
-
-        params = VideoParams(**given)
-        check_rendering()
-        observers = partial(VideoSpec(params).observers, on_progress=VideoProgress())
+        observers = partial(video.observers, on_progress=VideoProgress())
     entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers)
     print(format_run_table(entries))
     ran = sum(entry.result is not None for entry in entries)

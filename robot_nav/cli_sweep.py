@@ -9,10 +9,14 @@ from pathlib import Path
 from typing import Any
 
 from robot_nav.cli_codes import EXIT_FAILED, EXIT_OK
-from robot_nav.cli_console import ProgressLine, warm_planners
+from robot_nav.cli_console import ProgressLine
+from robot_nav.cli_video import add_video_options, video_spec
 from robot_nav.sweep import BACKENDS
 
 OUTPUT_FILES = ("results.jsonl", "summary.json", "summary.md", "trajectories.png", "outcomes.png")
+
+VIDEO_EVERY = 10
+"""``--video-every``'s default: a sweep records tasks 0, 10, 20, ..."""
 
 
 def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
@@ -24,27 +28,28 @@ def add_sweep_command(subparsers: argparse._SubParsersAction) -> None:
         "'tasks: {count, seed, min_distance, clearance}'): every task is an episode; writes "
         "results.jsonl, summary.json, summary.md, trajectories.png and outcomes.png. Exit 0 when "
         "every sweep met its 'expect' (or has none), 1 when one did not, 2 for bad input.",
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     sweep.add_argument("sweeps", nargs="+", type=Path, metavar="SWEEP", help="sweep files or folders of them")
     sweep.add_argument("--tasks", type=int, default=None, help="task count (overrides tasks.count)")
     sweep.add_argument("--seed", type=int, default=None, help="task seed (overrides tasks.seed)")
-    sweep.add_argument("--workers", type=int, default=None, help="worker processes (default: the cores)")
-    sweep.add_argument("--backend", choices=BACKENDS, default="local", help="where tasks run")
+    sweep.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="worker processes (default one per core this process may use)",
+    )
+    sweep.add_argument(
+        "--backend", choices=BACKENDS, default="local", help="where tasks run (default %(default)s)"
+    )
     sweep.add_argument("--ray-address", default=None, help="a Ray cluster to join (--backend ray)")
     sweep.add_argument(
         "--out",
         type=Path,
         default=Path("sweep_results"),
-        help="output folder (a subfolder per sweep when several are given)",
+        help="output folder, a subfolder per sweep when several are given (default ./%(default)s)",
     )
     sweep.add_argument("--resume", action="store_true", help="skip the tasks already in results.jsonl")
-    sweep.add_argument("--video", action="store_true", help="record videos of every N-th task")
-    sweep.add_argument("--video-every", type=int, default=10, metavar="N", help="record tasks 0, N, 2N, ...")
-    sweep.add_argument("--camera", choices=("overview", "follow", "both"), default="overview")
-    sweep.add_argument("--width", type=int, default=640)
-    sweep.add_argument("--height", type=int, default=480)
-    sweep.add_argument("--fps", type=float, default=20.0)
+    add_video_options(sweep, "record videos of every N-th task (see --video-every)", VIDEO_EVERY)
     sweep.set_defaults(handler=cmd_sweep)
 
 
@@ -92,6 +97,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from robot_nav.sweep.spec import find_sweeps, load_sweep
     from robot_nav.sweep.worker import YARDSTICK_PLANNER
 
+    video = video_spec(args)
     sweeps = [
         load_sweep(path).with_overrides(args.tasks, args.seed) for path in find_sweeps(list(args.sweeps))
     ]
@@ -101,18 +107,15 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         from robot_nav.errors import ScenarioError
 
         raise ScenarioError(f"two sweeps are named {duplicates[0]!r}; give each a distinct 'name'")
-    video = None
-    if args.video:
-        from robot_nav.render.video import VideoParams, VideoSpec, check_rendering
+    from robot_nav.sim.warmup import warm_up_kernels
 
-        video = VideoSpec(VideoParams(args.camera, args.width, args.height, args.fps), args.video_every)
-        check_rendering()
-    # the search kernels compiled here (announced when they have to be), before any worker
-    # starts: the workers then load them from numba's cache instead of each compiling them
-    warm_planners([sweep.episode.planner for sweep in sweeps] + [YARDSTICK_PLANNER])
-    backend = make_backend(args.backend, args.workers, args.ray_address)
+    backend = make_backend(args.backend, args.workers, args.ray_address)  # a bad option fails here
     runs = []
     try:
+        # every kernel the episodes use compiled here (announced when they have to be: the
+        # compile notice is this process's) before a task is sent to a worker (pools start
+        # then): the workers load them from numba's cache instead of each compiling them
+        warm_up_kernels([sweep.episode for sweep in sweeps], [YARDSTICK_PLANNER])
         for sweep in sweeps:
             folder = args.out / sweep.name if len(sweeps) > 1 else args.out
             display = _ProgressDisplay(sweep.name)

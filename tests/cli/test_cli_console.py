@@ -16,10 +16,8 @@ from robot_nav.cli_console import (
     compile_notice,
     first_time_for_user,
     user_cache_dir,
-    warm_planners,
 )
 from robot_nav.planning import kernels
-from robot_nav.planning.registry import PlannerConfig
 
 
 class _Terminal(io.StringIO):
@@ -93,18 +91,7 @@ def test_compile_listener_is_silent_for_a_kernel_already_compiled() -> None:
     heard: list[str] = []
     with kernels.compile_listener(heard.append):
         kernels.search_kernel(kernels.HEURISTIC_OCTILE, False)
-        warm_planners([PlannerConfig("astar", "octile")])
     assert heard == []
-
-
-def test_warm_planners_asks_for_each_search_kernel_once() -> None:
-    before = kernels.search_kernel.cache_info()
-    costed = PlannerConfig("bidirectional_astar", "chebyshev", cost_weight=3.0)  # no costmap needed
-    warm_planners([PlannerConfig("bidirectional_astar", "chebyshev"), costed, costed])
-    after = kernels.search_kernel.cache_info()
-    assert (after.hits + after.misses) - (before.hits + before.misses) == 1
-    kernels.search_kernel(kernels.HEURISTIC_CHEBYSHEV, True)
-    assert kernels.search_kernel.cache_info().hits == after.hits + 1  # that variant is built
 
 
 def test_a_hint_is_shown_once_per_user(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
