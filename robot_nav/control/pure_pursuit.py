@@ -58,6 +58,8 @@ class PurePursuitParams:
     corner_angle_rad: float = 0.35
     min_corner_lookahead_m: float = 0.12
 
+    TOP_SPEED_KEY: ClassVar[str] = "max_speed"
+    """The scenario key of the fastest forward speed this controller commands."""
     KEYS: ClassVar[dict[str, str]] = {
         "lookahead": "lookahead_m",
         "lookahead_time": "lookahead_time_s",

@@ -89,6 +89,8 @@ class RegulatedPurePursuitParams:
     min_collision_check_dist_m: float = 0.6
     max_robot_pose_search_dist_m: float = 2.0
 
+    TOP_SPEED_KEY: ClassVar[str] = "desired_linear_vel"
+    """The scenario key of the fastest forward speed this controller commands."""
     KEYS: ClassVar[dict[str, str]] = {
         "desired_linear_vel": "desired_linear_vel_mps",
         "lookahead_dist": "lookahead_dist_m",

@@ -46,11 +46,11 @@ class VideoParams:
         small = self.width < MIN_SIZE_PX or self.height < MIN_SIZE_PX
         if small or self.width % 2 or self.height % 2:
             raise RenderError(
-                f"video size must be even and at least {MIN_SIZE_PX} x {MIN_SIZE_PX}, "
-                f"got {self.width} x {self.height}"
+                f"video width and height (--width, --height) must be even and at least "
+                f"{MIN_SIZE_PX} x {MIN_SIZE_PX}, got {self.width} x {self.height}"
             )
         if not self.fps > 0:
-            raise RenderError(f"fps must be positive, got {self.fps}")
+            raise RenderError(f"video fps (--fps) must be positive, got {self.fps}")
 
 
 def make_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Renderer:
@@ -122,7 +122,7 @@ class VideoSpec:
 
     def __post_init__(self) -> None:
         if self.every < 1:
-            raise RenderError(f"record every N-th task needs N >= 1, got {self.every}")
+            raise RenderError(f"recording every N-th task (--video-every N) needs N >= 1, got {self.every}")
 
     def records(self, task_index: int) -> bool:
         """Whether task ``task_index`` of a sweep is recorded."""

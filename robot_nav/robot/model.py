@@ -34,11 +34,14 @@ FLOOR_CLEARANCE_M = 0.01
 and thresholds lower than this are not obstacles."""
 
 AXLE_TOLERANCE_M = 0.005
-"""How far the wheels' axle may pass from the base's origin (the point whose pose the
-robot reports and about which a differential drive turns), along and across the robot."""
-AXIS_ALIGNMENT_MIN = 0.99
-"""Least |cos| between a wheel's hinge axis and the base's +y (about 8 degrees), and
-between a cylinder wheel's own axis and its hinge."""
+"""How far the wheels' axle (the line through the tyres' centres) may pass from the
+base's origin (the point whose pose the robot reports and about which a differential
+drive turns), along and across the robot; and how far a tyre's centre may lie off its
+hinge's line."""
+AXIS_ALIGNMENT_MIN = math.cos(math.radians(1.0))
+"""Least cosine (1 degree) between the base's +z and the vertical, between a wheel's
+hinge axis and the base's +y (either way), and between a cylinder wheel's own axis and
+its hinge: a hinge turned further would make the robot crab sideways."""
 WHEEL_RADIUS_TOLERANCE_M = 1e-6
 """Two wheel radii closer than this are the same radius."""
 
@@ -91,11 +94,22 @@ class Robot:
     negative when the hinge's positive turn rolls the robot backward."""
     right_ctrl_per_radps: float
     drive: WheelDrive
+    max_wheel_speed_radps: float | None
+    """The fastest both wheels can be told to turn (velocity actuators' control range over
+    their gear); None when the controls are unlimited (and for motors, held only by torque)."""
     qpos_address: int
     """Address of the base's free joint in ``qpos`` (position, then quaternion)."""
     dof_address: int
     """Address of the base's free joint in ``qvel`` (linear, then angular velocity)."""
     geometry: RobotGeometry
+
+    @property
+    def max_speed_mps(self) -> float | None:
+        """The fastest the robot can drive straight on its wheels' control range (None:
+        no such limit)."""
+        if self.max_wheel_speed_radps is None:
+            return None
+        return self.max_wheel_speed_radps * self.geometry.wheel_radius_m
 
     def pose(self, data: mujoco.MjData) -> Pose2D:
         """The base's position on the floor and its heading."""
@@ -257,9 +271,11 @@ def _drive_of(model: mujoco.MjModel, actuator: int) -> WheelDrive | None:
 
 
 def _as_velocity_servo(model: mujoco.MjModel, actuator: int, kv: float) -> None:
-    """Make a motor a velocity servo of gain ``kv`` whose force is limited to the torque
-    the motor's control range allowed."""
+    """Make a motor a velocity servo of gain ``kv`` at its joint (N m s/rad: ``kv / gear**2``
+    at the actuator, whose control is ``gear`` times the joint's target speed), whose force
+    is limited to the torque the motor's control range allowed."""
     gain = float(model.actuator_gainprm[actuator, 0])
+    actuator_kv = kv / float(model.actuator_gear[actuator, 0]) ** 2
     if model.actuator_ctrllimited[actuator]:
         low, high = sorted(gain * model.actuator_ctrlrange[actuator])
         if model.actuator_forcelimited[actuator]:
@@ -268,9 +284,9 @@ def _as_velocity_servo(model: mujoco.MjModel, actuator: int, kv: float) -> None:
         model.actuator_forcerange[actuator] = (low, high)
         model.actuator_forcelimited[actuator] = True
     model.actuator_ctrllimited[actuator] = False
-    model.actuator_gainprm[actuator, 0] = kv
+    model.actuator_gainprm[actuator, 0] = actuator_kv
     model.actuator_biastype[actuator] = mujoco.mjtBias.mjBIAS_AFFINE
-    model.actuator_biasprm[actuator, :3] = (0.0, 0.0, -kv)
+    model.actuator_biasprm[actuator, :3] = (0.0, 0.0, -actuator_kv)
 
 
 def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) -> Robot:
@@ -310,7 +326,7 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
             _as_velocity_servo(model, actuator, spec.motor_kv)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    wheels = _Wheels(model, data, binder, base, joints)
+    wheels = _Wheels(model, data, binder, base, joints, colliding)
     (left, _), (right, _) = actuators["left"], actuators["right"]
     return Robot(
         spec=spec,
@@ -326,78 +342,99 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
         left_ctrl_per_radps=wheels.forward_sign["left"] * float(model.actuator_gear[left, 0]),
         right_ctrl_per_radps=wheels.forward_sign["right"] * float(model.actuator_gear[right, 0]),
         drive=drive,
+        max_wheel_speed_radps=_max_wheel_speed(model, [left, right]),
         qpos_address=int(model.jnt_qposadr[free_joint]),
         dof_address=int(model.jnt_dofadr[free_joint]),
-        geometry=_measure(model, data, base, colliding, wheels.radius_m(colliding), wheels.track_m),
+        geometry=_measure(model, data, base, colliding, wheels.radius_m, wheels.track_m),
     )
 
 
+def _max_wheel_speed(model: mujoco.MjModel, actuators: list[int]) -> float | None:
+    """The wheel speed (rad/s, either way) every one of ``actuators`` can be told: its
+    control range over its gear; None when no control is limited."""
+    limits = [
+        min(abs(float(low)), abs(float(high))) / abs(float(model.actuator_gear[a, 0]))
+        for a in actuators
+        if model.actuator_ctrllimited[a]
+        for low, high in [model.actuator_ctrlrange[a]]
+    ]
+    return min(limits) if limits else None
+
+
 class _Wheels:
-    """The two wheels in the base's frame at the model's initial state: which way each
-    hinge rolls the robot, the track, the radius. Construction checks the layout."""
+    """The two wheels in the base's frame at the model's initial state: their tyres (the
+    round collision geoms that roll), which way each hinge rolls the robot, the track and
+    the radius. Construction checks the layout and raises SceneError naming the key."""
 
     def __init__(
-        self, model: mujoco.MjModel, data: mujoco.MjData, binder: _Binder, base: int, joints: dict[str, int]
+        self,
+        model: mujoco.MjModel,
+        data: mujoco.MjData,
+        binder: _Binder,
+        base: int,
+        joints: dict[str, int],
+        colliding: np.ndarray,
     ) -> None:
-        self.model, self.data, self.binder, self.joints = model, data, binder, joints
+        self.model, self.data, self.binder = model, data, binder
         frame = data.xmat[base].reshape(3, 3)  # columns: the base's +x (forward), +y (left), +z
-        offsets = {side: frame.T @ (data.xanchor[j] - data.xpos[base]) for side, j in joints.items()}
+        if float(frame[2, 2]) < AXIS_ALIGNMENT_MIN:
+            raise binder.fail("base", "the base's +z must point up; the robot file rolls or pitches it")
         self.forward_sign: dict[str, float] = {}
+        radii: dict[str, float] = {}
+        centres: dict[str, np.ndarray] = {}
         for side, joint in joints.items():
             alignment = float(np.dot(data.xaxis[joint], frame[:, 1]))
             if abs(alignment) < AXIS_ALIGNMENT_MIN:
-                binder_key = f"{side}_wheel"
                 raise binder.fail(
-                    binder_key, "the wheel's hinge axis must point across the robot (along its y)"
+                    f"{side}_wheel", "the wheel's hinge axis must point across the robot (along its y)"
                 )
             self.forward_sign[side] = 1.0 if alignment > 0 else -1.0
-            if (offsets[side][1] > 0.0) != (side == "left"):
+            tyre = self._tyre(side, joint, colliding)
+            radii[side] = float(model.geom_size[tyre, 0])
+            centres[side] = frame.T @ (data.geom_xpos[tyre] - data.xpos[base])
+            if (centres[side][1] > 0.0) != (side == "left"):
                 other = "right" if side == "left" else "left"
                 raise binder.fail(
                     f"{side}_wheel", f"this wheel is on the robot's {other} (+x is forward, +y left)"
                 )
-        left, right = offsets["left"], offsets["right"]
+        left, right = centres["left"], centres["right"]
         if max(abs(left[0]), abs(right[0]), abs(left[1] + right[1])) > AXLE_TOLERANCE_M:
             raise binder.fail(
                 "left_wheel",
                 f"the wheels' axle must pass under the base's origin, the point a differential drive "
-                f"turns about (wheels at x, y = ({left[0]:.3f}, {left[1]:.3f}) and ({right[0]:.3f}, "
+                f"turns about (tyres at x, y = ({left[0]:.3f}, {left[1]:.3f}) and ({right[0]:.3f}, "
                 f"{right[1]:.3f}) m in the base's frame): put the base's origin midway between the wheels",
             )
-        self.track_m = float(left[1] - right[1])
-
-    def radius_m(self, colliding: np.ndarray) -> float:
-        """The wheels' common radius: the largest round collision geom on each wheel's
-        body that turns with it (a sphere, or a cylinder along the hinge). Raises
-        SceneError for a wheel without one or wheels of different radii."""
-        radii = {side: self._radius(side, joint, colliding) for side, joint in self.joints.items()}
         if abs(radii["left"] - radii["right"]) > WHEEL_RADIUS_TOLERANCE_M:
-            raise self.binder.fail(
+            raise binder.fail(
                 "right_wheel", f"the wheels differ in radius ({radii['left']:g} m and {radii['right']:g} m)"
             )
-        return radii["left"]
+        self.radius_m = radii["left"]
+        self.track_m = float(left[1] - right[1])
 
-    def _radius(self, side: str, joint: int, colliding: np.ndarray) -> float:
+    def _tyre(self, side: str, joint: int, colliding: np.ndarray) -> int:
+        """The largest collision geom on the wheel's body that rolls about its hinge: a
+        sphere, or a cylinder along the hinge, centred on the hinge's line."""
         model, data = self.model, self.data
-        body = int(model.jnt_bodyid[joint])
-        axis = data.xaxis[joint]
-        radii = [
-            float(model.geom_size[g, 0])
-            for g in colliding[model.geom_bodyid[colliding] == body].tolist()
-            if int(model.geom_type[g]) == ShapeType.SPHERE
-            or (
-                int(model.geom_type[g]) == ShapeType.CYLINDER
-                and abs(float(np.dot(data.geom_xmat[g].reshape(3, 3)[:, 2], axis))) >= AXIS_ALIGNMENT_MIN
-            )
-        ]
-        if not radii:
+        axis, anchor = data.xaxis[joint], data.xanchor[joint]
+        rolling = []
+        for geom in colliding[model.geom_bodyid[colliding] == model.jnt_bodyid[joint]].tolist():
+            offset = data.geom_xpos[geom] - anchor
+            off_axis_m = float(np.linalg.norm(offset - np.dot(offset, axis) * axis))
+            shape = int(model.geom_type[geom])
+            along = abs(float(np.dot(data.geom_xmat[geom].reshape(3, 3)[:, 2], axis))) >= AXIS_ALIGNMENT_MIN
+            if off_axis_m <= AXLE_TOLERANCE_M and (
+                shape == ShapeType.SPHERE or (shape == ShapeType.CYLINDER and along)
+            ):
+                rolling.append(geom)
+        if not rolling:
             name = getattr(self.binder.spec, f"{side}_wheel")
             raise self.binder.fail(
                 f"{side}_wheel",
-                f"the body of joint {name!r} has no sphere, nor a cylinder along the hinge, among its "
-                "collision geoms: nothing rolls",
+                f"the body of joint {name!r} has no sphere, nor a cylinder along the hinge, centred on the "
+                "hinge among its collision geoms: nothing rolls",
             )
-        return max(radii)
+        return max(rolling, key=lambda geom: float(model.geom_size[geom, 0]))
 
 
 def _measure(

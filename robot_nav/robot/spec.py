@@ -18,8 +18,9 @@ class RobotSpec:
     body, which needs a free joint (+x forward); ``left_wheel`` and ``right_wheel`` are
     the wheels' hinge joints and ``left_actuator`` and ``right_actuator`` the velocity
     (or motor) actuators that drive them. The defaults are the built-in robot's names.
-    ``motor_kv`` (N m s/rad) is the gain of the wheel-speed servo robot_nav runs on motor
-    (torque) actuators; it is needed only for those.
+    ``motor_kv`` (N m s/rad at the wheel, whatever the actuator's gear) is the gain of the
+    wheel-speed servo robot_nav runs on motor (torque) actuators; it is needed only for
+    those, and an error for velocity actuators.
     """
 
     file: Path | None = None

@@ -30,7 +30,6 @@ import numpy as np
 from scipy import ndimage
 
 from robot_nav.errors import ParameterError
-from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.occupancy import CellClass, OccupancyGrid
 from robot_nav.grid.rasterize import UNMAPPED_GROUP, HeightBand, RasterParams, geom_shape, rasterize_shapes
@@ -239,9 +238,7 @@ def scatter_clutter(
     if unmapped is None or unmapped.count <= 0:
         return Clutter(scene, data, (), known_grid)
     boxes = scatter_boxes(known_grid, unmapped)
-    scene = compose_scene(
-        settings.scene, settings.robot, Pose2D(0.0, 0.0, 0.0), lambda spec: add_boxes(spec, boxes)
-    )
+    scene = compose_scene(settings.scene, settings.robot, lambda spec: add_boxes(spec, boxes))
     data = scene.new_data()
     known_grid = inflate(known_occupancy(scene, data, band, occupancy, supersample), grid.radius_m)
     return Clutter(scene, data, boxes, known_grid)

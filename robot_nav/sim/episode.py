@@ -130,6 +130,24 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
         raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
 
 
+def _check_top_speed(scenario: Scenario, world: World) -> None:
+    """Raises ScenarioError when the controller's top speed is more than the robot's
+    wheels can give on their control range (it would be clipped without a word)."""
+    params = scenario.episode.controller.params
+    key = getattr(params, "TOP_SPEED_KEY", None)
+    top_speed_mps, robot = world.robot.max_speed_mps, world.robot
+    if key is None or top_speed_mps is None:
+        return
+    wanted_mps = float(getattr(params, params.KEYS[key]))
+    if wanted_mps > top_speed_mps + 1e-9:
+        raise ScenarioError(
+            f"{scenario.source}: key 'controller.{key}': {wanted_mps:g} m/s is more than the robot's wheels "
+            f"can give ({top_speed_mps:.3f} m/s: {robot.max_wheel_speed_radps:g} rad/s on wheels of "
+            f"{robot.geometry.wheel_radius_m:g} m, from the actuators' ctrlrange in {robot.path.name}); "
+            "lower it or widen the ctrlrange"
+        )
+
+
 def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
     """The episode settings' global planner (method, node optimisation, smoother),
     searching with the world's planner for that configuration."""
@@ -147,11 +165,13 @@ def start_episode(world: World, scenario: Scenario) -> Episode:
     start pose before the first step).
 
     Raises ParameterError when the scenario asks for another world than ``world``, and
-    ScenarioError for a start or goal off the map or inside an (inflated) obstacle. An
+    ScenarioError for a start or goal off the map or inside an (inflated) obstacle, or a
+    controller top speed beyond the robot's wheels. An
     unreachable goal is not an error: ``route`` is None.
     """
     if scenario.world != world.settings:
         raise ParameterError(f"scenario {scenario.name!r} needs world {scenario.world}, not {world.settings}")
+    _check_top_speed(scenario, world)
     start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
     goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
     for key, cell in (("start", start_cell), ("goal", goal_cell)):

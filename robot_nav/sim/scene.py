@@ -7,7 +7,6 @@ actuators make the robot is :mod:`robot_nav.robot`'s business.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,15 +26,18 @@ BUILTIN_ROBOT_ASSET = "robots/diffbot.xml"
 
 @dataclass(frozen=True, eq=False)
 class ComposedScene:
-    """A compiled scene with the robot placed at its start pose."""
+    """A compiled scene with the robot."""
 
     model: mujoco.MjModel
     scene_path: Path
     robot: Robot
 
-    def new_data(self) -> mujoco.MjData:
-        """A fresh MjData at the start pose, with positions propagated (mj_forward)."""
+    def new_data(self, start: Pose2D | None = None) -> mujoco.MjData:
+        """A fresh MjData with positions propagated (mj_forward): the robot where its file
+        puts it, or with its base at ``start`` (see :meth:`Robot.place`)."""
         data = mujoco.MjData(self.model)
+        if start is not None:
+            self.robot.place(self.model, data, start)
         mujoco.mj_forward(self.model, data)
         return data
 
@@ -59,10 +61,11 @@ def robot_file(robot: RobotSpec) -> Path:
 def compose_scene(
     scene_path: str | Path,
     robot: RobotSpec,
-    start: Pose2D,
     edit_scene: Callable[[mujoco.MjSpec], None] | None = None,
 ) -> ComposedScene:
-    """Attach the robot's base body to the scene's world at the start pose and compile.
+    """Attach the robot's base body to the scene's world (at the world's origin, as the
+    robot file places it there) and compile; :meth:`ComposedScene.new_data` puts it at a
+    start.
 
     ``edit_scene``, when given, is called with the scene's MjSpec before the robot is
     attached (to add geoms such as unmapped clutter). The scene's options (timestep,
@@ -80,11 +83,7 @@ def compose_scene(
         raise missing_part(robot_path, "base", robot.base, "body", known)
     if edit_scene is not None:
         edit_scene(scene)
-    half_yaw = start.yaw_rad / 2.0
-    frame = scene.worldbody.add_frame(
-        pos=[start.x_m, start.y_m, 0.0], quat=[math.cos(half_yaw), 0.0, 0.0, math.sin(half_yaw)]
-    )
-    frame.attach_body(base, ROBOT_PREFIX, "")
+    scene.worldbody.add_frame().attach_body(base, ROBOT_PREFIX, "")
     try:
         model = scene.compile()
     except Exception as exc:

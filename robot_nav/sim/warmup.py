@@ -18,6 +18,7 @@ from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 
+from robot_nav.control.registry import ControllerConfig
 from robot_nav.errors import NoPathFound
 from robot_nav.geometry import Pose2D
 from robot_nav.planning.registry import PlannerConfig, make_planner
@@ -85,10 +86,22 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
                 make_planner(config).plan(world.known_grid, start, goal)
 
 
+def _within_speed(world: World, controller: ControllerConfig) -> ControllerConfig:
+    """``controller`` with its top speed cut to what the warm-up robot's wheels can give
+    (a sweep's own robot may be faster; the kernels compiled are the same)."""
+    key = getattr(controller.params, "TOP_SPEED_KEY", None)
+    limit_mps = world.robot.max_speed_mps
+    if key is None or limit_mps is None:
+        return controller
+    field_name = controller.params.KEYS[key]
+    top_speed_mps = min(float(getattr(controller.params, field_name)), limit_mps)
+    return replace(controller, params=replace(controller.params, **{field_name: top_speed_mps}))
+
+
 def warm_up_scenario(world: World, settings: EpisodeSettings) -> Scenario:
     """The warm-up episode's scenario in ``world`` (the warm-up room's): ``settings`` with
     the time limit at most :data:`WARM_UP_TIME_LIMIT_S`, from :data:`WARM_UP_START` to
-    :data:`WARM_UP_GOAL_XY_M`."""
+    :data:`WARM_UP_GOAL_XY_M`, its controller no faster than the room's robot can drive."""
     time_limit_s = min(settings.time_limit_s, WARM_UP_TIME_LIMIT_S)
     return Scenario(
         name="warm_up",
@@ -96,5 +109,7 @@ def warm_up_scenario(world: World, settings: EpisodeSettings) -> Scenario:
         world=world.settings,
         start=WARM_UP_START,
         goal_xy_m=WARM_UP_GOAL_XY_M,
-        episode=replace(settings, time_limit_s=time_limit_s),
+        episode=replace(
+            settings, time_limit_s=time_limit_s, controller=_within_speed(world, settings.controller)
+        ),
     )

@@ -101,7 +101,7 @@ def build_world(settings: WorldSettings) -> World:
     unmapped boxes do not fit.
     """
     begin = time.perf_counter()
-    scene = compose_scene(settings.scene, settings.robot, Pose2D(0.0, 0.0, 0.0))
+    scene = compose_scene(settings.scene, settings.robot)
     model = scene.model
     data = scene.new_data()
     geometry = scene.robot.geometry

@@ -40,9 +40,11 @@ def robot_xml(
     left_axis: str = "0 1 0",
     left_joint: str = "hinge",
     left_x: float = 0.0,
+    left_y: float = 0.1,
     right_x: float = 0.0,
     left_radius: float = 0.04,
     left_zaxis: str = "0 1 0",
+    left_tyre_pos: str = "0 0 0",
     contype: int = 1,
     actuators: str = "<velocity name='m_l' joint='j_l' kv='0.5' forcerange='-0.4 0.4'/>"
     "<velocity name='m_r' joint='j_r' kv='0.5' forcerange='-0.4 0.4'/>",
@@ -57,9 +59,9 @@ def robot_xml(
   <geom name='shell' type='box' size='0.15 0.1 0.03' pos='0 0 0.07' mass='2'/>{extra_geom}
   <geom type='sphere' size='0.02' pos='0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
   <geom type='sphere' size='0.02' pos='-0.12 0 0.02' friction='0 0 0' condim='1' priority='1' mass='0.02'/>
-  <body pos='{left_x} 0.1 0.04'>
+  <body pos='{left_x} {left_y} 0.04'>
     <joint name='j_l' type='{left_joint}' axis='{left_axis}' damping='0.002'/>
-    <geom type='cylinder' size='{left_radius} 0.01' zaxis='{left_zaxis}' mass='0.2'
+    <geom type='cylinder' size='{left_radius} 0.01' zaxis='{left_zaxis}' pos='{left_tyre_pos}' mass='0.2'
           friction='1.2 0.01 0.0002'/>
   </body>
   <body pos='{right_x} -0.1 0.04'><joint name='j_r' type='hinge' axis='0 1 0' damping='0.002'/>
@@ -79,10 +81,13 @@ def small_robot(folder: Path, xml: str | None = None, **names: object) -> tuple[
     return scene, RobotSpec(file=robot, **spec)  # type: ignore[arg-type]
 
 
-def drive(scene: Path, spec: RobotSpec, command: VelocityCommand, seconds: float) -> np.ndarray:
-    """Drive the robot at ``command`` from the origin; the base's (x, y, yaw) after."""
-    composed = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
-    data = composed.new_data()
+def drive(
+    scene: Path, spec: RobotSpec, command: VelocityCommand, seconds: float, start: Pose2D | None = None
+) -> np.ndarray:
+    """Drive the robot at ``command`` from ``start`` (default: where its file puts it);
+    the base's (x, y, yaw) after."""
+    composed = compose_scene(scene, spec)
+    data = composed.new_data(start)
     for _ in range(round(seconds / composed.model.opt.timestep)):
         composed.robot.apply(data, command)
         mujoco.mj_step(composed.model, data)
@@ -91,10 +96,8 @@ def drive(scene: Path, spec: RobotSpec, command: VelocityCommand, seconds: float
 
 
 def test_builtin_robot_dimensions_come_from_the_model() -> None:
-    scene = compose_scene(
-        REPO_ROOT / "assets" / "scenes" / "apartment.xml", RobotSpec(), Pose2D(1.5, 2.0, 0.7)
-    )
-    data = scene.new_data()
+    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "apartment.xml", RobotSpec())
+    data = scene.new_data(Pose2D(1.5, 2.0, 0.7))
     geometry = scene.robot.geometry
     assert geometry.wheel_radius_m == pytest.approx(0.035)
     assert geometry.track_width_m == pytest.approx(0.23)
@@ -105,7 +108,7 @@ def test_builtin_robot_dimensions_come_from_the_model() -> None:
 
 
 def test_carrier_is_a_box_of_its_own_size() -> None:
-    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "warehouse.xml", CARRIER, Pose2D(1.0, 3.65, 0.0))
+    scene = compose_scene(REPO_ROOT / "assets" / "scenes" / "warehouse.xml", CARRIER)
     geometry = scene.robot.geometry
     assert geometry.footprint_radius_m == pytest.approx(math.hypot(0.28, 0.22))  # the chassis' corner
     assert geometry.wheel_radius_m == pytest.approx(0.075)
@@ -117,7 +120,7 @@ def test_carrier_is_a_box_of_its_own_size() -> None:
 def test_footprint_counts_collision_geoms_only(tmp_path: Path) -> None:
     visual = "<geom type='box' size='0.05 0.05 0.05' pos='0.6 0 0.1' contype='0' conaffinity='0'/>"
     scene, spec = small_robot(tmp_path, robot_xml(extra_geom=visual))
-    geometry = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0)).robot.geometry
+    geometry = compose_scene(scene, spec).robot.geometry
     assert geometry.footprint_radius_m == pytest.approx(math.hypot(0.15, 0.1))
     assert geometry.top_z_m == pytest.approx(0.1)
 
@@ -149,7 +152,7 @@ def test_a_motor_is_driven_as_the_velocity_servo_of_its_gain(tmp_path: Path) -> 
     )
     scene, velocity_spec = small_robot(tmp_path / "velocity")
     motor_scene, motor_spec = small_robot(tmp_path / "motor", robot_xml(actuators=motors), motor_kv=0.5)
-    assert compose_scene(motor_scene, motor_spec, Pose2D(0, 0, 0)).robot.drive is WheelDrive.MOTOR
+    assert compose_scene(motor_scene, motor_spec).robot.drive is WheelDrive.MOTOR
     command = VelocityCommand(0.4, 0.5)
     np.testing.assert_allclose(
         drive(motor_scene, motor_spec, command, 1.5), drive(scene, velocity_spec, command, 1.5), atol=1e-9
@@ -206,6 +209,14 @@ def test_a_motor_is_driven_as_the_velocity_servo_of_its_gain(tmp_path: Path) -> 
         ),
         (robot_xml(left_radius=0.05), {}, "robot.right_wheel", "differ in radius"),
         (robot_xml(left_zaxis="0 0 1"), {}, "robot.left_wheel", "nothing rolls"),
+        (robot_xml(left_tyre_pos="0 0 0.02"), {}, "robot.left_wheel", "nothing rolls"),  # off its hinge
+        (
+            robot_xml(left_axis="0.05 1 0"),
+            {},
+            "robot.left_wheel",
+            "hinge axis must point across",
+        ),  # 3 degrees
+        (robot_xml(base_pose="euler='90 0 0'"), {}, "robot.base", "must point up"),
         (
             robot_xml(actuators="<velocity name='m_l' joint='j_l' kv='1'/><motor name='m_r' joint='j_r'/>"),
             {"motor_kv": 1.0},
@@ -219,24 +230,70 @@ def test_each_broken_robot_is_one_line_naming_the_key(
 ) -> None:
     scene, spec = small_robot(tmp_path, xml, **names)
     with pytest.raises(SceneError, match=rf"robot\.xml: key '{key}': .*{text}") as caught:
-        compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+        compose_scene(scene, spec)
     assert "\n" not in str(caught.value)
 
 
 def test_a_robot_without_collision_geoms_is_one_line(tmp_path: Path) -> None:
     scene, spec = small_robot(tmp_path, robot_xml(contype=0))
     with pytest.raises(SceneError, match="robot.xml: the robot has no collision geom"):
-        compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
+        compose_scene(scene, spec)
 
 
 def test_the_start_pose_is_the_base_pose_whatever_the_robot_file_says(tmp_path: Path) -> None:
     """A base placed off the origin and turned in its file still starts exactly at the
     scenario's start, heading along its yaw (its height is the file's)."""
-    scene, spec = small_robot(tmp_path, robot_xml(base_pose="pos='1 0.5 0.02' euler='0 0 0.7'"))
-    composed = compose_scene(scene, spec, Pose2D(0.0, 0.0, 0.0))
-    data = composed.new_data()
-    composed.robot.place(composed.model, data, Pose2D(3.0, 2.0, math.pi / 2))
-    mujoco.mj_forward(composed.model, data)
+    scene, spec = small_robot(tmp_path, robot_xml(base_pose="pos='1 0.5 0.02' euler='0 0 40'"))
+    composed = compose_scene(scene, spec)
+    data = composed.new_data(Pose2D(3.0, 2.0, math.pi / 2))
     pose = composed.robot.pose(data)
     assert (pose.x_m, pose.y_m, pose.yaw_rad) == pytest.approx((3.0, 2.0, math.pi / 2))
     assert data.xpos[composed.robot.base_body_id, 2] == pytest.approx(0.02)
+
+
+def test_a_robot_turned_and_moved_in_its_file_drives_from_the_start_along_its_yaw(tmp_path: Path) -> None:
+    scene, spec = small_robot(tmp_path, robot_xml(base_pose="pos='0.5 -0.3 0' euler='0 0 90'"))
+    start = Pose2D(1.0, 2.0, 0.5)
+    pose = drive(scene, spec, VelocityCommand(0.3, 0.0), 2.0, start)
+    travelled_m = 0.3 * 2.0
+    expected = (1.0 + travelled_m * math.cos(0.5), 2.0 + travelled_m * math.sin(0.5))
+    assert pose[:2] == pytest.approx(expected, abs=0.06) and pose[2] == pytest.approx(0.5, abs=0.05)
+
+
+def test_the_track_is_measured_between_the_tyres(tmp_path: Path) -> None:
+    """A hinge 3 cm inboard of its tyre (the tyre set out along the axle) leaves the track
+    that of the tyres, 0.2 m, and the axle under the origin."""
+    scene, spec = small_robot(tmp_path, robot_xml(left_y=0.07, left_tyre_pos="0 0.03 0"))
+    assert compose_scene(scene, spec).robot.geometry.track_width_m == pytest.approx(0.2)
+
+
+def test_a_geared_motor_gets_motor_kv_at_its_wheel(tmp_path: Path) -> None:
+    """A motor with gear 3 and a third of the torque range drives as the gear-1 motor of
+    the same motor_kv: the gain is the wheel's, whatever the gear."""
+    plain = (
+        "<motor name='m_l' joint='j_l' ctrlrange='-0.4 0.4'/>"
+        "<motor name='m_r' joint='j_r' ctrlrange='-0.4 0.4'/>"
+    )
+    geared = (
+        "<motor name='m_l' joint='j_l' gear='3' ctrlrange='-0.13333333 0.13333333'/>"
+        "<motor name='m_r' joint='j_r' gear='3' ctrlrange='-0.13333333 0.13333333'/>"
+    )
+    scene, plain_spec = small_robot(tmp_path / "plain", robot_xml(actuators=plain), motor_kv=0.5)
+    geared_scene, geared_spec = small_robot(tmp_path / "geared", robot_xml(actuators=geared), motor_kv=0.5)
+    command = VelocityCommand(0.4, 0.8)
+    np.testing.assert_allclose(
+        drive(geared_scene, geared_spec, command, 1.5), drive(scene, plain_spec, command, 1.5), atol=1e-4
+    )
+
+
+def test_the_top_wheel_speed_is_the_control_range_over_the_gear(tmp_path: Path) -> None:
+    limited = (
+        "<velocity name='m_l' joint='j_l' kv='0.25' gear='2' ctrlrange='-10 12' forcerange='-0.4 0.4'/>"
+        "<velocity name='m_r' joint='j_r' kv='0.25' gear='2' ctrlrange='-14 14' forcerange='-0.4 0.4'/>"
+    )
+    scene, spec = small_robot(tmp_path / "limited", robot_xml(actuators=limited))
+    robot = compose_scene(scene, spec).robot
+    assert robot.max_wheel_speed_radps == pytest.approx(5.0)  # the slower way of the slower wheel
+    assert robot.max_speed_mps == pytest.approx(5.0 * 0.04)
+    free_scene, free_spec = small_robot(tmp_path / "free")
+    assert compose_scene(free_scene, free_spec).robot.max_speed_mps is None

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from robot_nav.errors import ScenarioError, SceneError
-from robot_nav.geometry import Pose2D
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import find_scenarios, load_scenario, scenario_from_dict
 from robot_nav.sim.episode import run_episode
@@ -102,7 +102,15 @@ def test_bad_mjcf_is_a_scene_error(tmp_path: Path) -> None:
     scene = tmp_path / "broken.xml"
     scene.write_text("<mujoco><worldbody><geom type='box'/></worldbody>")
     with pytest.raises(SceneError, match="broken.xml"):
-        compose_scene(scene, RobotSpec(), Pose2D(0, 0, 0))
+        compose_scene(scene, RobotSpec())
+
+
+def test_a_controller_faster_than_the_wheels_is_one_line_naming_its_key(tmp_path: Path) -> None:
+    doc = yaml.safe_load((REPO_ROOT / "scenarios" / "apartment_kitchen_to_bedroom.yaml").read_text())
+    doc["scene"] = str(REPO_ROOT / "assets" / "scenes" / "apartment.xml")
+    doc["controller"] = {"desired_linear_vel": 1.2}  # the diffbot's wheels top out at 30 rad/s: 1.05 m/s
+    with pytest.raises(ScenarioError, match=r"x\.yaml: key 'controller.desired_linear_vel': 1.2 m/s is more"):
+        run_scenario(scenario_from_dict(doc, tmp_path / "x.yaml"))
 
 
 def test_a_scene_with_nothing_to_map_names_its_file(tmp_path: Path) -> None:
@@ -132,7 +140,7 @@ def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:
         "<geom name='foil' type='box' size='0.0005 1 0.5' pos='2 0 0.5' group='3'/>"
         "<geom name='post' type='box' size='0.1 0.1 0.5' pos='-3 -3 0.5'/></worldbody></mujoco>"
     )
-    composed = compose_scene(scene, RobotSpec(), Pose2D(0.0, 0.0, 0.0))
+    composed = compose_scene(scene, RobotSpec())
     data = composed.new_data()
     geometry = composed.robot.geometry
     from robot_nav.grid.rasterize import RasterParams, rasterize_model

@@ -139,3 +139,14 @@ def test_the_room_is_written_to_a_temporary_folder_and_removed(
     [(episode, _)] = recorder.runs
     assert episode.world.settings.scene.parent.parent == tmp_path
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed() -> None:
+    """A sweep's own robot may drive faster than the warm-up room's built-in one: the
+    warm-up cuts the top speed rather than refuse the settings."""
+    from robot_nav.control import RegulatedPurePursuitParams
+
+    fast = EpisodeSettings(
+        controller=ControllerConfig(params=RegulatedPurePursuitParams(desired_linear_vel_mps=1.4))
+    )
+    warmup.warm_up_kernels([fast])
