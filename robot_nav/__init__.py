@@ -11,6 +11,8 @@ for the one-line error a video run gives (:func:`robot_nav.render.video.make_ren
 import os
 import sys
 
+from robot_nav.errors import first_line
+
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 GL_PROBLEM: str | None = os.environ.get("ROBOT_NAV_GL_PROBLEM")
@@ -25,7 +27,7 @@ def _import_mujoco() -> None:
         import mujoco
     except Exception as exc:  # a backend's libraries fail in many ways (ImportError, OSError, ...)
         backend = os.environ.get("MUJOCO_GL", "")
-        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        reason = first_line(exc)
         GL_PROBLEM = f"MUJOCO_GL={backend!r} cannot load ({type(exc).__name__}: {reason})"
         for name in [m for m in sys.modules if m.split(".")[0] in ("mujoco", "OpenGL")]:
             del sys.modules[name]

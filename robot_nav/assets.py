@@ -126,6 +126,9 @@ def builtin_path(value: str) -> Path:
     except SceneError:
         problem = f"unknown {BUILTIN_PREFIX}{relative}"
     else:
+        element = _parse(path)
+        if element is not None and element.find(".//worldbody") is not None:
+            return path  # a model of its own: never a fragment, no need to read the others
         includers = include_fragments().get("/".join(PurePosixPath(relative).parts))
         if includers is None:
             return path

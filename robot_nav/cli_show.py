@@ -28,10 +28,10 @@ def add_show_command(subparsers: argparse._SubParsersAction) -> None:
 def file_view(path: Path) -> MapView:
     """The view of a scenario, sweep or scene file. Raises ScenarioError for another kind
     of file, and the errors of loading and building its world."""
-    from robot_nav.scenario import WorldSettings, load_document, load_scenario
+    from robot_nav.scenario import WorldSettings, load_document, scenario_from_dict
     from robot_nav.sim.episode import start_episode
     from robot_nav.sim.world import build_world
-    from robot_nav.sweep.spec import load_sweep
+    from robot_nav.sweep.spec import is_sweep_document, sweep_from_dict
 
     if path.suffix == ".xml":
         if not path.is_file():
@@ -42,13 +42,13 @@ def file_view(path: Path) -> MapView:
         )
     if path.suffix not in (".yaml", ".yml"):
         raise ScenarioError(f"{path}: expected a scenario or sweep .yaml, or an MJCF scene .xml")
-    _, document = load_document(path)
-    if isinstance(document, dict) and "tasks" in document:
-        sweep = load_sweep(path)
+    source, document = load_document(path)
+    if is_sweep_document(document):
+        sweep = sweep_from_dict(document, source)
         world = build_world(sweep.world)
         note = f"sweep of {sweep.tasks.count} tasks (drawn when it runs)"
         return MapView(sweep.name, world.grid, world.known_grid, note=note)
-    scenario = load_scenario(path)
+    scenario = scenario_from_dict(document, source)
     world = build_world(scenario.world)
     episode = start_episode(world, scenario)
     route = episode.route

@@ -7,6 +7,13 @@ on stderr and exit code 2.
 from __future__ import annotations
 
 
+def first_line(exc: BaseException) -> str:
+    """The first line of an exception's message (its type's name when it has none), for
+    one-line errors that wrap another library's."""
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
+
+
 class RobotNavError(Exception):
     """Base class of every error robot_nav raises on purpose."""
 

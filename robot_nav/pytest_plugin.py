@@ -23,6 +23,7 @@ import pytest
 
 from robot_nav.errors import RobotNavError
 from robot_nav.scenario import load_document
+from robot_nav.sweep.spec import is_sweep_document
 
 OPTION = "--robot-nav"
 
@@ -58,7 +59,7 @@ class NavigationFile(pytest.File):
             _, document = load_document(self.path)
         except RobotNavError:
             document = None  # the item reports the error when it runs
-        item_type = SweepItem if isinstance(document, dict) and "tasks" in document else ScenarioItem
+        item_type = SweepItem if is_sweep_document(document) else ScenarioItem
         yield item_type.from_parent(self, name=self.path.stem)
 
 

@@ -228,6 +228,11 @@ class DocumentReader:
             raise self.fail(key, f"expected [{meaning}], got {value!r}")
         return [self.number(v, key, positive=False) for v in value]
 
+    def whole(self, value: Any, key: str, minimum: int) -> int:
+        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+            raise self.fail(key, f"expected a whole number >= {minimum}, got {value!r}")
+        return value
+
     def boolean(self, value: Any, key: str) -> bool:
         if not isinstance(value, bool):
             raise self.fail(key, f"expected true or false, got {value!r}")
@@ -359,12 +364,6 @@ def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
     return _params(reader, doc, "smoother", SmootherParams, {"enabled"})
 
 
-def _whole(reader: DocumentReader, value: Any, key: str, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise reader.fail(key, f"expected a whole number >= {minimum}, got {value!r}")
-    return value
-
-
 def _lidar(reader: DocumentReader, raw: Any) -> LidarParams:
     sensors = reader.mapping(raw, "sensors", {"lidar"})
     doc = reader.mapping(sensors.get("lidar"), "sensors.lidar", LidarParams.KEYS)
@@ -378,7 +377,7 @@ def _lidar(reader: DocumentReader, raw: Any) -> LidarParams:
                 raise reader.fail(label, f"expected the name of a site on the robot, got {value!r}")
             values[name] = value
         elif key in ("rays", "seed"):
-            values[name] = _whole(reader, value, label, 1 if key == "rays" else 0)
+            values[name] = reader.whole(value, label, 1 if key == "rays" else 0)
         else:
             values[name] = reader.number(value, label, positive=key not in ("range_min", "noise_std"))
     try:
@@ -395,7 +394,7 @@ def _navigation(reader: DocumentReader, raw: Any) -> NavigationParams:
     values: dict[str, Any] = {"mode": mode}
     for key, value in doc.items():
         if key == "max_recoveries":
-            values[NavigationParams.KEYS[key]] = _whole(reader, value, "navigation.max_recoveries", 0)
+            values[NavigationParams.KEYS[key]] = reader.whole(value, "navigation.max_recoveries", 0)
         elif key != "mode":
             values[NavigationParams.KEYS[key]] = reader.number(value, f"navigation.{key}", positive=False)
     try:
@@ -410,14 +409,14 @@ def _unmapped(reader: DocumentReader, raw: Any) -> UnmappedSettings | None:
     doc = reader.mapping(raw, "unmapped", {"count", "size", "seed"})
     if "count" not in doc:
         raise reader.fail("unmapped.count", "missing; say how many boxes to scatter")
-    count = _whole(reader, doc["count"], "unmapped.count", 0)
+    count = reader.whole(doc["count"], "unmapped.count", 0)
     size = UnmappedSettings(count).size_m
     if "size" in doc:
         low, high = reader.vector(doc["size"], "unmapped.size", 2, "smallest, largest side in metres")
         if not 0 < low <= high:
             raise reader.fail("unmapped.size", f"expected 0 < smallest <= largest, got [{low}, {high}]")
         size = (low, high)
-    seed = _whole(reader, doc["seed"], "unmapped.seed", 0) if "seed" in doc else UnmappedSettings(count).seed
+    seed = reader.whole(doc["seed"], "unmapped.seed", 0) if "seed" in doc else UnmappedSettings(count).seed
     return UnmappedSettings(count, size, seed)
 
 

@@ -129,18 +129,26 @@ def _run_reference(binary: Path, problems_file: Path) -> tuple[float, list[int]]
     return seconds, expansions
 
 
+def _timed_plans(
+    planner: Planner, grid: InflatedGrid, problems: list[MapProblem], costmap: Costmap | None = None
+) -> tuple[list[float], list[int], list[float]]:
+    """(wall seconds of plan(), expansions, path length in cells), per problem."""
+    times, expansions, lengths = [], [], []
+    for problem in problems:
+        begin = time.perf_counter()
+        result = planner.plan(grid, problem.start_cell, problem.goal_cell, costmap)
+        times.append(time.perf_counter() - begin)
+        expansions.append(result.nodes_expanded)
+        lengths.append(result.length_cells)
+    return times, expansions, lengths
+
+
 def _run_planner(
     planner: Planner, grid: InflatedGrid, problems: list[MapProblem], costmap: Costmap | None
 ) -> tuple[float, list[int]]:
     """(total wall seconds of plan(), expansions per problem) over the problems."""
-    total_s = 0.0
-    expansions = []
-    for problem in problems:
-        begin = time.perf_counter()
-        result = planner.plan(grid, problem.start_cell, problem.goal_cell, costmap)
-        total_s += time.perf_counter() - begin
-        expansions.append(result.nodes_expanded)
-    return total_s, expansions
+    times, expansions, _ = _timed_plans(planner, grid, problems, costmap)
+    return sum(times), expansions
 
 
 def _adjacent_free_pair(grid: InflatedGrid) -> tuple[tuple[int, int], tuple[int, int]]:
@@ -249,14 +257,9 @@ def _robot_nav(
 ) -> tuple[list[float], int, int]:
     planner = make_planner(config)
     planner.plan(grid, problems[0].start_cell, problems[0].goal_cell)
-    times, nodes, optimal = [], 0, 0
-    for problem in problems:
-        begin = time.perf_counter()
-        result = planner.plan(grid, problem.start_cell, problem.goal_cell)
-        times.append(time.perf_counter() - begin)
-        nodes += result.nodes_expanded
-        optimal += problem.matches_optimum(result.length_cells)
-    return times, nodes, optimal
+    times, expansions, lengths = _timed_plans(planner, grid, problems)
+    optimal = sum(problem.matches_optimum(length) for problem, length in zip(problems, lengths, strict=True))
+    return times, sum(expansions), optimal
 
 
 def _pyastar2d(grid: InflatedGrid, problems: list[MapProblem]) -> list[float]:

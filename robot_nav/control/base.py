@@ -18,6 +18,10 @@ class VelocityCommand:
     angular_radps: float
 
 
+STOP = VelocityCommand(0.0, 0.0)
+"""The command that stands still (one shared instance: commands are frozen)."""
+
+
 class Controller(Protocol):
     """A controller follows a path: ``reset`` it for an episode, give it a path with
     ``set_path`` (again whenever the path changes; its motion state is kept), then ask

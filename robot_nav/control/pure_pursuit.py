@@ -120,6 +120,20 @@ def project_onto_path(
     return int(segment), float(fraction)
 
 
+def as_polyline(path_points_m: np.ndarray) -> np.ndarray:
+    """``path_points_m`` as an (N, 2) float64 array, a one-point path doubled so that it
+    has a segment (an empty one stays empty)."""
+    points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
+    if len(points) == 1:
+        points = np.vstack([points, points])
+    return points
+
+
+def arc_lengths(points: np.ndarray) -> np.ndarray:
+    """The cumulative length of the polyline ``points`` at every vertex (0 at the first)."""
+    return np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+
+
 def advance_on_path(
     points: np.ndarray, cumulative_m: np.ndarray, segment: int, x_m: float, y_m: float, search_dist_m: float
 ) -> tuple[int, float]:
@@ -288,9 +302,7 @@ class PurePursuitController:
     def set_path(self, path_points_m: np.ndarray) -> None:
         """Follow ``path_points_m`` ((N, 2), N >= 1) from its beginning; the last command
         (the motion state) is kept."""
-        points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
-        if len(points) == 1:
-            points = np.vstack([points, points])
+        points = as_polyline(path_points_m)
         self._points = points
         self._angles = turn_angles(points)
         self._segment = 0

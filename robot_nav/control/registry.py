@@ -46,6 +46,27 @@ class ControllerConfig:
             )
 
 
+@dataclass(frozen=True)
+class TopSpeed:
+    """A controller's fastest commanded forward speed: the scenario key that sets it (under
+    ``controller``), the params field holding it, and its value."""
+
+    key: str
+    field_name: str
+    speed_mps: float
+
+
+def top_speed(config: ControllerConfig) -> TopSpeed | None:
+    """The top speed of ``config``'s controller, from its params type's ``TOP_SPEED_KEY``;
+    None for a controller whose params do not say which key it is."""
+    params = config.params
+    key = getattr(params, "TOP_SPEED_KEY", None)
+    if key is None:
+        return None
+    field_name = params.KEYS[key]
+    return TopSpeed(key, field_name, float(getattr(params, field_name)))
+
+
 _CONTROLLERS: dict[str, ControllerEntry] = {
     "regulated_pure_pursuit": ControllerEntry(RegulatedPurePursuitParams, RegulatedPurePursuitController),
     "pure_pursuit": ControllerEntry(PurePursuitParams, lambda params, costmap: PurePursuitController(params)),

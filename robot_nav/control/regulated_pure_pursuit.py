@@ -24,9 +24,11 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav.control.base import VelocityCommand
+from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.control.pure_pursuit import (
     advance_on_path,
+    arc_lengths,
+    as_polyline,
     curvature,
     lookahead_point,
     to_robot_frame,
@@ -349,15 +351,6 @@ def remaining_length(cumulative_m: np.ndarray, segment: int, fraction: float) ->
     return float(cumulative_m[-1] - at)
 
 
-@dataclass(frozen=True)
-class _Regulation:
-    """What the speed regulation needs that does not depend on the carrot: the obstacle
-    distance the cost under the robot stands for and the remaining path length."""
-
-    obstacle_m: float
-    remaining_m: float
-
-
 class RegulatedPurePursuitController:
     """Regulated pure pursuit on a costmap. See the module docstring."""
 
@@ -386,12 +379,9 @@ class RegulatedPurePursuitController:
 
     def set_path(self, path_points_m: np.ndarray) -> None:
         """Follow a new (N, 2) polyline from its beginning; the motion state is kept."""
-        points = np.asarray(path_points_m, dtype=np.float64).reshape(-1, 2)
-        if len(points) == 1:
-            points = np.vstack([points, points])
+        points = as_polyline(path_points_m)
         self._points = points
-        lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
-        self._cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        self._cumulative = arc_lengths(points)
         self._turns = turn_angles(points)
         self._segment = 0
 
@@ -427,18 +417,20 @@ class RegulatedPurePursuitController:
             params,
         )
         tries = (
-            tuple(lookahead_m * fraction for fraction in COLLISION_RETRY_LOOKAHEAD_FRACTIONS)
+            tuple(
+                lookahead_m * lookahead_fraction for lookahead_fraction in COLLISION_RETRY_LOOKAHEAD_FRACTIONS
+            )
             if params.use_collision_detection
             else (lookahead_m,)
         )
         cost_here = self._cost_under(pose) if self.costmap is not None else 0
-        regulation = _Regulation(
-            obstacle_distance_from_cost(cost_here, self.costmap) if self.costmap is not None else math.inf,
-            remaining_length(self._cumulative, segment, fraction),
+        obstacle_m = (
+            obstacle_distance_from_cost(cost_here, self.costmap) if self.costmap is not None else math.inf
         )
+        remaining_m = remaining_length(self._cumulative, segment, fraction)
         for distance_m in tries:
             command, rotating, carrot_m, error_rad = self._pursue(
-                pose, measured, dt_s, segment, fraction, distance_m, regulation
+                pose, measured, dt_s, segment, fraction, distance_m, obstacle_m, remaining_m
             )
             if not params.use_collision_detection or not self._collision_ahead(
                 pose, command, carrot_m, cost_here
@@ -452,7 +444,7 @@ class RegulatedPurePursuitController:
         self.stop_reason = COLLISION_AHEAD
         self._rotating = params.use_rotate_to_heading
         if not self._rotating:
-            return VelocityCommand(0.0, 0.0)
+            return STOP
         carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, tries[-1])
         local_x, local_y = to_robot_frame(pose, carrot)
         self._last_error_rad = math.atan2(local_y, local_x) if abs(local_x) + abs(local_y) > 1e-9 else 0.0
@@ -473,10 +465,14 @@ class RegulatedPurePursuitController:
         segment: int,
         fraction: float,
         lookahead_m: float,
-        regulation: _Regulation,
+        obstacle_m: float,
+        remaining_m: float,
     ) -> tuple[VelocityCommand, bool, float, float]:
         """The rate-limited command towards the carrot ``lookahead_m`` ahead, whether it
-        turns in place, the carrot's distance and the heading error to it."""
+        turns in place, the carrot's distance and the heading error to it.
+        ``obstacle_m`` and ``remaining_m`` are what the speed regulation needs that does
+        not depend on the carrot: the obstacle distance the cost under the robot stands
+        for and the remaining path length."""
         params = self.params
         carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
         local_x, local_y = to_robot_frame(pose, carrot)
@@ -488,7 +484,7 @@ class RegulatedPurePursuitController:
             linear, angular = 0.0, rotation_speed(heading_error, params)
         else:
             kappa = curvature(local_x, local_y)
-            linear = regulated_linear_speed(kappa, regulation.obstacle_m, regulation.remaining_m, params)
+            linear = regulated_linear_speed(kappa, obstacle_m, remaining_m, params)
             angular = linear * kappa
             if abs(angular) > params.max_angular_vel_radps:
                 scale = params.max_angular_vel_radps / abs(angular)

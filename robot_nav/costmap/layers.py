@@ -207,12 +207,11 @@ def _reinflate(  # type: ignore[no-untyped-def]
     """Recompute the combined layers for every cell within ``radius_cells`` of the box of
     rows [row_lo, row_hi] and columns [col_lo, col_hi]."""
     rows, cols = marked.shape
-    far = np.iinfo(np.int32).max
     r0, r1 = max(0, row_lo - radius_cells), min(rows - 1, row_hi + radius_cells)
     c0, c1 = max(0, col_lo - radius_cells), min(cols - 1, col_hi + radius_cells)
     for row in range(r0, r1 + 1):
         for col in range(c0, c1 + 1):
-            mark_d2[row, col] = far
+            mark_d2[row, col] = _FAR
     for row in range(max(0, r0 - radius_cells), min(rows - 1, r1 + radius_cells) + 1):
         for col in range(max(0, c0 - radius_cells), min(cols - 1, c1 + radius_cells) + 1):
             if not marked[row, col]:
@@ -236,7 +235,7 @@ def _reinflate(  # type: ignore[no-untyped-def]
             cost[row, col] = static_cost[row, col]
             classes[row, col] = static_class
             distance_m[row, col] = static_distance_m[row, col]
-            if d2 == far:
+            if d2 == _FAR:
                 continue
             if cost_table[d2] > cost[row, col]:
                 cost[row, col] = cost_table[d2]
@@ -296,7 +295,6 @@ class LiveCostmap:
         """Forget every mark: back to the static layer (a new episode)."""
         if self.marked.any():
             self.marked[:] = False
-            self._mark_d2[:] = _FAR
             self._classes[:] = self.static_grid.classes
             self._cost[:] = self.static_costmap.cost
             self._distance_m[:] = self.static_grid.clearance_m

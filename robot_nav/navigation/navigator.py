@@ -18,8 +18,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robot_nav.control.base import Controller, VelocityCommand
-from robot_nav.control.pure_pursuit import advance_on_path
+from robot_nav.control.base import STOP, Controller, VelocityCommand
+from robot_nav.control.pure_pursuit import advance_on_path, arc_lengths, as_polyline
 from robot_nav.costmap.inflation import INSCRIBED
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, StartOccupied
@@ -31,6 +31,7 @@ from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.recovery import Recovery, start_recovery
 from robot_nav.outcomes import Outcome
 from robot_nav.planning.metrics import sample_polyline
+from robot_nav.planning.postprocess import Path
 from robot_nav.sensors.lidar import Lidar, LidarScan
 
 Cell = tuple[int, int]
@@ -90,9 +91,7 @@ class NavigationEnd:
 
 def plan_record(time_s: float, reason: str, path: GlobalPath) -> PlanRecord:
     """The record of a plan that found a path."""
-    length_m = (
-        float(np.linalg.norm(np.diff(path.path_m, axis=0), axis=1).sum()) if len(path.path_m) > 1 else 0.0
-    )
+    length_m = Path(path.path_m).length_m
     return PlanRecord(time_s, reason, True, path.route.plan.nodes_expanded, path.planning_time_s, length_m)
 
 
@@ -181,45 +180,39 @@ class Navigator:
             self._recovery = None
             self._anchor = (time_s, pose.x_m, pose.y_m)
             if not self._replan(time_s, pose, "recovery"):
-                return self._recover(time_s, pose, NO_PATH) or self._stop()
+                return self._recover(time_s, pose, NO_PATH) or STOP
         elif self.costmap.version != self._checked_version:
             self._checked_version = self.costmap.version
             if self._blocked() and not self._replan(time_s, pose, "blocked"):
-                return self._recover(time_s, pose, NO_PATH) or self._stop()
+                return self._recover(time_s, pose, NO_PATH) or STOP
         if (
             self._recovery is None
             and self.costmap.version != self._planned_version
             and time_s + 1e-9 >= self._last_plan_s + 1.0 / self.params.replan_rate_hz
             and not self._replan(time_s, pose, "periodic")
         ):
-            return self._recover(time_s, pose, NO_PATH) or self._stop()
+            return self._recover(time_s, pose, NO_PATH) or STOP
         if self._no_progress(time_s, pose):
             step = self._recover(time_s, pose, NO_PROGRESS)
             if step is not None:
                 return step
         return self.controller.command(pose, measured, dt_s)
 
-    @staticmethod
-    def _stop() -> VelocityCommand:
-        return VelocityCommand(0.0, 0.0)
-
     def _follow(self, time_s: float, path_m: np.ndarray) -> None:
         self.path_m = path_m
         self.controller.set_path(path_m)
         self._last_plan_s = time_s
         self._segment = 0
-        points = np.asarray(path_m, dtype=np.float64).reshape(-1, 2)
-        if len(points) < 2:
-            points = np.vstack([points, points]) if len(points) else np.zeros((2, 2))
+        points = as_polyline(path_m)
+        if not len(points):
+            points = np.zeros((2, 2))
         self._path_points = points
         self._along_m = 0.0
-        self._path_arc_m = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+        self._path_arc_m = arc_lengths(points)
         if self.costmap is None:
             return  # static mode checks nothing along the path
         self._samples = sample_polyline(points, self.costmap.grid.spec.resolution_m / 2.0)
-        self._sample_arc_m = np.concatenate(
-            [[0.0], np.cumsum(np.linalg.norm(np.diff(self._samples, axis=0), axis=1))]
-        )
+        self._sample_arc_m = arc_lengths(self._samples)
 
     def _replan(self, time_s: float, pose: Pose2D, reason: str) -> bool:
         """Plan from the robot to the goal on the live costmap; follow the new path when
@@ -300,4 +293,4 @@ class Navigator:
         )
         self.recoveries.append(RecoveryRecord(time_s, self._recovery.name, trigger, pose.x_m, pose.y_m))
         step = self._recovery.command(time_s, pose, len(self.scans))
-        return step if step is not None else VelocityCommand(0.0, 0.0)
+        return step if step is not None else STOP

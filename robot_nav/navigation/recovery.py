@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from typing import Protocol
 
-from robot_nav.control.base import VelocityCommand
+from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.costmap.inflation import INSCRIBED, NO_INFORMATION
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.geometry import Pose2D
@@ -19,8 +19,6 @@ from robot_nav.navigation.params import NavigationParams
 
 BEHAVIOURS = ("clear", "wait", "spin", "backup")
 """The recovery behaviours, in the order they take turns."""
-
-_STOP = VelocityCommand(0.0, 0.0)
 
 
 class Recovery(Protocol):
@@ -48,7 +46,7 @@ class ClearAround:
         self._scanning = scanning
 
     def command(self, time_s: float, pose: Pose2D, scans_taken: int) -> VelocityCommand | None:
-        return _STOP if self._scanning and scans_taken <= self._scans_at_start else None
+        return STOP if self._scanning and scans_taken <= self._scans_at_start else None
 
 
 class Wait:
@@ -60,7 +58,7 @@ class Wait:
         self._until_s = time_s + duration_s
 
     def command(self, time_s: float, pose: Pose2D, scans_taken: int) -> VelocityCommand | None:
-        return _STOP if time_s + 1e-9 < self._until_s else None
+        return STOP if time_s + 1e-9 < self._until_s else None
 
 
 class Spin:

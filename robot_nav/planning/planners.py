@@ -20,7 +20,7 @@ times") are filled only when the planner's ``count_expansions`` is True; otherwi
 Workspaces: a planner keeps its search buffers between queries (see
 :class:`SearchWorkspace`), so a replanning loop allocates nothing but each result. The
 traversable mask is cached for the grid last planned on, recognised by identity: the
-same :class:`InflatedGrid` object with the same ``classes`` array. Grids are values
+same :class:`InflatedGrid` object (frozen, so with the same ``classes`` array). Grids are values
 (``inflate`` builds a new one for new cells); after writing into ``grid.classes`` in
 place, call :meth:`bind` before planning again. A planner is not safe to share between
 threads.
@@ -79,6 +79,13 @@ def _check_count_expansions(count_expansions: bool) -> None:
         raise ParameterError(f"count_expansions must be True or False, got {count_expansions!r}")
 
 
+def _check_search_params(neighbours: int, cost_weight: float, count_expansions: bool) -> None:
+    """The checks every planner's params share."""
+    _check_neighbours(neighbours)
+    _check_cost_weight(cost_weight)
+    _check_count_expansions(count_expansions)
+
+
 def _penalty_of_costs(costs: np.ndarray, cost_weight: float) -> np.ndarray:
     """``cost_weight * cost / 252`` of an array of costmap values, as float64."""
     return cost_weight * (costs.astype(np.float64) / MAX_NON_OBSTACLE)
@@ -120,9 +127,7 @@ class DijkstraParams:
     count_expansions: bool = False
 
     def __post_init__(self) -> None:
-        _check_neighbours(self.neighbours)
-        _check_cost_weight(self.cost_weight)
-        _check_count_expansions(self.count_expansions)
+        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
 
 
 @dataclass(frozen=True)
@@ -137,9 +142,7 @@ class AStarParams:
     count_expansions: bool = False
 
     def __post_init__(self) -> None:
-        _check_neighbours(self.neighbours)
-        _check_cost_weight(self.cost_weight)
-        _check_count_expansions(self.count_expansions)
+        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
 
 
 @dataclass(frozen=True)
@@ -155,9 +158,7 @@ class BidirectionalAStarParams:
     count_expansions: bool = False
 
     def __post_init__(self) -> None:
-        _check_neighbours(self.neighbours)
-        _check_cost_weight(self.cost_weight)
-        _check_count_expansions(self.count_expansions)
+        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
 
 
 @dataclass(frozen=True)
@@ -179,9 +180,7 @@ class ImprovedAStarParams:
     count_expansions: bool = False
 
     def __post_init__(self) -> None:
-        _check_neighbours(self.neighbours)
-        _check_cost_weight(self.cost_weight)
-        _check_count_expansions(self.count_expansions)
+        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
         if not self.increment_limit >= 0.0:
             raise ParameterError(f"increment_limit must be >= 0 (or inf), got {self.increment_limit}")
 
@@ -244,7 +243,6 @@ class SearchWorkspace:
         if heap_capacity is not None and heap_capacity < 1:
             raise ParameterError(f"heap_capacity must be at least 1, got {heap_capacity}")
         self.grid: InflatedGrid | None = None
-        self._classes: np.ndarray | None = None
         self.passable = np.zeros(0, dtype=np.bool_)
         self.best_g = np.zeros(0)
         self.mark = np.zeros(0, dtype=np.int32)
@@ -258,8 +256,9 @@ class SearchWorkspace:
 
     def bound_to(self, grid: InflatedGrid) -> SearchWorkspace:
         """This workspace, bound to ``grid``: rebound (see :meth:`bind`) unless it is
-        the grid object last bound with the same ``classes`` array."""
-        if grid is not self.grid or grid.classes is not self._classes:
+        the grid object last bound (grids are frozen, so it has the same ``classes``
+        array)."""
+        if grid is not self.grid:
             self.bind(grid)
         return self
 
@@ -279,7 +278,6 @@ class SearchWorkspace:
             self._resize_heaps(cells)
         kernels.pad_mask(np.ascontiguousarray(grid.traversable).reshape(-1), rows, cols, self.passable)
         self.grid = grid
-        self._classes = grid.classes
 
     def next_generation(self) -> int:
         """Start a query: the generation its per-cell state is stamped with (every

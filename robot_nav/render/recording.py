@@ -173,7 +173,16 @@ class VideoRecorder:
         )
         self._files = ClipFiles(self.out_dir, episode.scenario.name, params.fps, params.quality)
 
-    def _view(self, episode: Episode, camera: mujoco.MjvCamera, state: RunState) -> np.ndarray:
+    def _view(
+        self,
+        episode: Episode,
+        camera: mujoco.MjvCamera,
+        state: RunState,
+        trail_m: np.ndarray,
+        marked_m: np.ndarray,
+    ) -> np.ndarray:
+        """One camera's picture with the overlays (``trail_m``: the trail so far;
+        ``marked_m``: the centres of the cells the live costmap marks)."""
         assert self._renderer is not None
         self._renderer.update_scene(episode.data, camera, self._option)
         overlay = self._overlay
@@ -184,15 +193,21 @@ class VideoRecorder:
             episode.scene.model,
             episode.data,
             overlay,
-            np.array(self._trail).reshape(-1, 2),
+            trail_m,
             [(c.x_m, c.y_m) for c in state.collisions],
         )
         live = episode.world.live_costmap
-        marked = (
+        draw_sensing(self._renderer.scene, state.scan, marked_m, live.grid.spec.resolution_m)
+        return self._renderer.render()
+
+    def _drawn_points(self, episode: Episode) -> tuple[np.ndarray, np.ndarray]:
+        """The trail so far and the centres of the cells the live costmap marks, (n, 2)
+        each: worked out once per frame, whatever the number of cameras."""
+        live = episode.world.live_costmap
+        marked_m = (
             live.grid.spec.cells_to_world(np.argwhere(live.marked)) if live.marked_cells else np.zeros((0, 2))
         )
-        draw_sensing(self._renderer.scene, state.scan, marked, live.grid.spec.resolution_m)
-        return self._renderer.render()
+        return np.array(self._trail).reshape(-1, 2), marked_m
 
     def _frame(self, episode: Episode, state: RunState, outcome: str | None) -> np.ndarray:
         data = episode.data
@@ -202,7 +217,8 @@ class VideoRecorder:
             cameras.append(overview_camera(self._extent, self._view_width / self.params.height))
         if self.params.camera in ("follow", "both"):
             cameras.append(follow_camera(pose.x_m, pose.y_m, pose.yaw_rad))
-        views = [self._view(episode, camera, state) for camera in cameras]
+        trail_m, marked_m = self._drawn_points(episode)
+        views = [self._view(episode, camera, state, trail_m, marked_m) for camera in cameras]
         frame = np.concatenate(views, axis=1) if len(views) > 1 else views[0]
         lines = [
             f"{episode.scenario.name}",
@@ -263,7 +279,9 @@ class VideoRecorder:
 
     def _write_still(self, episode: Episode, state: RunState) -> None:
         aspect = self._view_width / self.params.height
-        still = self._view(episode, overview_camera(self._extent, aspect), state)
+        still = self._view(
+            episode, overview_camera(self._extent, aspect), state, *self._drawn_points(episode)
+        )
         lines = [episode.scenario.name, f"outcome: {state.outcome}   t = {episode.data.time:.2f} s"]
         assert self._files is not None
         self._files.write_still(caption(still, lines))

@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 import mujoco
 
 import robot_nav
-from robot_nav.errors import RenderError
+from robot_nav.errors import RenderError, first_line
 
 if TYPE_CHECKING:
     from robot_nav.render.recording import ProgressCallback, VideoRecorder
@@ -64,7 +64,7 @@ def make_renderer(model: mujoco.MjModel, width: int, height: int) -> mujoco.Rend
         return mujoco.Renderer(model, height, width)
     except Exception as exc:
         backend = os.environ.get("MUJOCO_GL", "")
-        reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        reason = first_line(exc)
         raise RenderError(
             f"cannot start off-screen rendering with MUJOCO_GL={backend!r} ({reason}); {_what_works()}"
         ) from None

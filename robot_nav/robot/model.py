@@ -77,7 +77,6 @@ class Robot:
     """The robot's parts in one compiled model, its dimensions at the composed pose, and
     the reads and writes of its state. Made by :func:`bind_robot`."""
 
-    spec: RobotSpec
     path: Path
     base_body_id: int
     body_ids: frozenset[int]
@@ -85,8 +84,6 @@ class Robot:
     """Every geom on the robot's bodies (visual ones included)."""
     collision_geom_ids: tuple[int, ...]
     """The robot's geoms that take part in collisions (non-zero contype or conaffinity)."""
-    left_joint_id: int
-    right_joint_id: int
     left_ctrl_index: int
     right_ctrl_index: int
     left_ctrl_per_radps: float
@@ -329,14 +326,11 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
     wheels = _Wheels(model, data, binder, base, joints, colliding)
     (left, _), (right, _) = actuators["left"], actuators["right"]
     return Robot(
-        spec=spec,
         path=path,
         base_body_id=base,
         body_ids=frozenset(bodies.tolist()),
         geom_ids=tuple(on_robot.tolist()),
         collision_geom_ids=tuple(colliding.tolist()),
-        left_joint_id=joints["left"],
-        right_joint_id=joints["right"],
         left_ctrl_index=int(model.actuator_ctrladr[left]),
         right_ctrl_index=int(model.actuator_ctrladr[right]),
         left_ctrl_per_radps=wheels.forward_sign["left"] * float(model.actuator_gear[left, 0]),

@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from robot_nav.control.base import VelocityCommand
-from robot_nav.control.registry import make_controller
+from robot_nav.control.registry import make_controller, top_speed
 from robot_nav.errors import (
     GoalOccupied,
     NoPathFound,
@@ -133,18 +133,16 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
 def _check_top_speed(scenario: Scenario, world: World) -> None:
     """Raises ScenarioError when the controller's top speed is more than the robot's
     wheels can give on their control range (it would be clipped without a word)."""
-    params = scenario.episode.controller.params
-    key = getattr(params, "TOP_SPEED_KEY", None)
+    wanted = top_speed(scenario.episode.controller)
     top_speed_mps, robot = world.robot.max_speed_mps, world.robot
-    if key is None or top_speed_mps is None:
+    if wanted is None or top_speed_mps is None:
         return
-    wanted_mps = float(getattr(params, params.KEYS[key]))
-    if wanted_mps > top_speed_mps + 1e-9:
+    if wanted.speed_mps > top_speed_mps + 1e-9:
         raise ScenarioError(
-            f"{scenario.source}: key 'controller.{key}': {wanted_mps:g} m/s is more than the robot's wheels "
-            f"can give ({top_speed_mps:.3f} m/s: {robot.max_wheel_speed_radps:g} rad/s on wheels of "
-            f"{robot.geometry.wheel_radius_m:g} m, from the actuators' ctrlrange in {robot.path.name}); "
-            "lower it or widen the ctrlrange"
+            f"{scenario.source}: key 'controller.{wanted.key}': {wanted.speed_mps:g} m/s is more "
+            f"than the robot's wheels can give ({top_speed_mps:.3f} m/s: "
+            f"{robot.max_wheel_speed_radps:g} rad/s on wheels of {robot.geometry.wheel_radius_m:g} m, "
+            f"from the actuators' ctrlrange in {robot.path.name}); lower it or widen the ctrlrange"
         )
 
 
@@ -345,14 +343,13 @@ class _Driver:
         first = GlobalPath(episode.route, episode.path_m, episode.planning_time_s)
         self.navigator.start(float(episode.data.time), pose, first)
         self.state.path_m = self.navigator.path_m
-        self._log()
+        self._log(pose)
         if self.observers:
             self._notify()
         if self.goal.reached(episode.data):
             self.arrival_time_s = float(episode.data.time)
             return Outcome.REACHED
         steps = 0
-        pose = _pose(episode)
         while steps < self.max_steps:
             command = self._command(pose)
             if isinstance(command, NavigationEnd):

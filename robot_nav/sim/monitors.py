@@ -110,6 +110,8 @@ class CollisionMonitor:
             return []
         new = [pair for pair in touching if pair not in self._active]
         self._active = set(touching)
+        if not new:
+            return []
         events = []
         model = self._model
         x_m, y_m = self._position_xy(data)

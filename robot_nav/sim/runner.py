@@ -9,21 +9,16 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.scenario import Scenario
 from robot_nav.sim.episode import Episode, StepObserver, run_episode, start_episode
 from robot_nav.sim.result import RunResult
-from robot_nav.sim.world import build_world
+from robot_nav.sim.world import build_world_of
 
 
 def prepare_run(scenario: Scenario) -> Episode:
     """Build the scenario's world and start its episode (reset and plan), ready for
     :func:`~robot_nav.sim.episode.run_episode`. Raises as :func:`run_scenario`."""
-    try:
-        world = build_world(scenario.world)
-    except ParameterError as exc:
-        raise ScenarioError(f"{scenario.source or scenario.name}: {exc}") from None
-    return start_episode(world, scenario)
+    return start_episode(build_world_of(scenario.world, scenario.source or scenario.name), scenario)
 
 
 def run_scenario(scenario: Scenario, observers: Sequence[StepObserver] = ()) -> RunResult:

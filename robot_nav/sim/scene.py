@@ -14,7 +14,7 @@ from pathlib import Path
 import mujoco
 
 from robot_nav.assets import asset_path
-from robot_nav.errors import SceneError
+from robot_nav.errors import SceneError, first_line
 from robot_nav.geometry import Pose2D
 from robot_nav.robot.model import Robot, bind_robot, missing_part
 from robot_nav.robot.spec import RobotSpec
@@ -29,7 +29,6 @@ class ComposedScene:
     """A compiled scene with the robot."""
 
     model: mujoco.MjModel
-    scene_path: Path
     robot: Robot
 
     def new_data(self, start: Pose2D | None = None) -> mujoco.MjData:
@@ -48,7 +47,7 @@ def _load_spec(path: Path, role: str) -> mujoco.MjSpec:
     try:
         return mujoco.MjSpec.from_file(str(path))
     except Exception as exc:  # MuJoCo raises ValueError with the parser's message
-        message = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        message = first_line(exc)
         raise SceneError(f"{path}: invalid MJCF {role}: {message}") from None
 
 
@@ -88,4 +87,4 @@ def compose_scene(
         model = scene.compile()
     except Exception as exc:
         raise SceneError(f"{scene_path}: cannot compile scene with robot {robot_path.name}: {exc}") from None
-    return ComposedScene(model, scene_path, bind_robot(model, robot, robot_path, ROBOT_PREFIX))
+    return ComposedScene(model, bind_robot(model, robot, robot_path, ROBOT_PREFIX))

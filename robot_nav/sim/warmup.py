@@ -18,7 +18,7 @@ from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 
-from robot_nav.control.registry import ControllerConfig
+from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import NoPathFound
 from robot_nav.geometry import Pose2D
 from robot_nav.planning.registry import PlannerConfig, make_planner
@@ -89,13 +89,11 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
 def _within_speed(world: World, controller: ControllerConfig) -> ControllerConfig:
     """``controller`` with its top speed cut to what the warm-up robot's wheels can give
     (a sweep's own robot may be faster; the kernels compiled are the same)."""
-    key = getattr(controller.params, "TOP_SPEED_KEY", None)
-    limit_mps = world.robot.max_speed_mps
-    if key is None or limit_mps is None:
+    wanted, limit_mps = top_speed(controller), world.robot.max_speed_mps
+    if wanted is None or limit_mps is None:
         return controller
-    field_name = controller.params.KEYS[key]
-    top_speed_mps = min(float(getattr(controller.params, field_name)), limit_mps)
-    return replace(controller, params=replace(controller.params, **{field_name: top_speed_mps}))
+    speed_mps = min(wanted.speed_mps, limit_mps)
+    return replace(controller, params=replace(controller.params, **{wanted.field_name: speed_mps}))
 
 
 def warm_up_scenario(world: World, settings: EpisodeSettings) -> Scenario:

@@ -16,7 +16,7 @@ import mujoco
 
 from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap
-from robot_nav.errors import ParameterError, SceneError
+from robot_nav.errors import ParameterError, ScenarioError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
@@ -49,7 +49,6 @@ class World:
     settings: WorldSettings
     scene: ComposedScene
     data: mujoco.MjData
-    robot: Robot
     grid: InflatedGrid
     known_grid: InflatedGrid
     boxes: tuple[UnmappedBox, ...]
@@ -61,6 +60,11 @@ class World:
     live_costmap: LiveCostmap
     lidar: Lidar | None
     _planners: dict[PlannerConfig, Planner] = field(default_factory=dict, repr=False)
+
+    @property
+    def robot(self) -> Robot:
+        """The scene's robot."""
+        return self.scene.robot
 
     @property
     def tick_s(self) -> float:
@@ -139,7 +143,6 @@ def build_world(settings: WorldSettings) -> World:
         settings=settings,
         scene=scene,
         data=data,
-        robot=scene.robot,
         grid=grid,
         known_grid=clutter.known_grid,
         boxes=clutter.boxes,
@@ -151,6 +154,16 @@ def build_world(settings: WorldSettings) -> World:
         live_costmap=LiveCostmap(grid, costmap, settings.costmap.obstacle_layer),
         lidar=_lidar(scene, settings),
     )
+
+
+def build_world_of(settings: WorldSettings, source: object) -> World:
+    """:func:`build_world` for the file ``source`` (a path or a name) that asked for it:
+    a bad parameter is a ScenarioError naming that file. Raises as :func:`build_world`
+    otherwise."""
+    try:
+        return build_world(settings)
+    except ParameterError as exc:
+        raise ScenarioError(f"{source}: {exc}") from None
 
 
 def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:

@@ -16,10 +16,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from robot_nav.errors import ParameterError, ScenarioError
+from robot_nav.errors import ScenarioError
 from robot_nav.render.video import VideoSpec
 from robot_nav.sim.scene import robot_file
-from robot_nav.sim.world import World, build_world
+from robot_nav.sim.world import World, build_world_of
 from robot_nav.sweep.backends import Backend
 from robot_nav.sweep.metrics import sweep_stats
 from robot_nav.sweep.report import outcomes_figure, summary_table, trajectories_figure
@@ -172,10 +172,7 @@ def run_sweep(
     """
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
-    try:
-        world = build_world(sweep.world)
-    except ParameterError as exc:
-        raise ScenarioError(f"{sweep.source or sweep.name}: {exc}") from None
+    world = build_world_of(sweep.world, sweep.source or sweep.name)
     tasks = sample_tasks(sweep, world)
     results_path = folder / RESULTS_FILE
     config = sweep.fingerprint()
@@ -192,17 +189,19 @@ def run_sweep(
         if task.index not in finished
     ]
     reached = sum(row["outcome"] == "reached" for i, row in finished.items() if i < len(tasks))
+    done = sum(i < len(tasks) for i in finished)
     if progress is not None:
-        progress(sum(i < len(tasks) for i in finished), len(tasks), reached)
+        progress(done, len(tasks), reached)
     begin = time.perf_counter()
     with results_path.open("a") as handle:
         for row in backend.run(requests, world):
             handle.write(json.dumps(row) + "\n")
             handle.flush()
+            done += row["task"] not in finished and row["task"] < len(tasks)
             finished[row["task"]] = row
             reached += row["outcome"] == "reached"
             if progress is not None:
-                progress(sum(i < len(tasks) for i in finished), len(tasks), reached)
+                progress(done, len(tasks), reached)
     wall_time_s = time.perf_counter() - begin
     _write_sorted(results_path, [finished[i] for i in sorted(finished)])
     rows = [finished[i] for i in sorted(finished) if i < len(tasks)]

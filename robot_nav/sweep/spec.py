@@ -126,10 +126,9 @@ class Sweep:
         )
 
 
-def _whole_number(reader: DocumentReader, value: Any, key: str, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise reader.fail(key, f"expected a whole number >= {minimum}, got {value!r}")
-    return value
+def is_sweep_document(doc: Any) -> bool:
+    """Whether a parsed YAML document is a sweep (it has ``tasks``) rather than a scenario."""
+    return isinstance(doc, dict) and "tasks" in doc
 
 
 def _tasks(reader: DocumentReader, raw: Any) -> TaskParams:
@@ -138,8 +137,8 @@ def _tasks(reader: DocumentReader, raw: Any) -> TaskParams:
     doc = reader.mapping(raw, "tasks", _TASK_KEYS)
     defaults = TaskParams()
     return TaskParams(
-        count=_whole_number(reader, doc["count"], "tasks.count", 1) if "count" in doc else defaults.count,
-        seed=_whole_number(reader, doc["seed"], "tasks.seed", 0) if "seed" in doc else defaults.seed,
+        count=reader.whole(doc["count"], "tasks.count", 1) if "count" in doc else defaults.count,
+        seed=reader.whole(doc["seed"], "tasks.seed", 0) if "seed" in doc else defaults.seed,
         min_distance_m=reader.number(doc["min_distance"], "tasks.min_distance", positive=False)
         if "min_distance" in doc
         else defaults.min_distance_m,
@@ -160,7 +159,7 @@ def _expect(reader: DocumentReader, raw: Any) -> SweepExpect | None:
             raise reader.fail("expect.min_success", f"a fraction in [0, 1], got {min_success}")
     max_collisions = None
     if "max_collisions" in doc:
-        max_collisions = _whole_number(reader, doc["max_collisions"], "expect.max_collisions", 0)
+        max_collisions = reader.whole(doc["max_collisions"], "expect.max_collisions", 0)
     return SweepExpect(min_success, max_collisions)
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from robot_nav.errors import NoPathFound
 from robot_nav.outcomes import Outcome
-from robot_nav.planning.registry import PlannerConfig, make_planner
+from robot_nav.planning.registry import PlannerConfig
 from robot_nav.render.video import VideoSpec
 from robot_nav.scenario import WorldSettings
 from robot_nav.sim.episode import StepObserver, run_episode, start_episode
@@ -78,7 +78,7 @@ def shortest_path_m(world: World, task: Task) -> float | None:
     start = world.cell_of(task.start.x_m, task.start.y_m)
     goal = world.cell_of(*task.goal_xy_m)
     try:
-        return make_planner(YARDSTICK_PLANNER).plan(world.known_grid, start, goal).length_m
+        return world.planner(YARDSTICK_PLANNER).plan(world.known_grid, start, goal).length_m
     except NoPathFound:
         return None
 
