@@ -22,7 +22,7 @@ from robot_nav.grid.rasterize import UNMAPPED_GROUP
 from robot_nav.render.encoding import ClipFiles
 from robot_nav.render.offscreen import make_renderer
 from robot_nav.render.overlays import Overlay, caption, draw_overlay, draw_people_trails, draw_sensing
-from robot_nav.render.video import VideoParams
+from robot_nav.render.video_params import VideoParams
 
 if TYPE_CHECKING:
     from robot_nav.sim.episode import RunState
