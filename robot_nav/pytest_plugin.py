@@ -19,11 +19,14 @@ from __future__ import annotations
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pytest
 
 from robot_nav.errors import RobotNavError
+
+if TYPE_CHECKING:
+    from robot_nav.records import RunRecord
 
 OPTION = "--robot-nav"
 
@@ -86,24 +89,31 @@ class ScenarioItem(_NavigationItem):
         from robot_nav.scenario import load_scenario
         from robot_nav.sim.runner import run_scenario
 
-        result = run_scenario(load_scenario(self.path))
-        if result.passed:
-            return
-        arrival = f"{result.arrival_time_s:.2f} s" if result.arrival_time_s is not None else "none"
-        lines = [
-            f"{self.path}: outcome {result.outcome}, expected {result.expected}; "
-            f"arrival {arrival}, sim time {result.sim_time_s:.2f} s",
-        ]
-        lines += [
-            f"  collision at {event.time_s:.3f} s: {event.robot_geom} with {event.other_geom} "
-            f"at ({event.x_m:.2f}, {event.y_m:.2f}) m"
-            for event in result.collisions
-        ]
-        if result.error is not None:
-            lines.append(f"  error: {result.error}")
-        if result.navigation.end_reason is not None:
-            lines.append(f"  navigator: {result.navigation.end_reason}")
-        raise NavigationFailure("\n".join(lines))
+        record = run_scenario(load_scenario(self.path)).record()
+        if not record.passed:
+            raise NavigationFailure(failure_message(self.path, record))
+
+
+def failure_message(path: Path, record: RunRecord) -> str:
+    """Why the run of scenario file ``path`` missed its ``expect``, read from its record
+    (as its result file holds it): the outcome, the expectation, the arrival and sim
+    times, each collision, the error and why the navigator ended the run."""
+    arrival = f"{record.arrival_time_s:.2f} s" if record.arrival_time_s is not None else "none"
+    lines = [
+        f"{path}: outcome {record.outcome}, expected {record.expected}; "
+        f"arrival {arrival}, sim time {record.sim_time_s:.2f} s",
+    ]
+    for event in record.collisions:
+        x_m, y_m = event["position"]
+        lines.append(
+            f"  collision at {event['time_s']:.3f} s: {event['robot_geom']} with {event['other_geom']} "
+            f"at ({x_m:.2f}, {y_m:.2f}) m"
+        )
+    if record.error is not None:
+        lines.append(f"  error: {record.error}")
+    if record.navigation.get("end_reason") is not None:
+        lines.append(f"  navigator: {record.navigation['end_reason']}")
+    return "\n".join(lines)
 
 
 def _expectation(expect: Any) -> str:

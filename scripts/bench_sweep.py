@@ -122,8 +122,8 @@ def main() -> int:
             seconds, rows = timed_sweep(sweep, 1, root / f"serial{repeat}")
             serial_s.append(seconds)
             pair_s.append(timed_sweep(sweep, 2, root / f"pair{repeat}")[0])
-            episode_s = sum(row["wall_time_s"] for row in rows)
-            bare_ratio.append(episode_s / bare_step_s(sweep, sum(row["sim_time_s"] for row in rows)))
+            episode_s = sum(row.wall_time_s for row in rows)
+            bare_ratio.append(episode_s / bare_step_s(sweep, sum(row.sim_time_s for row in rows)))
             print(
                 f"repeat {repeat + 1}: run {batch_s[-1]:.1f} s, sweep x1 {serial_s[-1]:.1f} s, "
                 f"sweep x2 {pair_s[-1]:.1f} s, episode / bare mj_step {bare_ratio[-1]:.2f}",

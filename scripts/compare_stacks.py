@@ -117,10 +117,10 @@ def main() -> int:
             lines.append(_row(comparison, first, reference))
             notes.append(_arrival_note(sweep.name, comparison))
             for row in reference.rows:
-                if row["outcome"] != "reached":
+                if not row.reached:
                     notes.append(
-                        f"  - not reached: task {row['task']} ({row['outcome']}), start {row['start']}, "
-                        f"goal {row['goal']}, stops {row.get('controller_stops')}"
+                        f"  - not reached: task {row.task} ({row.outcome}), start {list(row.start)}, "
+                        f"goal {list(row.goal)}, stops {list(row.controller_stops)}"
                     )
             print(lines[-1], flush=True)
     body = "\n".join([*lines, "", *notes])

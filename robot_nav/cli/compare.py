@@ -36,6 +36,7 @@ def add_compare_command(subparsers: argparse._SubParsersAction) -> None:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     """Compare, print the paired table, write the files and choose the exit code."""
+    from robot_nav.report.maps import MAP_FILE
     from robot_nav.sweep.compare import (
         compare_outputs,
         comparison_table,
@@ -46,8 +47,14 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     output_a = load_sweep_output(args.a, "A")
     comparison = compare_outputs(output_a, load_sweep_output(args.b, "B"), args.alpha)
-    written = write_comparison(comparison, args.out, sweep_map(output_a))
+    saved_map = sweep_map(output_a)
+    written = write_comparison(comparison, args.out, saved_map)
     print(f"{comparison.sweep}: B ({args.b}) against A ({args.a}), {comparison.tasks} tasks")
+    if saved_map is None:
+        print(
+            f"A ({args.a}) has no {MAP_FILE} (many worlds, or a sweep run before sweeps saved their map): "
+            "compare.png draws the changed tasks on plain axes"
+        )
     print(comparison_table(comparison))
     changed = comparison.changed_tasks
     if changed:

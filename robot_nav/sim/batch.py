@@ -3,13 +3,13 @@ the others."""
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from robot_nav.errors import RobotNavError, ScenarioError
+from robot_nav.records import write_json
 from robot_nav.scenario import find_scenarios, load_scenario
 from robot_nav.settings import stack_description
 from robot_nav.sim.episode import StepObserver, run_episode
@@ -43,7 +43,7 @@ class BatchEntry:
                 "passed": False,
                 "error": self.invalid,
             }
-        r = self.result
+        r = self.result.record()
         return {
             "file": str(self.file),
             "scenario": r.scenario,
@@ -106,5 +106,5 @@ def run_batch(
         "overrides": list(overrides),
         "results": [e.to_dict() for e in entries],
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    write_json(out / "summary.json", summary)
     return entries

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -11,24 +10,22 @@ import numpy as np
 
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.navigator import PlanRecord, RecoveryRecord
+from robot_nav.records import WALL_CLOCK_FIELDS, RunRecord, without_wall_clock, write_json
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.monitors import CollisionEvent
 
+__all__ = [
+    "TRAJECTORY_COLUMNS",
+    "WALL_CLOCK_FIELDS",
+    "ControllerStop",
+    "NavigationSummary",
+    "PlanSummary",
+    "RunResult",
+    "scans_arrays",
+    "without_wall_clock",
+]
+
 TRAJECTORY_COLUMNS = ("time_s", "x_m", "y_m", "yaw_rad", "v_mps", "omega_radps")
-WALL_CLOCK_FIELDS = (
-    "wall_time_s",
-    "rasterize_wall_time_s",
-    "plan.search_wall_time_s",
-    "navigation.plans[].planning_wall_time_s",
-)
-"""The fields of a result file and of a sweep row that measure wall time (``[]``: in every
-item of a list), each named ``..._wall_time_s`` or ``wall_time_s``; everything else in a
-result or a row is deterministic. Each is measured with
-:func:`~robot_nav.kernel_clock.work_clock`, so loading or compiling numba kernels is left
-out: ``wall_time_s`` is the episode from its reset (after the world build and the first
-plan) to its end; ``rasterize_wall_time_s`` the scene's rasterisation;
-``plan.search_wall_time_s`` the first plan's search; ``planning_wall_time_s`` a plan's
-search, post-processing and smoothing."""
 
 
 @dataclass(frozen=True)
@@ -141,48 +138,46 @@ class RunResult:
         """True when the outcome is the one the scenario expects."""
         return self.outcome == self.expected
 
+    def record(self) -> RunRecord:
+        """The run as its result file holds it (:class:`~robot_nav.records.RunRecord`)."""
+        return RunRecord(
+            scenario=self.scenario,
+            outcome=self.outcome,
+            expected=self.expected,
+            arrival_time_s=self.arrival_time_s,
+            sim_time_s=self.sim_time_s,
+            wall_time_s=self.wall_time_s,
+            collisions=tuple(c.to_dict() for c in self.collisions),
+            plan=self.plan.to_dict() if self.plan is not None else None,
+            distance_travelled_m=self.distance_travelled_m,
+            min_clearance_m=self.min_clearance_m,
+            final_pose=(self.final_pose.x_m, self.final_pose.y_m, self.final_pose.yaw_rad),
+            error=self.error,
+            scene=self.scene,
+            robot=self.robot,
+            start=(self.start.x_m, self.start.y_m, self.start.yaw_rad),
+            goal=(self.goal_xy_m[0], self.goal_xy_m[1]),
+            footprint_radius_m=self.footprint_radius_m,
+            inflation_radius_m=self.inflation_radius_m,
+            rasterize_wall_time_s=self.rasterize_wall_time_s,
+            path_m=tuple(tuple(point) for point in self.path_m.tolist()),
+            controller_stops=tuple(stop.to_dict() for stop in self.controller_stops),
+            navigation=self.navigation.to_dict(),
+            scans=len(self.scans),
+            overrides=tuple(self.overrides),
+            people=self.people,
+        )
+
     def to_dict(self) -> dict[str, object]:
-        """The result file's content."""
-        return {
-            "scenario": self.scenario,
-            "outcome": self.outcome,
-            "expected": self.expected,
-            "passed": self.passed,
-            "arrival_time_s": self.arrival_time_s,
-            "sim_time_s": self.sim_time_s,
-            "wall_time_s": self.wall_time_s,
-            "collisions": [c.to_dict() for c in self.collisions],
-            "plan": self.plan.to_dict() if self.plan is not None else None,
-            "distance_travelled_m": self.distance_travelled_m,
-            "min_clearance_m": self.min_clearance_m,
-            "final_pose": {
-                "x_m": self.final_pose.x_m,
-                "y_m": self.final_pose.y_m,
-                "yaw_rad": self.final_pose.yaw_rad,
-            },
-            "error": self.error,
-            "scene": self.scene,
-            "robot": self.robot,
-            "start": [self.start.x_m, self.start.y_m, self.start.yaw_rad],
-            "goal": list(self.goal_xy_m),
-            "footprint_radius_m": self.footprint_radius_m,
-            "inflation_radius_m": self.inflation_radius_m,
-            "rasterize_wall_time_s": self.rasterize_wall_time_s,
-            "path_m": self.path_m.tolist(),
-            "controller_stops": [stop.to_dict() for stop in self.controller_stops],
-            "navigation": self.navigation.to_dict(),
-            "scans": len(self.scans),
-            "overrides": list(self.overrides),
-            **({"people": self.people} if self.people is not None else {}),
-        }
+        """The result file's content (:meth:`~robot_nav.records.RunRecord.to_dict`)."""
+        return self.record().to_dict()
 
     def write(self, folder: str | Path) -> tuple[Path, Path]:
         """Write ``<scenario>.json`` and ``<scenario>.trajectory.csv`` into ``folder``, and
         ``<scenario>.scans.npz`` when the run took scans (see :func:`scans_arrays`)."""
         folder = Path(folder)
         folder.mkdir(parents=True, exist_ok=True)
-        json_path = folder / f"{self.scenario}.json"
-        json_path.write_text(json.dumps(self.to_dict(), indent=2) + "\n")
+        json_path = write_json(folder / f"{self.scenario}.json", self.to_dict())
         csv_path = folder / f"{self.scenario}.trajectory.csv"
         with csv_path.open("w", newline="") as handle:
             writer = csv.writer(handle)
@@ -203,26 +198,3 @@ def scans_arrays(scans: tuple[LidarScan, ...]) -> dict[str, np.ndarray]:
         "angles_rad": np.array([scan.angles_rad for scan in scans]),
         "ranges_m": np.array([scan.ranges_m for scan in scans]),
     }
-
-
-def without_wall_clock(result: dict[str, object]) -> dict[str, object]:
-    """A result dict with the wall-clock fields removed, for comparing runs."""
-    copy = json.loads(json.dumps(result))
-    for dotted in WALL_CLOCK_FIELDS:
-        _drop(copy, dotted.split("."))
-    return copy
-
-
-def _drop(holder: object, keys: list[str]) -> None:
-    """Remove the field at ``keys`` (a ``[]`` suffix descends into every list item)."""
-    if not isinstance(holder, dict) or not keys:
-        return
-    key, rest = keys[0], keys[1:]
-    if not rest:
-        holder.pop(key, None)
-        return
-    if key.endswith("[]"):
-        for item in holder.get(key[:-2]) or []:
-            _drop(item, rest)
-    else:
-        _drop(holder.get(key), rest)

@@ -23,6 +23,7 @@ from types import TracebackType
 from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
+from robot_nav.records import SweepRow
 from robot_nav.sim.world import World
 from robot_nav.sweep import BACKENDS
 from robot_nav.sweep.worker import TaskRequest, TaskRunner, run_in_worker
@@ -34,7 +35,7 @@ class Backend(Protocol):
     name: str
     workers: int
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` in completion order. ``world`` (already built for these
         requests' sweep) may be used by a backend that runs in this process."""
         ...
@@ -206,7 +207,7 @@ class LocalBackend(_Closing):
             )
         return self._pool
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` as they finish. Raises RobotNavError (one line saying what
         to do) when a worker process dies, as every worker of a script without an
         ``if __name__ == "__main__":`` guard does."""
@@ -273,7 +274,7 @@ class RayBackend(_Closing):
     def start(self) -> None:
         """Nothing: Ray starts its workers as tasks arrive."""
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` as they finish."""
         ray = self._ray
         pending = [self._remote.remote(request) for request in requests]

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from robot_nav.records import SweepRow, sweep_rows
 from robot_nav.sweep.metrics import wilson_interval
 
 HARDER_WHEN_HIGHER = {
@@ -31,34 +32,36 @@ WORST_WORLDS = 6
 """How many of the worst worlds a summary lists."""
 
 
-def _reached(row: Mapping[str, Any]) -> bool:
-    return row.get("outcome") == "reached"
+Rows = Sequence[SweepRow | Mapping[str, Any]]
+"""A sweep's rows: records, or results.jsonl lines' objects."""
 
 
-def _group_stats(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+def _group_stats(rows: Sequence[SweepRow]) -> dict[str, Any]:
     """Tasks, success with its Wilson interval, mean SPL and mean BARN score of rows."""
-    reached = sum(_reached(row) for row in rows)
-    scores = [row["barn_score"] for row in rows if row.get("barn_score") is not None]
+    reached = sum(row.reached for row in rows)
+    scores = [row.barn_score for row in rows if row.barn_score is not None]
     return {
         "tasks": len(rows),
         "success_rate": reached / len(rows) if rows else 0.0,
         "success_ci95": list(wilson_interval(reached, len(rows))),
-        "spl_mean": float(np.mean([row["spl"] for row in rows])) if rows else 0.0,
+        "spl_mean": float(np.mean([row.spl for row in rows])) if rows else 0.0,
         "barn_score_mean": float(np.mean(scores)) if scores else None,
     }
 
 
-def difficulty_scores(rows: Sequence[Mapping[str, Any]]) -> np.ndarray:
+def difficulty_scores(rows: Rows) -> np.ndarray:
     """Each row's difficulty (see the module docstring), in [0, 1]; NaN for a row without
     difficulty metrics."""
+    rows = sweep_rows(rows)
     scores = np.full(len(rows), np.nan)
-    known = [i for i, row in enumerate(rows) if isinstance(row.get("difficulty"), dict)]
+    known = [i for i, row in enumerate(rows) if isinstance(row.difficulty, dict)]
     if not known:
         return scores
     ranks = []
     for metric, harder_high in HARDER_WHEN_HIGHER.items():
         values = np.array(
-            [rows[i]["difficulty"].get(metric) for i in known], dtype=float
+            [rows[i].difficulty.get(metric) for i in known],
+            dtype=float,  # type: ignore[union-attr]
         )  # None (an infinite distance) becomes NaN: the easiest
         values = np.where(np.isnan(values), -np.inf if harder_high else np.inf, values)
         order = values if harder_high else -values
@@ -67,8 +70,9 @@ def difficulty_scores(rows: Sequence[Mapping[str, Any]]) -> np.ndarray:
     return scores
 
 
-def by_difficulty(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any] | None:
+def by_difficulty(rows: Rows) -> dict[str, Any] | None:
     """Success, SPL and BARN score per difficulty tercile (None without difficulty)."""
+    rows = sweep_rows(rows)
     scores = difficulty_scores(rows)
     known = np.flatnonzero(~np.isnan(scores))
     if len(known) < len(TERCILES):
@@ -78,12 +82,12 @@ def by_difficulty(rows: Sequence[Mapping[str, Any]]) -> dict[str, Any] | None:
     return {name: _group_stats([rows[i] for i in part]) for name, part in zip(TERCILES, thirds, strict=True)}
 
 
-def by_world(rows: Sequence[Mapping[str, Any]], worlds: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+def by_world(rows: Rows, worlds: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
     """Each world's description (``worlds``, from the sweep's world list) with the
     statistics of its rows."""
-    grouped: dict[int, list[Mapping[str, Any]]] = {}
-    for row in rows:
-        grouped.setdefault(int(row.get("world", 0)), []).append(row)
+    grouped: dict[int, list[SweepRow]] = {}
+    for row in sweep_rows(rows):
+        grouped.setdefault(int(row.world or 0), []).append(row)
     return [{**world, **_group_stats(grouped.get(int(world["world"]), []))} for world in worlds]
 
 
@@ -95,6 +99,6 @@ def worst_worlds(per_world: Sequence[Mapping[str, Any]], count: int = WORST_WORL
     return [int(world["world"]) for world in ranked[:count]]
 
 
-def barn_score_mean(rows: Sequence[Mapping[str, Any]]) -> float | None:
+def barn_score_mean(rows: Rows) -> float | None:
     """The mean BARN score of the rows that have one (None when none has)."""
-    return _group_stats(rows)["barn_score_mean"]
+    return _group_stats(sweep_rows(rows))["barn_score_mean"]

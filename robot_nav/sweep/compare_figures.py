@@ -2,26 +2,23 @@
 stacks reached, B against A, beside the map with the tasks that changed outcome.
 
 Drawn through matplotlib's object API (``Figure`` and ``savefig``), never pyplot, like
-:mod:`robot_nav.sweep.report`.
+every figure (:mod:`robot_nav.report.colours`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.outcomes import Outcome
-from robot_nav.sweep.report import DPI, OUTCOME_COLOURS, map_image
-
-if TYPE_CHECKING:
-    from robot_nav.sweep.compare import ChangedTask, PairedComparison
+from robot_nav.report.colours import OTHER_OUTCOME_COLOUR, OUTCOME_COLOURS, CellMap, map_image, save_figure
+from robot_nav.sweep.compare_markdown import difference_text
+from robot_nav.sweep.compare_stats import ChangedTask, PairedComparison
 
 PANEL_HEIGHT_IN = 4.6
 """The height of both panels in inches."""
@@ -32,15 +29,13 @@ SCATTER_COLOUR = "#1f77b4"
 
 def transition_style(outcome_a: str, outcome_b: str) -> tuple[str, str]:
     """``(colour, line style)`` of a changed task on the map: the colour of B's outcome
-    (:data:`~robot_nav.sweep.report.OUTCOME_COLOURS`), solid where A reached the goal (B
+    (:data:`~robot_nav.report.colours.OUTCOME_COLOURS`), solid where A reached the goal (B
     lost the task), dashed where A did not."""
-    colour = OUTCOME_COLOURS.get(outcome_b, "#7f7f7f")
+    colour = OUTCOME_COLOURS.get(outcome_b, OTHER_OUTCOME_COLOUR)
     return colour, "-" if outcome_a == Outcome.REACHED else "--"
 
 
 def _arrivals_panel(ax: Axes, comparison: PairedComparison) -> None:
-    from robot_nav.sweep.compare import difference_text
-
     arrivals = comparison.difference("arrival_time_s")
     ax.set_xlabel("A arrival time [s]")
     ax.set_ylabel("B arrival time [s]")
@@ -76,7 +71,7 @@ def _task_points(changed: Sequence[ChangedTask]) -> np.ndarray:
     return np.asarray(points, dtype=np.float64).reshape(-1, 2)
 
 
-def _map_panel(ax: Axes, comparison: PairedComparison, grid: InflatedGrid | None) -> None:
+def _map_panel(ax: Axes, comparison: PairedComparison, grid: CellMap | None) -> None:
     changed = comparison.changed_tasks
     if grid is not None:
         spec = grid.spec
@@ -151,7 +146,7 @@ def _map_panel(ax: Axes, comparison: PairedComparison, grid: InflatedGrid | None
     )
 
 
-def _map_width_in(comparison: PairedComparison, grid: InflatedGrid | None) -> float:
+def _map_width_in(comparison: PairedComparison, grid: CellMap | None) -> float:
     if grid is not None:
         aspect = grid.spec.height_m / grid.spec.width_m
     elif comparison.changed_tasks:
@@ -163,7 +158,7 @@ def _map_width_in(comparison: PairedComparison, grid: InflatedGrid | None) -> fl
 
 
 def comparison_figure(
-    comparison: PairedComparison, path: str | Path, grid: InflatedGrid | None = None, title: str = ""
+    comparison: PairedComparison, path: str | Path, grid: CellMap | None = None, title: str = ""
 ) -> Path:
     """Write compare.png to ``path``: on the left the arrival times of the tasks both
     stacks reached (A on x, B on y, the line y = x: points below it are tasks B drove
@@ -188,7 +183,4 @@ def comparison_figure(
         f"{100 * c.success_b:.1f} %, McNemar p = {c.mcnemar_p:.3g}",
         fontsize=11,
     )
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=DPI, format="png")
-    return out
+    return save_figure(fig, path)

@@ -15,6 +15,7 @@ import numpy as np
 
 from robot_nav.errors import ParameterError
 from robot_nav.outcomes import Outcome
+from robot_nav.records import SweepRow, sweep_rows
 
 OUTCOMES: tuple[str, ...] = tuple(outcome.value for outcome in Outcome)
 """Every outcome a sweep task can end with, in the order tables and figures list them."""
@@ -125,26 +126,25 @@ class SweepStats:
         }
 
 
-def _field(row: Mapping[str, Any], index: int, key: str) -> Any:
-    try:
-        return row[key]
-    except KeyError:
-        raise ParameterError(f"sweep row {index} has no '{key}'") from None
+STATS_KEYS = ("outcome", "collisions", "spl", "min_clearance_m", "arrival_time_s", "path_ratio")
+"""The row keys :func:`sweep_stats` reads (the last two of reached tasks only)."""
 
 
-def _outcome(row: Mapping[str, Any], index: int) -> str:
-    outcome = _field(row, index, "outcome")
-    if outcome not in OUTCOMES:
+def checked_outcome(row: SweepRow, index: int) -> str:
+    """The outcome of ``row`` (row ``index`` of a sweep). Raises ParameterError for one
+    that is not one of :data:`OUTCOMES`."""
+    if row.outcome not in OUTCOMES:
         raise ParameterError(
-            f"sweep row {index} has outcome {outcome!r}; expected one of {', '.join(OUTCOMES)}"
+            f"sweep row {index} has outcome {row.outcome!r}; expected one of {', '.join(OUTCOMES)}"
         )
-    return outcome
+    return row.outcome
 
 
-def sweep_stats(rows: Sequence[Mapping[str, Any]]) -> SweepStats:
-    """The :class:`SweepStats` of a sweep's task rows (one mapping per finished task, as
-    the sweep runner writes them; only ``outcome``, ``collisions``, ``spl``,
-    ``arrival_time_s``, ``path_ratio`` and ``min_clearance_m`` are read).
+def sweep_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> SweepStats:
+    """The :class:`SweepStats` of a sweep's task rows (one per finished task, a
+    :class:`~robot_nav.records.SweepRow` or a results.jsonl line's object; only
+    ``outcome``, ``collisions``, ``spl``, ``arrival_time_s``, ``path_ratio`` and
+    ``min_clearance_m`` are read).
 
     An empty sequence is allowed: 0 tasks, rates 0.0, interval (0.0, 1.0), None for the
     times, the ratio and the clearance. Percentiles use numpy's default (linear) method.
@@ -158,22 +158,21 @@ def sweep_stats(rows: Sequence[Mapping[str, Any]]) -> SweepStats:
     arrivals_s: list[float] = []
     path_ratios: list[float] = []
     clearances_m: list[float] = []
-    for index, row in enumerate(rows):
-        outcome = _outcome(row, index)
+    for index, row in enumerate(sweep_rows(rows)):
+        row.require(index, STATS_KEYS[:1])
+        outcome = checked_outcome(row, index)
+        row.require(index, STATS_KEYS[1:4] if outcome != "reached" else STATS_KEYS[1:])
         outcomes[outcome] += 1
-        if len(_field(row, index, "collisions") or ()) > 0:
+        if len(row.collisions or ()) > 0:
             collided += 1
-        spl_values.append(float(_field(row, index, "spl")))
-        clearance_m = _field(row, index, "min_clearance_m")
-        if clearance_m is not None:
-            clearances_m.append(float(clearance_m))
+        spl_values.append(float(row.spl))  # type: ignore[arg-type]
+        if row.min_clearance_m is not None:
+            clearances_m.append(float(row.min_clearance_m))
         if outcome == "reached":
-            arrival_s = _field(row, index, "arrival_time_s")
-            if arrival_s is not None:
-                arrivals_s.append(float(arrival_s))
-            ratio = _field(row, index, "path_ratio")
-            if ratio is not None:
-                path_ratios.append(float(ratio))
+            if row.arrival_time_s is not None:
+                arrivals_s.append(float(row.arrival_time_s))
+            if row.path_ratio is not None:
+                path_ratios.append(float(row.path_ratio))
 
     tasks = len(spl_values)
     reached = outcomes["reached"]

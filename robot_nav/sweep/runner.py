@@ -3,36 +3,44 @@ then the summary and the figures.
 
 Output folder: ``results.jsonl`` (one row per task, appended as tasks finish and sorted
 by task at the end), ``summary.json``, ``summary.md``, ``trajectories.png`` and
-``outcomes.png``; videos, when asked for, in ``videos/``.
+``outcomes.png``; the map the figures draw on, ``map.npz`` (over many worlds one per world
+in ``maps/``, :mod:`robot_nav.report.maps`); videos, when asked for, in ``videos/``.
 """
 
 from __future__ import annotations
 
 import json
-import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from robot_nav.errors import ParameterError, RobotNavError, ScenarioError
 from robot_nav.people import SocialMetrics, summarize_social
+from robot_nav.records import SweepRow, sweep_rows, without_wall_clock
 from robot_nav.render.video import VideoSpec
 from robot_nav.settings import stack_description
-from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.scene import robot_file
-from robot_nav.sim.world import World, build_world_of
 from robot_nav.sweep.backends import Backend
-from robot_nav.sweep.breakdown import WORST_WORLDS, barn_score_mean, by_difficulty, by_world, worst_worlds
+from robot_nav.sweep.breakdown import barn_score_mean, by_difficulty, by_world, worst_worlds
 from robot_nav.sweep.metrics import sweep_stats
-from robot_nav.sweep.report import outcomes_figure, summary_table, trajectories_figure, worlds_figure
+from robot_nav.sweep.output import SUMMARY_FILE, save_world_map, write_reports
 from robot_nav.sweep.settings import Sweep, Task
 from robot_nav.sweep.worker import TaskRequest, registered_plugins
 from robot_nav.sweep.worlds import SweepWorld, WorldProgress, prepare_worlds
 
 RESULTS_FILE = "results.jsonl"
-SUMMARY_FILE = "summary.json"
+
+__all__ = [
+    "RESULTS_FILE",
+    "SUMMARY_FILE",
+    "SweepRun",
+    "read_finished",
+    "run_sweep",
+    "summarise",
+    "write_reports",
+]
 
 Progress = Callable[[int, int, int], None]
 """Called after every finished task with (tasks done, tasks in all, tasks reached)."""
@@ -44,7 +52,7 @@ class SweepRun:
 
     sweep: Sweep
     folder: Path
-    rows: list[dict[str, Any]]
+    rows: list[SweepRow]
     summary: dict[str, Any]
 
     @property
@@ -53,9 +61,9 @@ class SweepRun:
         return bool(self.summary["expect_met"])
 
 
-def _same_task(row: dict[str, Any], task: Task) -> bool:
-    start = [task.start.x_m, task.start.y_m, task.start.yaw_rad]
-    return row.get("start") == start and row.get("goal") == list(task.goal_xy_m)
+def _same_task(row: SweepRow, task: Task) -> bool:
+    start = (task.start.x_m, task.start.y_m, task.start.yaw_rad)
+    return row.start == start and row.goal == tuple(task.goal_xy_m)
 
 
 _ROW_KEYS = ("task", "start", "goal", "outcome", "config", "spl", "collisions")
@@ -67,7 +75,7 @@ RESUME_HINT = "remove the folder or drop --resume"
 
 def read_finished(
     path: Path, tasks: Sequence[Task], config: str, hint: str = RESUME_HINT
-) -> dict[int, dict[str, Any]]:
+) -> dict[int, SweepRow]:
     """The rows already in a results file, by task, for ``--resume`` or a rerun of some
     tasks (tasks beyond this sweep's count included: they are kept in the file, not
     counted).
@@ -79,7 +87,7 @@ def read_finished(
     """
     if not path.is_file():
         return {}
-    rows: dict[int, dict[str, Any]] = {}
+    rows: dict[int, SweepRow] = {}
     lines = path.read_text().splitlines()
     for number, line in enumerate(lines, start=1):
         if not line.strip():
@@ -93,7 +101,8 @@ def read_finished(
         index = row.get("task") if isinstance(row, dict) else None
         if not isinstance(index, int) or index < 0 or any(key not in row for key in _ROW_KEYS):
             raise ScenarioError(f"{path}: line {number} is not a sweep row; {hint}")
-        if row["config"] != config:
+        row = SweepRow.from_dict(row)
+        if row.config != config:
             raise ScenarioError(
                 f"{path}: task {index} ran with other settings (the sweep file changed); {hint}"
             )
@@ -105,17 +114,17 @@ def read_finished(
     return rows
 
 
-def _write_sorted(path: Path, rows: Sequence[dict[str, Any]]) -> None:
+def _write_sorted(path: Path, rows: Sequence[SweepRow]) -> None:
     partial = path.with_suffix(".jsonl.partial")
-    partial.write_text("".join(json.dumps(row) + "\n" for row in rows))
+    partial.write_text("".join(row.to_json() + "\n" for row in rows))
     partial.replace(path)
 
 
-def navigation_stats(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
+def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> dict[str, Any]:
     """Replanning figures of a sweep's rows: the mean replans per task, the recoveries in
     all and the tasks that needed one (``replans_mean`` None for rows without
     navigation records)."""
-    navigations = [row["navigation"] for row in rows if isinstance(row.get("navigation"), dict)]
+    navigations = [row.navigation for row in sweep_rows(rows) if isinstance(row.navigation, dict)]
     if not navigations:
         return {"replans_mean": None, "recoveries": 0, "tasks_with_recoveries": 0}
     return {
@@ -127,7 +136,7 @@ def navigation_stats(rows: Sequence[dict[str, Any]]) -> dict[str, Any]:
 
 def summarise(
     sweep: Sweep,
-    rows: Sequence[dict[str, Any]],
+    rows: Sequence[SweepRow],
     backend: Backend,
     wall_time_s: float,
     episodes_run: int,
@@ -141,7 +150,7 @@ def summarise(
         "barn_score_mean": barn_score_mean(rows),
         "by_difficulty": by_difficulty(rows),
     }
-    social = [SocialMetrics.from_dict(row["people"]) for row in rows if isinstance(row.get("people"), dict)]
+    social = [SocialMetrics.from_dict(row.people) for row in rows if isinstance(row.people, dict)]
     if social:
         breakdown["people"] = summarize_social(social).to_dict()
     if sweep.worlds is not None:
@@ -223,7 +232,11 @@ def run_sweep(
     """
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
-    worlds, world = prepare_worlds(sweep, folder, world_progress)
+    worlds, world = prepare_worlds(
+        sweep, folder, world_progress, lambda index, built: save_world_map(folder, built, index)
+    )
+    if world is not None:
+        save_world_map(folder, world)
     tasks = [task for prepared in worlds for task in prepared.tasks]
     chosen = selected_tasks(only, len(tasks))
     results_path = folder / RESULTS_FILE
@@ -253,18 +266,18 @@ def run_sweep(
         for task in prepared.tasks
         if task.index in wanted and task.index not in skipped
     ]
-    reached = sum(finished[i]["outcome"] == "reached" for i in skipped)
+    reached = sum(finished[i].reached for i in skipped)
     done = len(skipped)
     if progress is not None:
         progress(done, len(wanted), reached)
     begin = time.perf_counter()
     with results_path.open("a") as handle:
         for row in backend.run(requests, world):
-            handle.write(json.dumps(row) + "\n")
+            handle.write(row.to_json() + "\n")
             handle.flush()
             done += 1
-            finished[row["task"]] = row
-            reached += row["outcome"] == "reached"
+            finished[_task_of(row)] = row
+            reached += row.reached
             if progress is not None:
                 progress(done, len(wanted), reached)
     wall_time_s = time.perf_counter() - begin
@@ -278,61 +291,29 @@ def run_sweep(
             for prepared in worlds
             for task in prepared.tasks
             if task.index in wanted
-            and finished[task.index]["outcome"] != "reached"
+            and not finished[task.index].reached
             and task.index not in recorded
             and (task.index in ran or not (videos / f"{sweep.task_name(task.index)}.mp4").is_file())
         ]
         for row in backend.run(failed, world):
-            _check_rerun(finished[row["task"]], row)
+            _check_rerun(finished[_task_of(row)], row)
     rows = [finished[i] for i in sorted(finished) if i < len(tasks)]
     summary = summarise(sweep, rows, backend, wall_time_s, len(requests), worlds)
-    write_reports(sweep, world, rows, summary, folder, worlds)
+    write_reports(sweep.name, rows, summary, folder, len(worlds) if sweep.worlds is not None else 0)
     return SweepRun(sweep, folder, rows, summary)
 
 
-def _check_rerun(first: dict[str, Any], again: dict[str, Any]) -> None:
+def _task_of(row: SweepRow) -> int:
+    if row.task is None:
+        raise RobotNavError("a backend returned a row without its task number; please report this")
+    return row.task
+
+
+def _check_rerun(first: SweepRow, again: SweepRow) -> None:
     """Raises RobotNavError when a task run again came out other than the first time
     (wall-clock fields aside)."""
     if without_wall_clock(first) != without_wall_clock(again):
         raise RobotNavError(
-            f"task {first['task']} ran differently when it ran again to record its video; "
+            f"task {first.task} ran differently when it ran again to record its video; "
             "a sweep's runs must be deterministic: please report this with the sweep file"
         )
-
-
-def write_reports(
-    sweep: Sweep,
-    world: World | None,
-    rows: Sequence[dict[str, Any]],
-    summary: dict[str, Any],
-    folder: Path,
-    worlds: Sequence[SweepWorld] = (),
-) -> None:
-    """Write summary.json, summary.md, trajectories.png and outcomes.png (over many
-    worlds, trajectories.png shows the worst worlds, each built again for its map)."""
-    (folder / SUMMARY_FILE).write_text(json.dumps(_finite(summary), indent=2) + "\n")
-    (folder / "summary.md").write_text(f"# Sweep {sweep.name}\n\n{summary_table(sweep.name, summary)}\n")
-    figure = folder / "trajectories.png"
-    if world is not None:
-        trajectories_figure(world.grid, rows, figure, f"{sweep.name}: trajectories", world.known_grid)
-    elif worlds:
-        shown = summary.get("worst_worlds") or [prepared.index for prepared in worlds[:WORST_WORLDS]]
-        panels = []
-        for index in shown:
-            built = build_world_of(worlds[index].settings, sweep.source or sweep.name)
-            tasks = [row for row in rows if row.get("world") == index]
-            panels.append((f"world {index}", built.grid, built.known_grid, tasks))
-        title = "the worst worlds" if summary.get("worst_worlds") else "the first worlds (every task reached)"
-        worlds_figure(panels, figure, title=f"{sweep.name}: {title}")
-    outcomes_figure(rows, folder / "outcomes.png", title=f"{sweep.name}: outcomes")
-
-
-def _finite(value: Any) -> Any:
-    """``value`` with non-finite floats as None (JSON has no infinity)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {key: _finite(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(item) for item in value]
-    return value

@@ -21,6 +21,8 @@ from robot_nav.metrics.difficulty import ObstacleField, barn_score, path_difficu
 from robot_nav.outcomes import Outcome
 from robot_nav.planning.registry import PlannerConfig, planner_registry
 from robot_nav.planning.result import PlanResult
+from robot_nav.records import SweepRow
+from robot_nav.records import task_row as record_row
 from robot_nav.render.video import VideoSpec
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.episode import StepObserver, run_episode
@@ -111,7 +113,7 @@ class TaskRunner:
         """The world for ``settings``, built on first use. Raises SceneError."""
         return self._entry(settings)[0]
 
-    def run(self, request: TaskRequest) -> dict[str, Any]:
+    def run(self, request: TaskRequest) -> SweepRow:
         """Run one task and return its result row. Raises ScenarioError for a task
         whose start or goal is not free (sampled tasks always are)."""
         install_plugins(request.plugins)
@@ -125,8 +127,7 @@ class TaskRunner:
         result = run_episode(plan, observers)
         shortest = yardstick_plan(world, task)
         row = task_row(sweep, task, result, shortest.length_m if shortest is not None else None)
-        row.update(task_difficulty(world, field, sweep, result, shortest, request.floor_plan))
-        return row
+        return row.with_keys(**task_difficulty(world, field, sweep, result, shortest, request.floor_plan))
 
 
 def yardstick_plan(world: World, task: Task) -> PlanResult | None:
@@ -197,49 +198,38 @@ def decimated_xy(trajectory: np.ndarray, spacing_s: float = TRAJECTORY_SPACING_S
     return np.round(trajectory[keep, 1:3], 3).tolist()
 
 
-def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | None) -> dict[str, Any]:
-    """The results.jsonl row of a finished task."""
-    reached = result.outcome == Outcome.REACHED
-    travelled_m = result.distance_travelled_m
-    plan = result.plan
-    row = {
-        "task": task.index,
-        "seed": sweep.tasks.seed,
-        "config": sweep.fingerprint(),
-        "scenario": result.scenario,
-        "start": [task.start.x_m, task.start.y_m, task.start.yaw_rad],
+def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | None) -> SweepRow:
+    """The results.jsonl row of a finished task, before its difficulty keys
+    (:func:`task_difficulty`): the run's record (:func:`robot_nav.records.task_row`)
+    with the task's keys, then ``world`` (over many worlds) and ``people`` (with people)."""
+    record = result.record()
+    reached = record.outcome == Outcome.REACHED
+    spl_value = spl(reached, shortest_m, record.distance_travelled_m) if shortest_m is not None else 0.0
+    row = record_row(
+        record,
+        task.index,
+        sweep.tasks.seed,
+        sweep.fingerprint(),
+        decimated_xy(result.trajectory),
+        shortest_m,
+        spl_value,
+    )
+    extra: dict[str, Any] = {
+        "start": [task.start.x_m, task.start.y_m, task.start.yaw_rad],  # the task's, as drawn
         "goal": list(task.goal_xy_m),
-        "outcome": result.outcome,
-        "arrival_time_s": result.arrival_time_s,
-        "sim_time_s": result.sim_time_s,
-        "wall_time_s": result.wall_time_s,
-        "collisions": [event.to_dict() for event in result.collisions],
-        "distance_travelled_m": travelled_m,
-        "shortest_path_m": shortest_m,
-        "spl": spl(reached, shortest_m, travelled_m) if shortest_m is not None else 0.0,
-        "path_ratio": travelled_m / shortest_m if reached and shortest_m else None,
-        "min_clearance_m": result.min_clearance_m,
-        "plan": None
-        if plan is None
-        else {"nodes": plan.nodes, "search_wall_time_s": plan.search_wall_time_s, "length_m": plan.length_m},
-        "error": result.error,
-        "controller_stops": [stop.to_dict() for stop in result.controller_stops],
-        "navigation": result.navigation.to_dict(),
-        "final_pose": [result.final_pose.x_m, result.final_pose.y_m, result.final_pose.yaw_rad],
-        "trajectory_xy": decimated_xy(result.trajectory),
     }
     if sweep.worlds is not None:
-        row["world"] = task.world
-    if result.people is not None:
-        row["people"] = result.people
-    return row
+        extra["world"] = task.world
+    if record.people is not None:
+        extra["people"] = record.people
+    return row.with_keys(**extra)
 
 
 _PROCESS_RUNNER: TaskRunner | None = None
 """This process's runner when it is a pool or Ray worker: its worlds outlive one task."""
 
 
-def run_in_worker(request: TaskRequest) -> dict[str, Any]:
+def run_in_worker(request: TaskRequest) -> SweepRow:
     """Run a task in a worker process, reusing the worlds this process already built."""
     global _PROCESS_RUNNER
     if _PROCESS_RUNNER is None:

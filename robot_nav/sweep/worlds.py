@@ -28,6 +28,10 @@ from robot_nav.worlds.plan import FloorPlan
 WorldProgress = Callable[[int, int], None]
 """Called after each world is ready with (worlds ready, worlds in all)."""
 
+WorldBuilt = Callable[[int, World], None]
+"""Called with (world index, the world) for each world of a sweep over many, once built
+(e.g. to save its map)."""
+
 
 @dataclass(frozen=True, eq=False)
 class SweepWorld:
@@ -63,26 +67,26 @@ def sample_tasks(sweep: Sweep, world: World) -> list[Task]:
 
 
 def prepare_worlds(
-    sweep: Sweep, folder: Path, progress: WorldProgress | None = None
+    sweep: Sweep, folder: Path, progress: WorldProgress | None = None, built: WorldBuilt | None = None
 ) -> tuple[list[SweepWorld], World | None]:
     """Every world of ``sweep`` with its tasks, generated worlds written into ``folder``;
     and, for a sweep of one scene, that world as built (to hand to a backend that runs in
     this process). Raises SceneError for a bad scene or a building no draw could make,
     ParameterError for generator options the robot cannot pass, and ScenarioError when
-    tasks cannot be drawn."""
+    tasks cannot be drawn. ``built`` hears of each world of a sweep over many."""
     if sweep.worlds is None:
         world = build_world_of(sweep.world, sweep.source or sweep.name)
         return [SweepWorld(0, sweep.world, tuple(sample_tasks(sweep, world)))], world
     prepared = []
     count = sweep.world_count
     for index in range(count):
-        prepared.append(prepare_world(sweep, index, folder))
+        prepared.append(prepare_world(sweep, index, folder, built))
         if progress is not None:
             progress(index + 1, count)
     return prepared, None
 
 
-def prepare_world(sweep: Sweep, index: int, folder: Path) -> SweepWorld:
+def prepare_world(sweep: Sweep, index: int, folder: Path, built: WorldBuilt | None = None) -> SweepWorld:
     """World ``index`` of a sweep over many worlds with its tasks (a generated world
     written into ``folder``). Raises SceneError, ParameterError and ScenarioError as
     :func:`prepare_worlds` does, and ParameterError for an index outside the sweep's
@@ -91,13 +95,17 @@ def prepare_world(sweep: Sweep, index: int, folder: Path) -> SweepWorld:
         raise ParameterError(f"{sweep.name} has no world {index}")
     settings = sweep.world_settings(index, folder)
     if isinstance(sweep.worlds, GeneratedWorlds):
-        return _generated(sweep, sweep.worlds, index, settings)
+        return _generated(sweep, sweep.worlds, index, settings, built)
     world = build_world_of(settings, sweep.source or sweep.name)
+    if built is not None:
+        built(index, world)
     tasks = _sampler(sweep, world, index).tasks(index * sweep.tasks.count)
     return SweepWorld(index, settings, tuple(tasks))
 
 
-def _generated(sweep: Sweep, worlds: GeneratedWorlds, index: int, settings: WorldSettings) -> SweepWorld:
+def _generated(
+    sweep: Sweep, worlds: GeneratedWorlds, index: int, settings: WorldSettings, built: WorldBuilt | None
+) -> SweepWorld:
     """Generate world ``index`` into its scene file (and its record beside it), then draw
     its tasks."""
     seed = worlds.world_seed(index)
@@ -105,6 +113,8 @@ def _generated(sweep: Sweep, worlds: GeneratedWorlds, index: int, settings: Worl
     generated = generate_world(worlds.building, seed, settings.scene, settings)
     record = {"world": index, "seed": seed, **generated.building.record()}
     settings.scene.with_suffix(".json").write_text(json.dumps(record, indent=1) + "\n")
+    if built is not None:
+        built(index, generated.world)
     tasks = _sampler(sweep, generated.world, index).tasks(index * sweep.tasks.count)
     return SweepWorld(index, settings, tuple(tasks), generated.building.plan, generated.metrics, seed)
 

@@ -11,7 +11,7 @@ import pytest
 from PIL import Image
 
 from robot_nav.errors import ParameterError, ScenarioError
-from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.report.maps import MAP_FILE, write_map
 from robot_nav.sweep.compare import (
     OUTPUT_FILES,
     PAIRED_METRICS,
@@ -30,7 +30,6 @@ from robot_nav.sweep.paired import BootstrapInterval
 from robot_nav.sweep.report import OUTCOME_COLOURS
 from tests.conftest import grid_from_rows
 from tests.sweep.outputs import outputs, summary_of, sweep_row, write_output
-from tests.sweep.scenes import write_room_sweep
 
 R, C, T = "reached", "collision", "timeout"
 OUTCOMES_A = [R, R, R, R, R, C]
@@ -157,7 +156,7 @@ def test_another_scene_is_refused_and_the_same_scene_elsewhere_is_not(tmp_path: 
 def test_rows_beyond_the_recipes_count_are_left_out(tmp_path: Path) -> None:
     rows = [sweep_row(i) for i in range(6)]
     folder = write_output(tmp_path / "a", rows, count=4)
-    assert [row["task"] for row in load_sweep_output(folder).rows] == [0, 1, 2, 3]
+    assert [row.task for row in load_sweep_output(folder).rows] == [0, 1, 2, 3]
 
 
 def test_rows_are_paired_by_task_not_by_line(tmp_path: Path) -> None:
@@ -286,20 +285,19 @@ def test_transition_style_is_the_colour_of_bs_outcome_solid_where_a_reached() ->
     assert transition_style(C, R) == (OUTCOME_COLOURS[R], "--")
 
 
-def test_sweep_map_is_the_sweeps_grid_while_its_file_still_names_the_scene(tmp_path: Path) -> None:
-    sweep_file = write_room_sweep(tmp_path)
-    scene = str((tmp_path / "room.xml").resolve())
-    grid = sweep_map(
-        load_sweep_output(write_output(tmp_path / "a", [sweep_row(0)], source=str(sweep_file), scene=scene))
-    )
-    assert isinstance(grid, InflatedGrid) and np.asarray(grid.classes).size > 0
-    assert (
-        sweep_map(load_sweep_output(write_output(tmp_path / "b", [sweep_row(0)], source=str(sweep_file))))
-        is None
-    )
-    gone = write_output(tmp_path / "c", [sweep_row(0)], source=str(tmp_path / "gone.yaml"), scene=scene)
-    assert sweep_map(load_sweep_output(gone)) is None
-    assert sweep_map(load_sweep_output(write_output(tmp_path / "d", [sweep_row(0)]))) is None
+def test_sweep_map_is_the_map_file_the_sweep_saved_and_none_without_one(tmp_path: Path) -> None:
+    grid = grid_from_rows(["......", ".#....", "......"], resolution_m=0.5)
+    known = grid_from_rows(["......", ".#..#.", "......"], resolution_m=0.5)
+    folder = write_output(tmp_path / "a", [sweep_row(0)])
+    assert sweep_map(load_sweep_output(folder)) is None  # an output from before sweeps saved their map
+    write_map(folder / MAP_FILE, grid, known)
+    saved = sweep_map(load_sweep_output(folder))
+    assert saved is not None and saved.grid.spec == grid.spec
+    assert np.array_equal(saved.grid.classes, grid.classes)
+    assert np.array_equal(saved.known_grid.classes, known.classes)
+    (folder / MAP_FILE).write_bytes(b"not a map")
+    with pytest.raises(ScenarioError, match="map.npz"):
+        sweep_map(load_sweep_output(folder))
 
 
 def test_a_difference_that_rounds_to_zero_reads_plus_zero() -> None:

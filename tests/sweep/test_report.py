@@ -271,3 +271,25 @@ def test_outcomes_figure(tmp_path):
     # no reached task: the arrival panel says so instead of failing
     load_png(outcomes_figure(rows[10:], tmp_path / "none_reached.png", "none"))
     load_png(outcomes_figure([], tmp_path / "empty.png", ""))
+
+
+def test_reports_draw_the_map_the_sweep_saved_without_building_a_world(tmp_path, tiny_grid):
+    from robot_nav.records import sweep_rows
+    from robot_nav.report.maps import MAP_FILE, world_map_path, write_map
+    from robot_nav.sweep.output import write_reports
+
+    rows = sweep_rows(
+        [task_row("reached", [(0.5, 0.5), (3.0, 1.0), (5.5, 3.5)], arrival_s=4.0, spl_value=0.9)]
+    )
+    summary = {**SUMMARY, "tasks": 1}
+    write_reports("tiny", rows, summary, tmp_path)
+    assert not (tmp_path / "trajectories.png").exists()  # no map file: no map to draw on
+    assert (tmp_path / "summary.json").is_file() and (tmp_path / "outcomes.png").is_file()
+    write_map(tmp_path / MAP_FILE, tiny_grid, tiny_grid)
+    write_reports("tiny", rows, summary, tmp_path)
+    assert pixels_near(load_png(tmp_path / "trajectories.png"), "#262626") > 0  # the wall's dark cells
+    many = tmp_path / "many"
+    write_map(world_map_path(many, 1), tiny_grid, tiny_grid)
+    world_rows = [row.with_keys(world=1) for row in rows]
+    write_reports("many", world_rows, {**summary, "world_count": 2, "worst_worlds": [1]}, many, world_count=2)
+    load_png(many / "trajectories.png")

@@ -39,7 +39,7 @@ def room(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str,
     """A cluttered room with a small crowd, 4 tasks, and its rows from a whole sweep."""
     folder = tmp_path_factory.mktemp("room")
     path = write_room_sweep(folder, CLUTTER + CROWD)
-    rows = run_sweep(load_sweep(path), folder / "whole", LocalBackend(1)).rows
+    rows = [row.to_dict() for row in run_sweep(load_sweep(path), folder / "whole", LocalBackend(1)).rows]
     return path, rows
 
 
@@ -87,7 +87,7 @@ def assert_reproduces(result: dict[str, Any], row: dict[str, Any]) -> None:
     for key in ("outcome", "arrival_time_s", "sim_time_s", "distance_travelled_m", "min_clearance_m"):
         assert result[key] == row[key], key
     assert result["collisions"] == row["collisions"]
-    assert [result["final_pose"][k] for k in ("x_m", "y_m", "yaw_rad")] == row["final_pose"]
+    assert result["final_pose"] == row["final_pose"]
     assert result["plan"]["nodes"] == row["plan"]["nodes"]
     assert result["navigation"]["replans"] == row["navigation"]["replans"]
     assert result.get("people") == row.get("people")
@@ -127,7 +127,7 @@ def test_a_task_of_a_generated_world_exports_with_its_world(tmp_path: Path) -> N
     )
     sweep = load_sweep(sweep_file)
     out = tmp_path / "out"
-    rows = run_sweep(sweep, out, LocalBackend(1), only=[3]).rows
+    rows = [row.to_dict() for row in run_sweep(sweep, out, LocalBackend(1), only=[3]).rows]
     written = export_task(sweep, 3, tmp_path / "world1_task.yaml", out)
     doc = yaml.safe_load(written.read_text())
     assert doc["scene"] == "out/worlds/world_0001.xml" and "worlds" not in doc
@@ -157,7 +157,7 @@ def test_videos_of_the_failed_tasks_leave_the_rows_as_they_were(tmp_path: Path) 
     finally:
         backend.close()
     assert stripped(filmed.rows) == stripped(plain.rows)
-    assert {row["outcome"] for row in plain.rows} == {"timeout"}
+    assert {row.outcome for row in plain.rows} == {"timeout"}
     names = sorted(p.name for p in (tmp_path / "filmed" / "videos").glob("*.mp4"))
     assert names == ["hurried-0000.mp4", "hurried-0001.mp4", "hurried-0002.mp4"]
     assert filmed.summary["episodes_run"] == 3  # the reruns for videos are not counted as tasks

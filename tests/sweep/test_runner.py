@@ -10,12 +10,15 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 
 from robot_nav.cli import main
 from robot_nav.errors import ScenarioError
+from robot_nav.report.maps import MAP_FILE, read_map
 from robot_nav.sim.result import without_wall_clock
+from robot_nav.sim.world import build_world
 from robot_nav.sweep.backends import LocalBackend, RayBackend
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import load_sweep
@@ -35,7 +38,7 @@ def room_sweep(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def serial_rows(room_sweep: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, Any]]:
     backend = LocalBackend(1)
     run = run_sweep(load_sweep(room_sweep), tmp_path_factory.mktemp("serial"), backend)
-    return run.rows
+    return [row.to_dict() for row in run.rows]
 
 
 def test_rows_have_the_promised_fields(serial_rows: list[dict[str, Any]]) -> None:
@@ -79,6 +82,11 @@ def test_a_pool_of_two_gives_the_same_rows(
     assert run.summary["workers"] == 2 and run.summary["backend"] == "local"
     on_disk = [json.loads(line) for line in (tmp_path / "results.jsonl").read_text().splitlines()]
     assert stripped(on_disk) == stripped(serial_rows)  # sorted by task whatever the finishing order
+    saved = read_map(tmp_path / MAP_FILE)  # the map its figures (and compare) draw on, saved once
+    world = build_world(load_sweep(room_sweep).world)
+    assert saved.grid.spec == world.grid.spec and np.array_equal(
+        saved.known_grid.classes, world.known_grid.classes
+    )
 
 
 @pytest.mark.ray
@@ -111,7 +119,7 @@ def test_a_sweep_episode_equals_the_same_task_as_a_scenario(
     for key in ("outcome", "arrival_time_s", "sim_time_s", "distance_travelled_m", "min_clearance_m"):
         assert result[key] == row[key], key
     assert result["collisions"] == row["collisions"]
-    assert [result["final_pose"][k] for k in ("x_m", "y_m", "yaw_rad")] == row["final_pose"]
+    assert result["final_pose"] == row["final_pose"]
     assert result["plan"]["nodes"] == row["plan"]["nodes"]
     assert result["plan"]["length_m"] == row["plan"]["length_m"]
 
@@ -223,9 +231,9 @@ def test_resume_keeps_rows_beyond_the_count_and_refuses_other_settings(
     backend = LocalBackend(1)
     full = run_sweep(sweep, tmp_path, backend)
     fewer = run_sweep(sweep.with_tasks(count=2), tmp_path, backend, resume=True)
-    assert fewer.summary["episodes_run"] == 0 and [r["task"] for r in fewer.rows] == [0, 1]
+    assert fewer.summary["episodes_run"] == 0 and [r.task for r in fewer.rows] == [0, 1]
     kept = [json.loads(line)["task"] for line in (tmp_path / "results.jsonl").read_text().splitlines()]
-    assert kept == [row["task"] for row in full.rows]  # tasks 2 and 3 are still in the file
+    assert kept == [row.task for row in full.rows]  # tasks 2 and 3 are still in the file
     slower = replace(sweep, episode=replace(sweep.episode, time_limit_s=5.0))
     with pytest.raises(ScenarioError, match="other settings"):
         run_sweep(slower, tmp_path, backend, resume=True)
@@ -243,7 +251,9 @@ def test_a_cluttered_sweep_task_equals_the_same_task_as_a_scenario(tmp_path: Pat
         tmp_path,
         "tasks: {count: 2, seed: 3, min_distance: 1.5, clearance: 0.3}\nunmapped: " + json.dumps(clutter),
     )
-    rows = run_sweep(load_sweep(sweep_path), tmp_path / "sweep", LocalBackend(1)).rows
+    rows = [
+        row.to_dict() for row in run_sweep(load_sweep(sweep_path), tmp_path / "sweep", LocalBackend(1)).rows
+    ]
     row = rows[1]
     scenario = {
         "name": "cluttered1",
@@ -260,4 +270,4 @@ def test_a_cluttered_sweep_task_equals_the_same_task_as_a_scenario(tmp_path: Pat
     for key in ("outcome", "arrival_time_s", "sim_time_s", "distance_travelled_m", "min_clearance_m"):
         assert result[key] == row[key], key
     assert result["collisions"] == row["collisions"]
-    assert [result["final_pose"][k] for k in ("x_m", "y_m", "yaw_rad")] == row["final_pose"]
+    assert result["final_pose"] == row["final_pose"]
