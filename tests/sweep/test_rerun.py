@@ -128,6 +128,8 @@ def test_a_task_of_a_generated_world_exports_with_its_world(tmp_path: Path) -> N
     sweep = load_sweep(sweep_file)
     out = tmp_path / "out"
     rows = [row.to_dict() for row in run_sweep(sweep, out, LocalBackend(1), only=[3]).rows]
+    assert sorted(path.name for path in (out / "maps").iterdir()) == ["world_0000.npz", "world_0001.npz"]
+    assert (out / "trajectories.png").is_file()  # drawn from the saved maps
     written = export_task(sweep, 3, tmp_path / "world1_task.yaml", out)
     doc = yaml.safe_load(written.read_text())
     assert doc["scene"] == "out/worlds/world_0001.xml" and "worlds" not in doc
