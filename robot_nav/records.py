@@ -205,10 +205,11 @@ ROW_PLAN_KEYS = ("nodes", "search_wall_time_s", "length_m")
 
 @dataclass(frozen=True)
 class SweepRow:
-    """One task of a sweep: its run's fields and the task's keys. ``keys`` are the keys
-    the row holds, in file order (a row read from an older file may lack some: their
+    """One task of a sweep: its run's fields and the task's keys. ``key_order`` are the
+    keys the row holds, in file order (a row read from an older file may lack some: their
     attributes are then None or empty); ``extra`` holds keys this version does not know,
-    kept as read."""
+    kept as read. Code reads the attributes; ``row["outcome"]``, ``"people" in row`` and
+    ``row.get(key)`` still read a row as the dict rows were before they were records."""
 
     task: int | None = None
     seed: int | None = None
@@ -238,7 +239,7 @@ class SweepRow:
     barn_score: float | None = None
     rooms_crossed: tuple[str, ...] | None = None
     doors_crossed: tuple[Any, ...] | None = None
-    keys: tuple[str, ...] = ROW_KEYS
+    key_order: tuple[str, ...] = ROW_KEYS
     extra: Json = field(default_factory=dict)
 
     @property
@@ -248,19 +249,32 @@ class SweepRow:
 
     def has(self, key: str) -> bool:
         """Whether the row holds ``key``."""
-        return key in self.keys
+        return key in self.key_order
+
+    def __contains__(self, key: object) -> bool:
+        return key in self.key_order
+
+    def __getitem__(self, key: str) -> Any:
+        """The value of ``key`` as the row's JSON object holds it. Raises KeyError for a
+        key the row lacks."""
+        if key not in self.key_order:
+            raise KeyError(key)
+        return _plain(getattr(self, key)) if key in _ROW_FIELDS else self.extra[key]
+
+    def get(self, key: str, default: Any = None) -> Any:
+        """``row[key]``, or ``default`` for a key the row lacks."""
+        return self[key] if key in self.key_order else default
 
     def require(self, index: int, keys: Iterable[str]) -> None:
         """Raises ParameterError (``sweep row 3 has no 'spl'``) for the first of ``keys``
         the row lacks; ``index`` numbers the row in the message."""
-        missing = next((key for key in keys if key not in self.keys), None)
+        missing = next((key for key in keys if key not in self.key_order), None)
         if missing is not None:
             raise ParameterError(f"sweep row {index} has no '{missing}'")
 
     def to_dict(self) -> Json:
-        """The results.jsonl line's object: the keys of :attr:`keys`, in that order."""
-        known = set(_ROW_FIELDS)
-        return {key: _plain(getattr(self, key)) if key in known else self.extra[key] for key in self.keys}
+        """The results.jsonl line's object: the keys of :attr:`key_order`, in that order."""
+        return {key: self[key] for key in self.key_order}
 
     def to_json(self) -> str:
         """The results.jsonl line (without its newline)."""
@@ -268,8 +282,8 @@ class SweepRow:
 
     def with_keys(self, **values: Any) -> SweepRow:
         """This row with ``values`` set, each key added after the row's keys if new."""
-        keys = self.keys + tuple(key for key in values if key not in self.keys)
-        return replace(self, keys=keys, **{key: _tuple(value) for key, value in values.items()})
+        order = self.key_order + tuple(key for key in values if key not in self.key_order)
+        return replace(self, key_order=order, **{key: _tuple(value) for key, value in values.items()})
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> SweepRow:
@@ -277,10 +291,10 @@ class SweepRow:
         known = set(_ROW_FIELDS)
         values = {key: _tuple(value) for key, value in data.items() if key in known}
         extra = {key: value for key, value in data.items() if key not in known}
-        return cls(**values, keys=tuple(data), extra=extra)
+        return cls(**values, key_order=tuple(data), extra=extra)
 
 
-_ROW_FIELDS = tuple(f.name for f in fields(SweepRow) if f.name not in ("keys", "extra"))
+_ROW_FIELDS = frozenset(f.name for f in fields(SweepRow) if f.name not in ("key_order", "extra"))
 
 
 def task_row(

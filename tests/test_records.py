@@ -97,6 +97,10 @@ def test_a_row_read_from_a_file_is_written_back_byte_for_byte() -> None:
     assert row.to_json() == line
     assert row.task == 3 and row.start == (4.0, 0.5, 0.75) and row.reached
     assert row.rooms_crossed == ("hall",) and row.extra == {"a_key_from_later": {"x": [1, 2]}}
+    assert row["start"] == [4.0, 0.5, 0.75] and row["a_key_from_later"] == {"x": [1, 2]}  # read as a dict
+    assert "rooms_crossed" in row and "world" not in row and row.get("world", -1) == -1
+    with pytest.raises(KeyError):
+        row["world"]
     old = SweepRow.from_dict({"task": 0, "outcome": "timeout"})  # a row of an older file lacks keys
     assert old.to_json() == '{"task": 0, "outcome": "timeout"}' and old.navigation is None
     with pytest.raises(ParameterError, match="sweep row 5 has no 'spl'"):

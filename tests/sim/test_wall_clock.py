@@ -75,7 +75,7 @@ def test_a_sweep_task_run_twice_differs_only_in_the_wall_clock_fields(tmp_path: 
     for _ in range(2):
         runner = TaskRunner()
         task = sample_tasks(sweep, runner.world(sweep.world))[0]
-        rows.append(runner.run(TaskRequest(sweep, task)))
+        rows.append(runner.run(TaskRequest(sweep, task)).to_dict())
     present = _check_wall_clock_fields(*rows)
     assert present == {"wall_time_s", "plan.search_wall_time_s", "navigation.plans[].planning_wall_time_s"}
     names = {path.replace(".[]", "[]") for path in _leaves(rows[0])}
