@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -162,8 +162,10 @@ _WARNINGS = {
 class StabilityMonitor:
     """Reports the first MuJoCo warning or non-finite state as an error message.
 
-    While :meth:`capturing` is active, MuJoCo's warnings come here instead of being
-    printed by the library, so the run's result carries the message.
+    Between :meth:`capture` and :meth:`release` (an episode holds them from its reset to
+    its end), MuJoCo's warnings come here instead of being printed by the library, so the
+    run's result carries the message. Warnings are detected from the data's warning
+    counters whether or not the capture is on; the capture gives their text.
     """
 
     def __init__(self) -> None:
@@ -173,15 +175,37 @@ class StabilityMonitor:
         self.messages: list[str] = []
         self._data: mujoco.MjData | None = None
         self._numbers = np.zeros(0, dtype=np.int32)
-        self._handler = _warning_handler(self.record)
+        self._depth = 0
 
     def record(self, message: str) -> None:
         """MuJoCo's warning callback."""
         self.messages.append(message.strip())
 
-    def capturing(self) -> contextlib.AbstractContextManager[None]:
-        """Route MuJoCo's warnings to :meth:`record` (and restore the previous handler)."""
-        return self._handler
+    def capture(self) -> None:
+        """Route MuJoCo's process-wide warnings to :meth:`record` until the matching
+        :meth:`release` (captures nest: the outermost release ends it)."""
+        self._depth += 1
+        if self._depth == 1:
+            _WARNING_ROUTE.enter(self.record)
+
+    def release(self) -> None:
+        """End a :meth:`capture`; after the outermost, MuJoCo's warnings go where they
+        went before, or to the newest monitor still capturing (without a capture:
+        nothing)."""
+        if self._depth == 0:
+            return
+        self._depth -= 1
+        if self._depth == 0:
+            _WARNING_ROUTE.leave(self.record)
+
+    @contextlib.contextmanager
+    def capturing(self) -> Iterator[None]:
+        """:meth:`capture` for the ``with`` block, then :meth:`release`."""
+        self.capture()
+        try:
+            yield
+        finally:
+            self.release()
 
     def problem(self, data: mujoco.MjData) -> str | None:
         """A message if the simulation became unstable since the last call, else None."""
@@ -225,20 +249,34 @@ def _health(numbers, qpos, qvel):  # type: ignore[no-untyped-def]
     return total, plain
 
 
-class _warning_handler(contextlib.AbstractContextManager[None]):  # noqa: N801  (used as a function)
-    """While entered, MuJoCo's warnings go to ``handler``; the previous handler is put
-    back on exit (a class, not a generator: an episode enters the same one every tick;
-    entered again inside itself, each exit restores what its entry found)."""
+class _WarningRoute:
+    """Where MuJoCo's process-wide warning callback points: the handler of the newest
+    monitor still capturing, or, with none, the callback found when the first began (so
+    episodes that run side by side in one process, as a vector of environments does,
+    each end without putting back another's finished handler)."""
 
-    __slots__ = ("_handler", "_previous")
+    def __init__(self) -> None:
+        self._handlers: list[Callable[[str], None]] = []
+        self._outer: Callable[[str], None] | None = None
 
-    def __init__(self, handler: Callable[[str], None]) -> None:
-        self._handler = handler
-        self._previous: list[Callable[[str], None] | None] = []
+    def enter(self, handler: Callable[[str], None]) -> None:
+        """Send warnings to ``handler`` from now on."""
+        if not self._handlers:
+            self._outer = mujoco.get_mju_user_warning()
+        self._handlers.append(handler)
+        mujoco.set_mju_user_warning(handler)
 
-    def __enter__(self) -> None:
-        self._previous.append(mujoco.get_mju_user_warning())
-        mujoco.set_mju_user_warning(self._handler)
+    def leave(self, handler: Callable[[str], None]) -> None:
+        """Stop sending warnings to ``handler`` (entered before)."""
+        handlers = self._handlers
+        for index in range(len(handlers) - 1, -1, -1):
+            if handlers[index] == handler:
+                del handlers[index]
+                break
+        mujoco.set_mju_user_warning(handlers[-1] if handlers else self._outer)
+        if not handlers:
+            self._outer = None
 
-    def __exit__(self, *exc_info: object) -> None:
-        mujoco.set_mju_user_warning(self._previous.pop())
+
+_WARNING_ROUTE = _WarningRoute()
+"""The one route of this process's MuJoCo warnings (nothing is set until a capture)."""

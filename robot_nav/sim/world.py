@@ -1,5 +1,6 @@
 """A world: a scene composed with its robot, compiled, rasterised and inflated once, then
-reset to a new start pose for every episode (as dm_control resets a physics).
+reset to a new start pose for every episode and stepped (as dm_control resets and steps
+a physics).
 
 The robot is composed at the world origin; :meth:`World.reset` moves its free joint to
 the episode's start pose. Nothing an episode does survives a reset: ``mj_resetData``
@@ -13,6 +14,7 @@ from dataclasses import dataclass, field
 
 import mujoco
 
+from robot_nav.control.base import VelocityCommand
 from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
@@ -98,6 +100,15 @@ class World:
             self.people_layer.reset()
         if self.lidar is not None:
             self.lidar.reset()
+
+    def apply(self, command: VelocityCommand) -> None:
+        """Set the robot's wheel controls in ``data`` that drive it at ``command``."""
+        self.robot.apply(self.data, command)
+
+    def step_physics(self, steps: int) -> None:
+        """Advance the physics ``steps`` steps in one call (the controls set hold
+        throughout; the same as that many single steps)."""
+        mujoco.mj_step(self.scene.model, self.data, steps)
 
     def planner(self, config: PlannerConfig) -> Planner:
         """The planner of ``config`` for this world's episodes, made once: its search
