@@ -20,6 +20,11 @@ runs them: a step is one control tick of the scenario's control rate. The spaces
   once the episode ended. Driving the environment with it reproduces ``robot-nav run``
   of the task exactly. At the end, ``result``: the episode's
   :class:`~robot_nav.sim.result.RunResult` as its result file holds it.
+* ``expert`` (default True): run the reference agent (:mod:`robot_nav.sim.agent`) beside
+  the policy for ``expert_command``; it plans, updates its costmap and controls at every
+  tick, and ends the episode when it gives up, as ``robot-nav run`` would. With
+  ``expert=False`` no agent runs (``info`` has no ``expert_command``), so a policy pays
+  for no planning or control past the first plan, which decides ``no_path``.
 * ``render_mode="rgb_array"``: ``render()`` returns the current state from the overview
   camera with the plan, the trail, the goal and the lidar drawn (off-screen MuJoCo
   rendering; no GL is touched without it).
@@ -62,6 +67,7 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         reward: RewardFunction | None = None,
         render_width: int = 640,
         render_height: int = 480,
+        expert: bool = True,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ParameterError(
@@ -77,7 +83,8 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         self.observation_space = self._layout.observation_space
         self.metadata = {**self.metadata, "render_fps": self._world.settings.control_rate_hz}
         self._reward = reward if reward is not None else ProgressReward()
-        self._episode = Episode(self._world, sense=True)
+        self._expert = expert
+        self._episode = Episode(self._world, sense=True, reference=expert)
         self._render_size = (render_width, render_height)
         self._view: Any = None
         self._task: ChosenTask | None = None
@@ -155,17 +162,17 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
 
     def _info(self) -> dict[str, Any]:
         episode = self._episode
-        reference = episode.reference
         info: dict[str, Any] = {
             "outcome": None if episode.outcome is None else str(episode.outcome),
             "time_s": float(self._world.data.time),
             "collisions": len(episode.state.collisions),
             "distance_to_goal_m": self._distance_m,
             "task": self._task.index if self._task is not None else None,
-            "expert_command": np.zeros(2)
-            if reference is None
-            else np.array([reference.linear_mps, reference.angular_radps]),
         }
+        if self._expert:
+            reference = episode.reference
+            command = (0.0, 0.0) if reference is None else (reference.linear_mps, reference.angular_radps)
+            info["expert_command"] = np.array(command)
         if episode.outcome is not None:
             info["result"] = episode.result().to_dict()
         return info
@@ -183,7 +190,9 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         return self._view.frame(self._episode.state, self._episode.trail_m(), self._episode.outcome)
 
     def close(self) -> None:
-        """Free the renderer, if one was made."""
+        """End a running episode's hold on MuJoCo's warnings and free the renderer, if
+        one was made."""
+        self._episode.close()
         if self._view is not None:
             self._view.close()
             self._view = None

@@ -188,3 +188,26 @@ def test_the_module_prefixed_id_needs_no_import(room_scenario: Path) -> None:
     )
     assert completed.returncode == 0, completed.stderr
     assert completed.stdout.strip() == "(360,)"
+
+
+def test_without_the_expert_the_same_actions_drive_the_same_and_nothing_is_planned(
+    room_scenario: Path,
+) -> None:
+    expert = _make(room_scenario)
+    _, info = expert.reset()
+    actions = []
+    for _ in range(40):
+        actions.append(info["expert_command"])
+        _, _, terminated, truncated, info = expert.step(actions[-1])
+        assert not (terminated or truncated)
+    policy = _make(room_scenario, expert=False)
+    _, info = policy.reset()
+    assert "expert_command" not in info
+    for action in actions:
+        *_, info = policy.step(action)
+    assert "expert_command" not in info and policy.unwrapped.episode.reference is None
+    with_expert, without = expert.unwrapped.episode.result(), policy.unwrapped.episode.result()
+    assert np.array_equal(with_expert.trajectory, without.trajectory) and len(without.trajectory) == 41
+    assert len(with_expert.navigation.plans) >= 1 and not without.navigation.plans
+    expert.close()
+    policy.close()

@@ -5,11 +5,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
 from robot_nav.control.base import VelocityCommand
-from robot_nav.errors import EpisodeNotRunning
+from robot_nav.errors import EpisodeNotRunning, ParameterError
 from robot_nav.outcomes import Outcome
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.episode import Episode, run_episode
@@ -161,3 +162,47 @@ def test_times_are_stored_rounded_to_the_timestep(tmp_path: Path) -> None:
     assert episode.result().collisions and len(times) > 100
     for time_s in map(float, times):
         assert len(repr(time_s).split(".")[1]) <= 3, time_s  # 14.62, never 14.620000000001552
+
+
+def test_mujocos_warnings_are_the_episodes_from_its_reset_to_its_end(task) -> None:
+    """The warning callback is taken once per episode (not swapped every tick) and given
+    back at the end, at close() or at the next reset; episodes side by side in one
+    process each give back only their own."""
+    before = mujoco.get_mju_user_warning()
+    world = build_world(task.world)
+    first, second = Episode(world), Episode(build_world(task.world))
+    first.reset(task)
+    taken = mujoco.get_mju_user_warning()
+    assert taken is not before
+    first.step()
+    assert mujoco.get_mju_user_warning() is taken  # the same callback through the ticks
+    second.reset(task)
+    first.close()  # the first gives back its hold; the second still runs and keeps its own
+    assert mujoco.get_mju_user_warning() not in (before, taken)
+    while second.outcome is None:
+        second.step()
+    assert mujoco.get_mju_user_warning() is before
+    first.reset(task)
+    first.reset(task)  # a reset ends the hold of the episode it leaves
+    first.close()
+    assert mujoco.get_mju_user_warning() is before
+
+
+def test_without_the_reference_agent_the_caller_drives_and_nothing_is_planned(task) -> None:
+    world = build_world(task.world)
+    driven = Episode(world)
+    driven.reset(task)
+    commands = []
+    for _ in range(30):
+        commands.append(driven.reference)
+        driven.step(commands[-1])
+    plain = Episode(world, reference=False)
+    observation = plain.reset(task)
+    assert observation.reference is None and plain.reference is None
+    with pytest.raises(ParameterError, match="needs a command"):
+        plain.step()
+    for command in commands:
+        assert plain.step(command).observation.reference is None
+    with_agent, without = driven.result(), plain.result()
+    assert np.array_equal(with_agent.trajectory, without.trajectory)
+    assert with_agent.navigation.plans and not without.navigation.plans
