@@ -62,13 +62,14 @@ __all__ = [
 
 @dataclass(eq=False)
 class EpisodeRun:
-    """Everything one episode holds, made by :meth:`Episode.reset`: its plan, task, log,
+    """Everything one episode holds, made by :meth:`Episode.reset`: its world, plan, task, log,
     reference agent (None without one, or without a route), people (None without), the
     observers, the state they see, whether it scans, and what it measured last."""
 
+    world: World
     plan: EpisodePlan
     task: NavigationTask
-    log: EpisodeLog
+    log_book: EpisodeLog
     agent: ReferenceAgent | None
     people: EpisodePeople | None
     observers: list[StepObserver]
@@ -80,6 +81,73 @@ class EpisodeRun:
     reference: VelocityCommand | None = None
     wall_end: float | None = None
     capturing: bool = False
+
+    def notify(self) -> None:
+        """Show the observers the current physics step."""
+        for observer in self.observers:
+            observer.on_step(self.plan, self.state)
+
+    def log(self, pose: Pose2D | None = None) -> None:
+        """Log a trajectory row for the current state (``pose``, when given, is the
+        base's pose now) and keep the pose and the measured body velocity."""
+        data = self.world.data
+        reader = self.world.robot.reader(data)
+        self.pose = pose = reader.pose() if pose is None else pose
+        self.measured = measured = reader.velocity(pose.yaw_rad)
+        time_s = float(data.time)
+        self.log_book.record(time_s, pose, measured)
+        if self.people is not None:
+            self.people.record(time_s, data, pose.yaw_rad)
+
+    def observation(self) -> Observation:
+        """The observation of the current state."""
+        return Observation(
+            float(self.world.data.time), self.pose, self.measured, self.state.scan, self.reference
+        )
+
+    def sense_and_consult(self) -> Outcome | None:
+        """Take a scan when one is due, then ask the reference agent for the next tick's
+        command, noting the controller's stops. Returns what ended the episode when the
+        agent gives up."""
+        scan = self._sense()
+        agent = self.agent
+        if agent is None:
+            return None
+        decision = agent.act(self.observation(), scan)
+        self.state.path_m = agent.path_m
+        if isinstance(decision, NavigationEnd):
+            return self.task.give_up(decision)
+        self.log_book.controller_stop(float(self.world.data.time), self.pose, agent.stop_reason)
+        self.reference = decision
+        return None
+
+    def _sense(self) -> LidarScan | None:
+        """The scan taken now, when the episode scans and one is due (None otherwise)."""
+        lidar = self.world.lidar
+        if not self.scanning or lidar is None or not lidar.due(float(self.world.data.time)):
+            return None
+        scan = lidar.scan(self.world.data)
+        self.log_book.scan(scan)
+        self.state.scan = scan
+        return scan
+
+    def end(self) -> EpisodeEnd:
+        """What the task and the agent say of the episode so far, for its result."""
+        task, agent, plan = self.task, self.agent, self.plan
+        plans = list(agent.plans) if agent is not None else []
+        if plan.route is None and plan.unreachable is not None:
+            plans.append(plan.unreachable)
+        wall_end = self.wall_end if self.wall_end is not None else work_clock()
+        return EpisodeEnd(
+            outcome=self.state.outcome,
+            arrival_time_s=task.arrival_time_s,
+            collisions=tuple(self.state.collisions),
+            error=task.error,
+            end_reason=task.end_reason,
+            plans=tuple(plans),
+            recoveries=tuple(agent.recoveries) if agent is not None else (),
+            wall_time_s=wall_end - self.wall_start,
+        )
 
 
 class Episode:
@@ -129,7 +197,7 @@ class Episode:
         plan = task if isinstance(task, EpisodePlan) else plan_episode(self.world, task)
         run = self._run = self._begin(plan, observers, work_clock() if wall_start is None else wall_start)
         if plan.route is None:
-            self._log(run)
+            run.log()
             self._finish(run, run.task.no_path())
             return self.observation()
         run.task.stability.capture()
@@ -140,11 +208,11 @@ class Episode:
             if run.agent is not None:
                 run.agent.start(float(self.world.data.time), pose)
                 run.state.path_m = run.agent.path_m
-            self._log(run, pose)
-            self._notify(run)
+            run.log(pose)
+            run.notify()
             outcome = run.task.at_start()
             if outcome is None:
-                outcome = self._sense_and_consult(run)
+                outcome = run.sense_and_consult()
             if outcome is not None:
                 self._finish(run, outcome)
         except BaseException:
@@ -174,9 +242,10 @@ class Episode:
             agent = ReferenceAgent(plan, people, scanning)
         task = NavigationTask(plan, people, state.collisions)
         return EpisodeRun(
+            world=world,
             plan=plan,
             task=task,
-            log=EpisodeLog(),
+            log_book=EpisodeLog(),
             agent=agent,
             people=people,
             observers=list(observers),
@@ -202,11 +271,11 @@ class Episode:
             steps = task.steps_this_tick()
             if run.people is not None:  # people move once a tick, before its physics
                 state.people = run.people.step(world.data, steps * float(world.scene.model.opt.timestep))
-            on_step = (lambda: self._notify(run)) if run.observers else None
+            on_step = run.notify if run.observers else None
             outcome = task.run_tick(steps, run.pose, on_step)
-            self._log(run)
+            run.log()
             if outcome is None:
-                outcome = self._sense_and_consult(run)
+                outcome = run.sense_and_consult()
             if outcome is not None:
                 self._finish(run, outcome)
         except BaseException:
@@ -242,50 +311,6 @@ class Episode:
                 observer.on_end(run.plan, run.state)
         finally:
             self.close()
-
-    # -- inside a tick -----------------------------------------------------------------
-
-    def _log(self, run: EpisodeRun, pose: Pose2D | None = None) -> None:
-        """Log a trajectory row for the current state (``pose``, when given, is the
-        base's pose now) and keep the pose and the measured body velocity."""
-        data = self.world.data
-        reader = self.world.robot.reader(data)
-        run.pose = pose = reader.pose() if pose is None else pose
-        run.measured = measured = reader.velocity(pose.yaw_rad)
-        time_s = float(data.time)
-        run.log.record(time_s, pose, measured)
-        if run.people is not None:
-            run.people.record(time_s, data, pose.yaw_rad)
-
-    def _sense_and_consult(self, run: EpisodeRun) -> Outcome | None:
-        """Take a scan when one is due, then ask the reference agent for the next tick's
-        command, noting the controller's stops. Returns what ended the episode when the
-        agent gives up."""
-        scan = self._sense(run)
-        agent = run.agent
-        if agent is None:
-            return None
-        decision = agent.act(self.observation(), scan)
-        run.state.path_m = agent.path_m
-        if isinstance(decision, NavigationEnd):
-            return run.task.give_up(decision)
-        run.log.controller_stop(float(self.world.data.time), run.pose, agent.stop_reason)
-        run.reference = decision
-        return None
-
-    def _sense(self, run: EpisodeRun) -> LidarScan | None:
-        """The scan taken now, when the episode scans and one is due (None otherwise)."""
-        lidar = self.world.lidar
-        if not run.scanning or lidar is None or not lidar.due(float(self.world.data.time)):
-            return None
-        scan = lidar.scan(self.world.data)
-        run.log.scan(scan)
-        run.state.scan = scan
-        return scan
-
-    def _notify(self, run: EpisodeRun) -> None:
-        for observer in run.observers:
-            observer.on_step(run.plan, run.state)
 
     # -- what the episode exposes ------------------------------------------------------
 
@@ -332,12 +357,11 @@ class Episode:
         Raises EpisodeNotRunning before a reset."""
         if self._run is None:
             raise EpisodeNotRunning("no episode has started; call reset() first")
-        run = self._run
-        return Observation(float(self.world.data.time), run.pose, run.measured, run.state.scan, run.reference)
+        return self._run.observation()
 
     def trail_m(self) -> np.ndarray:
         """(N, 2) positions of the base logged so far, one per tick."""
-        return self._run.log.trail_m() if self._run is not None else np.zeros((0, 2))
+        return self._run.log_book.trail_m() if self._run is not None else np.zeros((0, 2))
 
     def result(self) -> RunResult:
         """The :class:`RunResult` of the episode so far (its ``outcome`` None while it
@@ -345,22 +369,7 @@ class Episode:
         plan = self.plan
         run = self._run
         assert run is not None
-        task, agent = run.task, run.agent
-        plans = list(agent.plans) if agent is not None else []
-        if plan.route is None and plan.unreachable is not None:
-            plans.append(plan.unreachable)
-        wall_end = run.wall_end if run.wall_end is not None else work_clock()
-        end = EpisodeEnd(
-            outcome=run.state.outcome,
-            arrival_time_s=task.arrival_time_s,
-            collisions=tuple(run.state.collisions),
-            error=task.error,
-            end_reason=task.end_reason,
-            plans=tuple(plans),
-            recoveries=tuple(agent.recoveries) if agent is not None else (),
-            wall_time_s=wall_end - run.wall_start,
-        )
-        return run.log.result(plan, end, self.world.robot.pose(self.world.data), run.people)
+        return run.log_book.result(plan, run.end(), self.world.robot.pose(self.world.data), run.people)
 
 
 def run_episode(
