@@ -43,7 +43,8 @@ from robot_nav.gym.reward import GoalDistance, ProgressReward, RewardFunction, T
 from robot_nav.gym.spaces import space_layout
 from robot_nav.gym.tasks import ChosenTask, TaskSource
 from robot_nav.outcomes import Outcome
-from robot_nav.sim.episode import Episode, Observation, StepResult
+from robot_nav.sim.episode import Episode
+from robot_nav.sim.observation import Observation, StepResult
 from robot_nav.sim.world import build_world_of
 
 TRUNCATING = (Outcome.TIMEOUT,)

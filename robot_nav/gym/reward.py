@@ -12,7 +12,7 @@ from scipy import ndimage
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.outcomes import Outcome
 from robot_nav.planning.distance_field import distance_field
-from robot_nav.sim.episode import StepResult
+from robot_nav.sim.observation import StepResult
 
 
 @dataclass(frozen=True)
