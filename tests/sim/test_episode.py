@@ -15,7 +15,9 @@ from robot_nav.outcomes import Outcome
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.episode import Episode, run_episode
 from robot_nav.sim.first_plan import plan_episode
+from robot_nav.sim.monitors import CollisionEvent
 from robot_nav.sim.result import without_wall_clock
+from robot_nav.sim.task import NavigationTask
 from robot_nav.sim.world import build_world, timestep_decimals
 from tests.sweep.scenes import walled_room
 
@@ -206,3 +208,18 @@ def test_without_the_reference_agent_the_caller_drives_and_nothing_is_planned(ta
     with_agent, without = driven.result(), plain.result()
     assert np.array_equal(with_agent.trajectory, without.trajectory)
     assert with_agent.navigation.plans and not without.navigation.plans
+
+
+def test_a_collision_earlier_in_the_episode_decides_a_reached_or_timeout_end(task) -> None:
+    plan = plan_episode(build_world(task.world), task)
+    collisions: list[CollisionEvent] = []
+    judge = NavigationTask(plan, None, collisions)
+    assert [judge.decide(outcome) for outcome in Outcome] == list(Outcome)
+    collisions.append(CollisionEvent(1.0, 0.0, 0.0, "base", "pillar", "world", 0.01))
+    decided = {outcome: judge.decide(outcome) for outcome in Outcome}
+    assert decided[Outcome.REACHED] == decided[Outcome.TIMEOUT] == Outcome.COLLISION
+    assert all(
+        decided[outcome] == outcome
+        for outcome in Outcome
+        if outcome not in (Outcome.REACHED, Outcome.TIMEOUT)
+    )
