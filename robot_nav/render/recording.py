@@ -25,8 +25,8 @@ from robot_nav.render.overlays import Overlay, caption, draw_overlay, draw_peopl
 from robot_nav.render.video_params import VideoParams
 
 if TYPE_CHECKING:
-    from robot_nav.sim.episode import RunState
     from robot_nav.sim.first_plan import EpisodePlan
+    from robot_nav.sim.observation import RunState
 
 
 @dataclass(frozen=True)
