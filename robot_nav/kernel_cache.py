@@ -4,29 +4,32 @@ user, never inside the installed package.
 numba caches a ``cache=True`` kernel in ``__pycache__`` beside its source file by default:
 in an installed robot_nav that is site-packages, where ``pip uninstall`` does not know the
 files (``site-packages/robot_nav/`` survives it and shadows a later editable install) and
-a read-only site-packages cannot hold them. Importing this module registers a cache
+a read-only site-packages cannot hold them. :func:`use_robot_nav_folder` registers a cache
 locator of robot_nav's own with numba (:class:`RobotNavCacheLocator`, tried before
 numba's own locators) that claims robot_nav's own source files only and puts their
 kernels in :func:`kernel_cache_dir`. Every other library's kernels go where numba's own
 settings (``NUMBA_CACHE_DIR``, ``__pycache__``, ...) put them, as before.
 
-Every robot_nav module that defines a ``cache=True`` kernel imports this module before
-its decorators run (numba picks a kernel's locator when its decorator enables caching);
-``import robot_nav`` alone imports neither this module nor numba.
+Importing this module changes nothing in numba: :func:`robot_nav.runtime.set_up` (which
+every entry point calls) registers the locator.
 """
 
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
+from types import ModuleType
 
 from numba.core import caching
+from numba.core.dispatcher import Dispatcher
 
 CACHE_DIR_ENV = "ROBOT_NAV_CACHE_DIR"
 """The environment variable naming the folder robot_nav's compiled kernels are cached in
-(read when a kernel module is imported)."""
+(read when a kernel's cache is located: when its module is imported after
+:func:`use_robot_nav_folder`, or by that call for a kernel imported before it)."""
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
 """The robot_nav package this module belongs to: the locator claims the files under it."""
@@ -98,15 +101,60 @@ class RobotNavCacheLocator(caching._SourceFileBackedLocatorMixin, caching._Cache
         return None
 
 
-def _register() -> None:
-    """Put :class:`RobotNavCacheLocator` first in numba's list of locators (once). numba
-    0.59-0.6x name the class holding the list ``_CacheImpl``, later ones ``CacheImpl``.
-    ``NUMBA_CACHE_LOCATOR_CLASSES``, when set, replaces numba's list, and this one with
-    it: the user's choice wins."""
+def _locator_classes() -> list[type]:
+    """numba's list of cache locators, tried in order for each ``cache=True`` kernel when
+    its decorator runs. numba 0.59-0.6x name the class holding the list ``_CacheImpl``,
+    later ones ``CacheImpl``."""
     impl = getattr(caching, "CacheImpl", None) or caching._CacheImpl
-    locators = impl._locator_classes
-    if RobotNavCacheLocator not in locators:
-        locators.insert(0, RobotNavCacheLocator)
+    return impl._locator_classes  # type: ignore[no-any-return]
 
 
-_register()
+def is_registered() -> bool:
+    """Whether :class:`RobotNavCacheLocator` is in numba's list of locators."""
+    return RobotNavCacheLocator in _locator_classes()
+
+
+def use_robot_nav_folder() -> bool:
+    """Cache robot_nav's kernels in :func:`kernel_cache_dir` from now on: put
+    :class:`RobotNavCacheLocator` first in numba's list of locators (once) and move the
+    cache of every robot_nav kernel already decorated (its module imported before this
+    call) to it (:func:`relocate_kernels`). Returns whether the locator was registered by
+    this call (False: it was already). ``NUMBA_CACHE_LOCATOR_CLASSES``, when set,
+    replaces numba's list, and this one with it: the user's choice wins. Never raises."""
+    if is_registered():
+        return False
+    _locator_classes().insert(0, RobotNavCacheLocator)
+    relocate_kernels(module for name, module in list(sys.modules.items()) if _is_robot_nav_module(name))
+    return True
+
+
+def _is_robot_nav_module(name: str) -> bool:
+    return name == "robot_nav" or name.startswith("robot_nav.")
+
+
+def relocate_kernels(modules: Iterable[ModuleType]) -> int:
+    """Locate anew the cache of each ``cache=True`` kernel of robot_nav's defined at the
+    top level of ``modules`` (numba chose a kernel's locator when its decorator ran, with
+    whatever locators numba had then): a kernel already compiled in this process keeps
+    its compiled code, and its next compile or cache load uses the locators numba has
+    now. Returns the number of kernels whose cache was located anew."""
+    relocated = 0
+    for module in modules:
+        for value in list(vars(module).values()):
+            if _needs_locating(value):
+                value.enable_caching()
+                relocated += 1
+    return relocated
+
+
+def _needs_locating(value: object) -> bool:
+    """Whether ``value`` is a caching kernel of robot_nav's whose cache is not located
+    by :class:`RobotNavCacheLocator`."""
+    if not isinstance(value, Dispatcher):
+        return False
+    impl = getattr(getattr(value, "_cache", None), "_impl", None)
+    if impl is None:  # not cached (numba's NullCache)
+        return False
+    if isinstance(impl.locator, RobotNavCacheLocator):
+        return False
+    return is_robot_nav_source(value.py_func.__code__.co_filename)

@@ -39,6 +39,15 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     )
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    """With ``--robot-nav``, set up the process to run robot_nav
+    (:func:`robot_nav.runtime.set_up`); without it, nothing (numba is not imported)."""
+    if config.getoption(OPTION):
+        from robot_nav.runtime import set_up
+
+        set_up()
+
+
 def pytest_collect_file(file_path: Path, parent: pytest.Collector) -> pytest.Collector | None:
     """A YAML file becomes a :class:`NavigationFile` when ``--robot-nav`` is given."""
     if not parent.config.getoption(OPTION) or file_path.suffix not in (".yaml", ".yml"):

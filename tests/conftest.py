@@ -10,6 +10,7 @@ from hypothesis import HealthCheck, settings
 
 from robot_nav.grid import GridSpec, InflatedGrid, OccupancyGrid, inflate
 from robot_nav.kernel_cache import CACHE_DIR_ENV, kernel_cache_dir
+from robot_nav.runtime import set_up
 
 settings.register_profile(
     "robot_nav", deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
@@ -45,6 +46,12 @@ def grid_from_mask(occupied: np.ndarray, resolution_m: float = 1.0) -> InflatedG
 IMPLY_SLOW = ("gl", "ray", "wheel")
 """Markers whose tests are slow as well (a GL context, a Ray cluster, a wheel build):
 ``pytest -m "not slow"`` leaves them out, and ``-m "not gl"`` (say) just those."""
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """The test process is an entry point: robot_nav's kernel cache and work clock set up
+    before any test calls a kernel (:func:`robot_nav.runtime.set_up`)."""
+    set_up()
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:

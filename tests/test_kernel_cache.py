@@ -4,7 +4,6 @@ where numba's own settings put them."""
 
 from __future__ import annotations
 
-import ast
 import importlib
 import subprocess
 import sys
@@ -26,30 +25,17 @@ def _kernel_modules() -> list[str]:
     """The robot_nav modules whose source has a ``cache=True`` decorator or call."""
     names = []
     for path in sorted(PACKAGE.rglob("*.py")):
-        if "cache=True" in path.read_text() and path.name != "kernel_cache.py":
+        if "cache=True" in path.read_text() and path.name not in ("kernel_cache.py", "runtime.py"):
             names.append(".".join(path.relative_to(REPO_ROOT).with_suffix("").parts))
     return names
 
 
-def test_every_kernel_module_imports_the_cache_module_before_its_kernels() -> None:
+def test_every_cached_kernel_of_robot_nav_is_in_robot_nav_s_folder() -> None:
+    # this process was set up (tests/conftest.py), after some kernel modules were imported
     modules = _kernel_modules()
     assert "robot_nav.planning.kernels" in modules and "robot_nav.people.social_force" in modules
-    for module in modules:
-        tree = ast.parse((REPO_ROOT / Path(*module.split("."))).with_suffix(".py").read_text())
-        imports = [
-            node.lineno
-            for node in tree.body
-            if isinstance(node, ast.ImportFrom)
-            and node.module == "robot_nav"
-            and any(alias.name == "kernel_cache" for alias in node.names)
-        ]
-        first_def = min(node.lineno for node in tree.body if isinstance(node, ast.FunctionDef | ast.ClassDef))
-        assert imports and imports[0] < first_def, f"{module} must import robot_nav.kernel_cache first"
-
-
-def test_every_cached_kernel_of_robot_nav_is_in_robot_nav_s_folder() -> None:
     dispatchers = []
-    for name in _kernel_modules():
+    for name in modules:
         module = importlib.import_module(name)
         dispatchers += [value for value in vars(module).values() if isinstance(value, Dispatcher)]
     from robot_nav.planning import kernels
@@ -81,7 +67,7 @@ def test_a_cache_folder_that_cannot_be_written_falls_back_to_a_temporary_one(
     blocker.write_text("not a folder")
     monkeypatch.setenv(CACHE_DIR_ENV, str(blocker / "kernels"))
     source = PACKAGE / "planning" / "postprocess.py"
-    locator = RobotNavCacheLocator.from_function(kernel_cache._register, str(source))
+    locator = RobotNavCacheLocator.from_function(kernel_cache_dir, str(source))
     assert locator is not None
     path = Path(locator.get_cache_path())
     assert path.is_relative_to(kernel_cache._fallback_dir()) and path.is_dir()
@@ -94,7 +80,8 @@ def test_another_librarys_kernels_stay_where_numba_puts_them(tmp_path: Path) -> 
         "import numba\n\n@numba.njit(cache=True)\ndef twice(x):\n    return 2 * x\n"
     )
     code = (
-        "import robot_nav.planning.kernels, other_lib, numba.core.caching as c;"
+        "import robot_nav.planning.kernels, robot_nav.runtime, other_lib, numba.core.caching as c;"
+        "robot_nav.runtime.set_up();"
         "print(other_lib.twice(3)); print(other_lib.twice._cache.cache_path);"
         "print(c.CacheImpl._locator_classes[0].__name__ if hasattr(c, 'CacheImpl') else '')"
     )

@@ -67,8 +67,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         subcommand = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
         subcommand.choices[args.command].error(f"unrecognized arguments: {' '.join(unknown)}")
     from robot_nav.cli.console import compile_notice
+    from robot_nav.runtime import set_up
 
     try:
+        set_up()  # before any kernel runs: robot_nav's kernel cache and the work clock
         with stop_on_signals(), compile_notice():
             return int(args.handler(args))
     except Stopped as exc:

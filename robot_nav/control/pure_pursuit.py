@@ -15,7 +15,6 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.control.base import VelocityCommand
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D, wrap_angle

@@ -18,6 +18,7 @@ from robot_nav.control.regulated_pure_pursuit import (
 from robot_nav.costmap import Costmap
 from robot_nav.errors import ParameterError
 from robot_nav.plugins import PluginRegistry, params_keys
+from robot_nav.runtime import set_up
 
 DEFAULT_CONTROLLER = "regulated_pure_pursuit"
 
@@ -125,5 +126,7 @@ def top_speed(config: ControllerConfig) -> TopSpeed | None:
 def make_controller(config: ControllerConfig, costmap: Costmap | None = None) -> Controller:
     """Build the controller a config asks for, on ``costmap`` (which controllers that
     check collisions or regulate speed by cost need). Raises UnknownName, PluginError or
-    ParameterError."""
+    ParameterError. Sets the process up first (:func:`robot_nav.runtime.set_up`): its
+    kernels are cached in robot_nav's folder."""
+    set_up()
     return controller_entry(config.type).build(config.params, costmap)

@@ -25,7 +25,6 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.control.pure_pursuit import (
     advance_on_path,

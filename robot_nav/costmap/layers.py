@@ -29,7 +29,6 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.costmap.inflation import LETHAL, Costmap, any_marked_within, inflation_cost
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid

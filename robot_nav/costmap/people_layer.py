@@ -28,7 +28,6 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.costmap.inflation import FREE, INSCRIBED, LETHAL, MAX_NON_OBSTACLE, Costmap
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.errors import ParameterError

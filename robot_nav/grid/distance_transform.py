@@ -14,8 +14,6 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-
 
 @numba.njit(cache=True)
 def _squared_distances(mask: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]

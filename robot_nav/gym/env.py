@@ -38,6 +38,7 @@ from robot_nav.gym.reward import GoalDistance, ProgressReward, RewardFunction, T
 from robot_nav.gym.spaces import space_layout
 from robot_nav.gym.tasks import ChosenTask, TaskSource
 from robot_nav.outcomes import Outcome
+from robot_nav.runtime import set_up
 from robot_nav.sim.episode import Episode, Observation, StepResult
 from robot_nav.sim.world import build_world_of
 
@@ -67,6 +68,7 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             raise ParameterError(
                 f"render_mode {render_mode!r} is not offered; choose one of {self.metadata['render_modes']}"
             )
+        set_up()  # robot_nav's kernel cache and work clock, before any kernel runs
         self.render_mode = render_mode
         self._tasks = TaskSource(scenario)
         self._world = build_world_of(self._tasks.world_settings, self._tasks.path)

@@ -56,7 +56,6 @@ import numba
 import numpy as np
 from scipy import ndimage
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import OutOfBounds, ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid

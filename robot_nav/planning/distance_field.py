@@ -15,7 +15,6 @@ import math
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import OutOfBounds
 
 Cell = tuple[int, int]

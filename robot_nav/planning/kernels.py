@@ -53,8 +53,6 @@ import numba
 import numpy as np
 from numba.core import event as numba_event
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-
 HEURISTIC_ZERO = 0
 HEURISTIC_MANHATTAN = 1
 HEURISTIC_EUCLIDEAN = 2

@@ -8,7 +8,6 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.costmap.inflation import Costmap
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid

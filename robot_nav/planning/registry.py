@@ -22,6 +22,7 @@ from robot_nav.planning.planners import (
     Planner,
 )
 from robot_nav.plugins import PluginRegistry
+from robot_nav.runtime import set_up
 
 DEFAULT_PLANNER = "improved_astar"
 
@@ -142,7 +143,9 @@ def _fields_of(params: Any) -> dict[str, Any]:
 
 def make_planner(config: PlannerConfig | str) -> Planner:
     """Build the planner a config (or a bare method name, at its defaults) asks for.
-    Raises UnknownName or PluginError for an unknown method."""
+    Raises UnknownName or PluginError for an unknown method. Sets the process up
+    first (:func:`robot_nav.runtime.set_up`): its kernels are cached in robot_nav's folder."""
+    set_up()
     if isinstance(config, str):
         config = PlannerConfig(method=config)
     return planner_entry(config.method).build(config.params)

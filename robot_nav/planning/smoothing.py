@@ -17,7 +17,6 @@ from typing import ClassVar
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.metrics import clearance_along, sample_polyline

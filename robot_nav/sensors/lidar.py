@@ -22,7 +22,6 @@ import mujoco
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import ParameterError
 
 

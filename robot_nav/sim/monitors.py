@@ -12,7 +12,6 @@ import mujoco
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.grid.shapes import ShapeType
 from robot_nav.sim.scene import ComposedScene
 

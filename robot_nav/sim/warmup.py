@@ -24,6 +24,7 @@ from robot_nav.geometry import Pose2D
 from robot_nav.metrics.difficulty import ObstacleField, path_difficulty
 from robot_nav.planning.distance_field import distance_field
 from robot_nav.planning.registry import PlannerConfig, make_planner
+from robot_nav.runtime import set_up
 from robot_nav.settings import EpisodeSettings, Scenario, WorldSettings
 from robot_nav.sim.episode import run_episode
 from robot_nav.sim.first_plan import plan_episode
@@ -78,6 +79,7 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
     ParameterError or UnknownName for a bad planner or controller config, OSError when
     no temporary folder can be written.
     """
+    set_up()
     with tempfile.TemporaryDirectory(prefix="robot_nav_warm_up_") as folder:
         scene = Path(folder) / "warm_up_room.xml"
         scene.write_text(WARM_UP_ROOM_XML)

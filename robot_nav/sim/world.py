@@ -25,6 +25,7 @@ from robot_nav.people import PeopleBodies, body_shapes
 from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.robot.model import Robot
+from robot_nav.runtime import set_up
 from robot_nav.sensors.lidar import Lidar, find_lidar_site
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
@@ -135,6 +136,7 @@ def build_world(settings: WorldSettings) -> World:
     no site of the lidar's name; ParameterError naming ``unmapped.count`` when the
     unmapped boxes do not fit.
     """
+    set_up()  # robot_nav's kernel cache and work clock, before the first kernel runs
     begin = work_clock()
     add_people = people_edit(settings.people)
     scene = compose_scene(settings.scene, settings.robot, add_people)

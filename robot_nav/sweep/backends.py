@@ -1,8 +1,10 @@
-"""Where sweep tasks run: in this process, in a local process pool, or as Ray tasks.
+"""Where sweep tasks run: in this process, in a local process pool, or on Ray actors.
 
-Every backend runs the same :func:`~robot_nav.sweep.worker.run_in_worker` on the same
+Every backend runs the same :meth:`~robot_nav.sweep.worker.TaskRunner.run` on the same
 requests and yields the rows as tasks finish, in whatever order; a row never depends on
-the backend, the worker count or the order.
+the backend, the worker count or the order. A worker process holds one explicit
+:class:`SweepWorker` (made by the pool's initialiser, or as a Ray actor), set up once
+and keeping the worlds it built for the tasks that follow.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import os
 import signal
 import sys
 import threading
+from collections import deque
 from collections.abc import Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -23,9 +26,10 @@ from types import TracebackType
 from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
+from robot_nav.runtime import set_up
 from robot_nav.sim.world import World
 from robot_nav.sweep import BACKENDS
-from robot_nav.sweep.worker import TaskRequest, TaskRunner, run_in_worker
+from robot_nav.sweep.worker import TaskRequest, TaskRunner
 
 
 class Backend(Protocol):
@@ -46,6 +50,21 @@ class Backend(Protocol):
     def close(self) -> None:
         """Release the workers."""
         ...
+
+
+class SweepWorker:
+    """One worker process of a sweep: set up once (:func:`robot_nav.runtime.set_up`,
+    before any kernel runs) and running tasks with one runner, which keeps the worlds it
+    built for the tasks that follow. A local pool's initialiser makes one per worker
+    process (:func:`start_pool_worker`); on Ray each is an actor."""
+
+    def __init__(self) -> None:
+        set_up()
+        self._runner = TaskRunner()
+
+    def run(self, request: TaskRequest) -> dict[str, Any]:
+        """The row of one task (raises as :meth:`TaskRunner.run`)."""
+        return self._runner.run(request)
 
 
 def default_workers() -> int:
@@ -119,9 +138,14 @@ PARENT_GONE_EXIT_CODE = 70
 """The exit status of a pool worker that stopped because the process that started the
 pool is gone."""
 
+_POOL_WORKER: SweepWorker | None = None
+"""The :class:`SweepWorker` of this process when it is a local pool's worker: made by
+:func:`start_pool_worker`, the pool's initialiser (None in any other process)."""
+
 
 def start_pool_worker() -> None:
-    """The initializer of every local pool worker: it leaves SIGINT (Ctrl-C reaches every
+    """The initializer of every local pool worker: it makes the process's
+    :class:`SweepWorker` (which sets the process up), leaves SIGINT (Ctrl-C reaches every
     process of the terminal's group) to the process that started the pool, which stops
     the sweep, and it exits (status :data:`PARENT_GONE_EXIT_CODE`) as soon as that
     process is gone, however it ended (SIGKILL included), so no worker outlives its
@@ -129,6 +153,8 @@ def start_pool_worker() -> None:
 
     The watch is a daemon thread blocked on multiprocessing's parent sentinel (a pipe
     whose other end only the pool's process holds): it costs nothing while it waits."""
+    global _POOL_WORKER
+    _POOL_WORKER = SweepWorker()
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     parent = multiprocessing.parent_process()
     if parent is None:  # not started by multiprocessing
@@ -152,6 +178,15 @@ def _stop_workers(pool: concurrent.futures.ProcessPoolExecutor) -> None:
     for process in list(processes.values()):
         if process.is_alive():
             process.terminate()
+
+
+def run_pool_task(request: TaskRequest) -> dict[str, Any]:
+    """A local pool worker's task: the row of ``request``, run by the process's
+    :class:`SweepWorker`. Raises RobotNavError in a process that no pool started with
+    :func:`start_pool_worker`."""
+    if _POOL_WORKER is None:
+        raise RobotNavError("run_pool_task runs in a pool worker process started by start_pool_worker")
+    return _POOL_WORKER.run(request)
 
 
 def _started() -> None:
@@ -217,7 +252,7 @@ class LocalBackend(_Closing):
                 yield self._runner.run(request)
             return
         pool = self._started_pool()
-        futures = [pool.submit(run_in_worker, request) for request in requests]
+        futures = [pool.submit(run_pool_task, request) for request in requests]
         self._futures = list(futures)  # close() stops the workers while one is not done
         try:
             for future in concurrent.futures.as_completed(futures):
@@ -245,10 +280,9 @@ class LocalBackend(_Closing):
 
 
 class RayBackend(_Closing):
-    """Tasks as Ray tasks, on a local Ray (``workers`` CPUs) or the cluster at ``address``.
-
-    Ray reuses its worker processes, so each builds a scene's world once.
-    """
+    """Tasks on ``workers`` Ray actors (one :class:`SweepWorker` each, one CPU each), on
+    a local Ray (``workers`` CPUs) or the cluster at ``address``. Each actor builds a
+    scene's world once; a finished task's actor is given the next task at once."""
 
     name = "ray"
 
@@ -268,18 +302,36 @@ class RayBackend(_Closing):
                 self._ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False)
             else:
                 self._ray.init(address=address, log_to_driver=False)
-        self._remote = self._ray.remote(num_cpus=1)(run_in_worker)
+        self._worker_class = self._ray.remote(num_cpus=1)(SweepWorker)
+        self._actors: list[Any] = []
 
     def start(self) -> None:
-        """Nothing: Ray starts its workers as tasks arrive."""
+        """Create the actors now (a no-op when they are): Ray starts their processes while
+        this process prepares; :meth:`run` creates them otherwise. A Ray with fewer CPUs
+        than ``workers`` gets one actor per CPU (an actor waiting for a CPU would hold its
+        tasks back)."""
+        if not self._actors:
+            cpus = int(self._ray.cluster_resources().get("CPU", self.workers))
+            count = max(1, min(self.workers, cpus))
+            self._actors = [self._worker_class.remote() for _ in range(count)]
 
     def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
         """Rows of ``requests`` as they finish."""
         ray = self._ray
-        pending = [self._remote.remote(request) for request in requests]
+        self.start()
+        waiting = deque(requests)
+        pending: dict[Any, Any] = {}  # a task's result reference -> the actor running it
+
+        def submit(actor: Any) -> None:
+            if waiting:
+                pending[actor.run.remote(waiting.popleft())] = actor
+
+        for actor in self._actors:
+            submit(actor)
         try:
             while pending:
-                done, pending = ray.wait(pending, num_returns=1)
+                done, _ = ray.wait(list(pending), num_returns=1)
+                submit(pending.pop(done[0]))
                 try:
                     row = ray.get(done[0])
                 except ray.exceptions.RayTaskError as exc:
@@ -292,8 +344,14 @@ class RayBackend(_Closing):
                 ray.cancel(ref)
 
     def close(self) -> None:
-        """Shut down the Ray this backend started (a cluster it joined keeps running)."""
-        if self._started_here and self._ray.is_initialized():
+        """Release the actors, and shut down the Ray this backend started (a cluster it
+        joined keeps running)."""
+        actors, self._actors = self._actors, []
+        if not self._ray.is_initialized():
+            return
+        for actor in actors:
+            self._ray.kill(actor)
+        if self._started_here:
             self._ray.shutdown()
 
 

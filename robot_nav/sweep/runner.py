@@ -19,6 +19,7 @@ from typing import Any
 from robot_nav.errors import ParameterError, RobotNavError, ScenarioError
 from robot_nav.people import SocialMetrics, summarize_social
 from robot_nav.render.video import VideoSpec
+from robot_nav.runtime import set_up
 from robot_nav.settings import stack_description
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.scene import robot_file
@@ -221,6 +222,7 @@ def run_sweep(
     task or one outside the sweep, and RobotNavError when a task rerun for its video
     runs differently.
     """
+    set_up()  # robot_nav's kernel cache and work clock, before the worlds are made
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
     worlds, world = prepare_worlds(sweep, folder, world_progress)

@@ -233,15 +233,3 @@ def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | No
     if result.people is not None:
         row["people"] = result.people
     return row
-
-
-_PROCESS_RUNNER: TaskRunner | None = None
-"""This process's runner when it is a pool or Ray worker: its worlds outlive one task."""
-
-
-def run_in_worker(request: TaskRequest) -> dict[str, Any]:
-    """Run a task in a worker process, reusing the worlds this process already built."""
-    global _PROCESS_RUNNER
-    if _PROCESS_RUNNER is None:
-        _PROCESS_RUNNER = TaskRunner()
-    return _PROCESS_RUNNER.run(request)
