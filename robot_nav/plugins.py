@@ -56,7 +56,13 @@ class PluginRegistry(Generic[Entry]):
     """The entries of one kind of plugin (planners or controllers): bundled ones,
     runtime registrations, import strings and installed entry points (see the module
     docstring). ``noun`` names the kind in errors (``planner``), ``group`` is its
-    entry-point group."""
+    entry-point group.
+
+    The module-level registries of :mod:`robot_nav.planning.registry` and
+    :mod:`robot_nav.control.registry` are the defaults; a registry of one's own
+    (:meth:`copy` of a default, with entries registered on it alone) can be passed
+    explicitly where planners and controllers are made (``make_planner(config,
+    registry)``, ``make_controller(config, costmap, registry)``)."""
 
     def __init__(self, noun: str, group: str, entry_type: type, bundled: Mapping[str, Entry]) -> None:
         self.noun = noun
@@ -65,6 +71,14 @@ class PluginRegistry(Generic[Entry]):
         self._bundled = dict(bundled)
         self._registered: dict[str, Entry] = {}
         self._loaded: dict[str, Entry] = {}
+
+    def copy(self) -> PluginRegistry[Entry]:
+        """A registry of its own with this one's bundled and registered entries: what is
+        registered on either afterwards is not seen by the other."""
+        twin: PluginRegistry[Entry] = PluginRegistry(self.noun, self.group, self.entry_type, self._bundled)
+        twin._registered = dict(self._registered)
+        twin._loaded = dict(self._loaded)
+        return twin
 
     def register(self, name: str, entry: Entry) -> None:
         """Make ``entry`` available by ``name`` in this process. Raises ValueError if

@@ -22,7 +22,8 @@ impl = getattr(caching, "CacheImpl", None) or caching._CacheImpl
 
 def numba_state():
     # (a defaultdict: an event broadcast with no listener leaves an empty list behind)
-    listeners = {str(kind): [id(item) for item in items] for kind, items in event._registered.items() if items}
+    registered = event._registered.items()
+    listeners = {str(kind): [id(item) for item in items] for kind, items in registered if items}
     return [cls.__qualname__ for cls in impl._locator_classes], listeners
 
 if importlib.util.find_spec("gymnasium") is not None:

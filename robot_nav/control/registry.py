@@ -1,7 +1,11 @@
 """Controllers by name, each with its own parameters type, as scenario files pick them
 (as Nav2 loads controller plugins): the bundled ones, those registered in this process,
 import strings and installed entry points of the group ``robot_nav.controllers`` (see
-:mod:`robot_nav.plugins`)."""
+:mod:`robot_nav.plugins`).
+
+The module-level registry (:func:`controller_registry`) is the default of every function
+here that takes a ``registry``; pass one of your own (``controller_registry().copy()``
+with your entries registered on it) to keep them out of the process-wide one."""
 
 from __future__ import annotations
 
@@ -59,26 +63,39 @@ _CONTROLLERS: PluginRegistry[ControllerEntry] = PluginRegistry(
 )
 
 
-def controller_registry() -> PluginRegistry[ControllerEntry]:
-    """The registry of controllers (for the sweep's workers, which register what this
-    process registered)."""
+ControllerRegistry = PluginRegistry[ControllerEntry]
+"""A registry of controllers (:class:`~robot_nav.plugins.PluginRegistry`)."""
+
+
+def controller_registry() -> ControllerRegistry:
+    """The process-wide registry of controllers, the default wherever a registry can be
+    passed (the sweep's workers register what this process registered on it)."""
     return _CONTROLLERS
 
 
-def register_controller(name: str, entry: ControllerEntry) -> None:
-    """Make a controller available by ``name`` in this process (sweep workers are given
-    it too). Raises ValueError if the name is taken."""
-    _CONTROLLERS.register(name, entry)
+def _or_default(registry: ControllerRegistry | None) -> ControllerRegistry:
+    return _CONTROLLERS if registry is None else registry
 
 
-def controller_names() -> list[str]:
-    """Every controller name known: bundled, registered here, then installed plugins."""
-    return _CONTROLLERS.names()
+def register_controller(
+    name: str, entry: ControllerEntry, registry: ControllerRegistry | None = None
+) -> None:
+    """Make a controller available by ``name`` in ``registry`` (default the process-wide
+    one, whose registrations sweep workers are given too). Raises ValueError if the name
+    is taken."""
+    _or_default(registry).register(name, entry)
 
 
-def controller_entry(name: str) -> ControllerEntry:
-    """The entry of ``name``. Raises UnknownName or PluginError."""
-    return _CONTROLLERS.resolve(name)
+def controller_names(registry: ControllerRegistry | None = None) -> list[str]:
+    """Every controller name known to ``registry`` (default the process-wide one):
+    bundled, registered, then installed plugins."""
+    return _or_default(registry).names()
+
+
+def controller_entry(name: str, registry: ControllerRegistry | None = None) -> ControllerEntry:
+    """The entry of ``name`` in ``registry`` (default the process-wide one). Raises
+    UnknownName or PluginError."""
+    return _or_default(registry).resolve(name)
 
 
 @dataclass(frozen=True)
@@ -123,10 +140,13 @@ def top_speed(config: ControllerConfig) -> TopSpeed | None:
     return TopSpeed(key, field_name, float(getattr(params, field_name)))
 
 
-def make_controller(config: ControllerConfig, costmap: Costmap | None = None) -> Controller:
-    """Build the controller a config asks for, on ``costmap`` (which controllers that
-    check collisions or regulate speed by cost need). Raises UnknownName, PluginError or
-    ParameterError. Sets the process up first (:func:`robot_nav.runtime.set_up`): its
-    kernels are cached in robot_nav's folder."""
+def make_controller(
+    config: ControllerConfig, costmap: Costmap | None = None, registry: ControllerRegistry | None = None
+) -> Controller:
+    """Build the controller a config asks for, by its entry in ``registry`` (default the
+    process-wide one), on ``costmap`` (which controllers that check collisions or
+    regulate speed by cost need). Raises UnknownName, PluginError or ParameterError.
+    Sets the process up first (:func:`robot_nav.runtime.set_up`): its kernels are cached
+    in robot_nav's folder."""
     set_up()
-    return controller_entry(config.type).build(config.params, costmap)
+    return controller_entry(config.type, registry).build(config.params, costmap)

@@ -1,6 +1,10 @@
 """Planners by name, as scenario files and the CLI choose them: the bundled ones, those
 registered in this process, import strings and installed entry points of the group
-``robot_nav.planners`` (see :mod:`robot_nav.plugins`)."""
+``robot_nav.planners`` (see :mod:`robot_nav.plugins`).
+
+The module-level registry (:func:`planner_registry`) is the default of every function
+here that takes a ``registry``; pass one of your own (``planner_registry().copy()``
+with your entries registered on it) to keep them out of the process-wide one."""
 
 from __future__ import annotations
 
@@ -57,31 +61,42 @@ _PLANNERS: PluginRegistry[PlannerEntry] = PluginRegistry(
 )
 
 
-def planner_registry() -> PluginRegistry[PlannerEntry]:
-    """The registry of planners (for the sweep's workers, which register what this
-    process registered)."""
+PlannerRegistry = PluginRegistry[PlannerEntry]
+"""A registry of planners (:class:`~robot_nav.plugins.PluginRegistry`)."""
+
+
+def planner_registry() -> PlannerRegistry:
+    """The process-wide registry of planners, the default wherever a registry can be
+    passed (the sweep's workers register what this process registered on it)."""
     return _PLANNERS
 
 
-def register_planner(name: str, entry: PlannerEntry) -> None:
-    """Make a planner available by ``name`` in this process (sweep workers are given it
-    too). Raises ValueError if the name is taken."""
-    _PLANNERS.register(name, entry)
+def _or_default(registry: PlannerRegistry | None) -> PlannerRegistry:
+    return _PLANNERS if registry is None else registry
 
 
-def planner_names() -> list[str]:
-    """Every planner name known: bundled, registered here, then installed plugins."""
-    return _PLANNERS.names()
+def register_planner(name: str, entry: PlannerEntry, registry: PlannerRegistry | None = None) -> None:
+    """Make a planner available by ``name`` in ``registry`` (default the process-wide
+    one, whose registrations sweep workers are given too). Raises ValueError if the name
+    is taken."""
+    _or_default(registry).register(name, entry)
 
 
-def bundled_planner_names() -> list[str]:
-    """The bundled planners and those registered in this process (no plugin loaded)."""
-    return _PLANNERS.bundled_names()
+def planner_names(registry: PlannerRegistry | None = None) -> list[str]:
+    """Every planner name known to ``registry`` (default the process-wide one): bundled,
+    registered, then installed plugins."""
+    return _or_default(registry).names()
 
 
-def planner_entry(name: str) -> PlannerEntry:
-    """The entry of ``name``. Raises UnknownName or PluginError."""
-    return _PLANNERS.resolve(name)
+def bundled_planner_names(registry: PlannerRegistry | None = None) -> list[str]:
+    """The bundled planners and those registered in ``registry`` (no plugin loaded)."""
+    return _or_default(registry).bundled_names()
+
+
+def planner_entry(name: str, registry: PlannerRegistry | None = None) -> PlannerEntry:
+    """The entry of ``name`` in ``registry`` (default the process-wide one). Raises
+    UnknownName or PluginError."""
+    return _or_default(registry).resolve(name)
 
 
 @dataclass(frozen=True)
@@ -141,14 +156,16 @@ def _fields_of(params: Any) -> dict[str, Any]:
     return {item.name: getattr(params, item.name) for item in dataclasses.fields(params)}
 
 
-def make_planner(config: PlannerConfig | str) -> Planner:
-    """Build the planner a config (or a bare method name, at its defaults) asks for.
-    Raises UnknownName or PluginError for an unknown method. Sets the process up
-    first (:func:`robot_nav.runtime.set_up`): its kernels are cached in robot_nav's folder."""
+def make_planner(config: PlannerConfig | str, registry: PlannerRegistry | None = None) -> Planner:
+    """Build the planner a config (or a bare method name, at its defaults) asks for, by
+    its entry in ``registry`` (default the process-wide one). Raises UnknownName or
+    PluginError for an unknown method. Sets the process up first
+    (:func:`robot_nav.runtime.set_up`): its kernels are cached in robot_nav's folder."""
     set_up()
     if isinstance(config, str):
-        config = PlannerConfig(method=config)
-    return planner_entry(config.method).build(config.params)
+        entry = planner_entry(config, registry)
+        return entry.build(entry.params_type())
+    return planner_entry(config.method, registry).build(config.params)
 
 
 def parse_method_label(label: str) -> PlannerConfig:
