@@ -73,7 +73,8 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
     measuring the path's difficulty (as a sweep row does) and a distance field (as
     path-filtered task sampling does).
     How the episodes end does not matter and is not returned; a planner that finds no
-    path is no error either.
+    path is no error either. Sets the process up first (:func:`robot_nav.runtime.set_up`),
+    so the kernels land in robot_nav's cache folder, where the workers load them from.
 
     Raises SceneError when the built-in robot cannot be loaded (a broken install),
     ParameterError or UnknownName for a bad planner or controller config, OSError when
