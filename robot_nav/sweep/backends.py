@@ -26,11 +26,8 @@ from types import TracebackType
 from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
-<<<<<<< HEAD
 from robot_nav.records import SweepRow
-=======
 from robot_nav.runtime import set_up
->>>>>>> main
 from robot_nav.sim.world import World
 from robot_nav.sweep import BACKENDS
 from robot_nav.sweep.worker import TaskRequest, TaskRunner
