@@ -74,6 +74,7 @@ from robot_nav.people.settings import people_from_dict
 from robot_nav.planning.registry import DEFAULT_PLANNER, PlannerConfig, planner_entry
 from robot_nav.planning.smoothing import SmootherParams
 from robot_nav.plugins import params_keys
+from robot_nav.robot.footprint import FootprintError
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.sensors.lidar import LidarParams
 from robot_nav.settings import (
@@ -108,7 +109,7 @@ _TOP_KEYS = (
 _PLANNER_KEYS = {"method", "smooth", "shortcut_max_cost"}
 """The ``planner`` keys of the node optimisation, whatever the method."""
 _LIMIT_KEYS = {"time", "control_rate"}
-_ROBOT_KEYS = {"file", "motor_kv", *RobotSpec.NAME_KEYS}
+_ROBOT_KEYS = {"file", "motor_kv", "footprint", "footprint_padding", *RobotSpec.NAME_KEYS}
 SHARED_KEYS = set(_TOP_KEYS) - {"name", "start", "goal", "crowd_seed", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
 DID_YOU_MEAN_CUTOFF = 0.6
@@ -361,13 +362,33 @@ def _robot(reader: DocumentReader, raw: Any) -> RobotSpec:
             if not isinstance(doc[key], str) or not doc[key]:
                 raise reader.fail(f"robot.{key}", f"expected a name in the robot file, got {doc[key]!r}")
             names[key] = doc[key]
+    try:
+        return _robot_spec(reader, doc, names)
+    except FootprintError as exc:
+        raise reader.fail(exc.key or "robot.footprint", exc.problem) from None
+
+
+def _robot_spec(reader: DocumentReader, doc: dict[str, Any], names: dict[str, str]) -> RobotSpec:
+    """The robot's spec from its checked mapping ``doc`` and part ``names``."""
     return RobotSpec(
         file=reader.file(doc["file"], "robot.file") if "file" in doc else None,
         motor_kv=reader.number(doc["motor_kv"], "robot.motor_kv", positive=True)
         if "motor_kv" in doc
         else None,
+        footprint=_footprint(doc["footprint"]) if "footprint" in doc else None,
+        footprint_padding_m=reader.number(doc["footprint_padding"], "robot.footprint_padding")
+        if "footprint_padding" in doc
+        else 0.0,
         **names,
     )
+
+
+def _footprint(raw: Any) -> tuple[tuple[float, float], ...]:
+    """``robot.footprint``: [[x, y], ...] (checked by :class:`RobotSpec`); anything else
+    is handed on as it is, for the footprint's own one-line error."""
+    if isinstance(raw, list):
+        return tuple(tuple(point) if isinstance(point, list) else point for point in raw)
+    return raw
 
 
 def read_settings(

@@ -25,8 +25,10 @@ import mujoco
 import numpy as np
 
 from robot_nav.errors import SceneError
+from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import geom_shape
 from robot_nav.grid.shapes import ShapeType, surface_points
+from robot_nav.robot.footprint import robot_footprint
 from robot_nav.robot.parts import FLOOR_CLEARANCE_M, Robot, RobotGeometry, RobotReader, WheelDrive
 from robot_nav.robot.spec import RobotSpec
 
@@ -287,7 +289,7 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
         max_wheel_speed_radps=_max_wheel_speed(model, [left, right]),
         qpos_address=int(model.jnt_qposadr[free_joint]),
         dof_address=int(model.jnt_dofadr[free_joint]),
-        geometry=_measure(model, data, base, colliding, wheels.radius_m, wheels.track_m),
+        geometry=_measure(model, data, base, colliding, wheels.radius_m, wheels.track_m, spec),
     )
 
 
@@ -386,11 +388,21 @@ def _measure(
     colliding: np.ndarray,
     wheel_radius_m: float,
     track_m: float,
+    spec: RobotSpec,
 ) -> RobotGeometry:
-    """The geometry: footprint radius and height span from the collision geoms' surfaces."""
-    points = np.concatenate([surface_points(geom_shape(model, data, g)) for g in colliding.tolist()])
+    """The geometry: footprint radius, outline and height span from the collision geoms'
+    surfaces (the outline the spec's ``footprint`` where it gives one)."""
+    shapes = [geom_shape(model, data, g) for g in colliding.tolist()]
+    points = np.concatenate([surface_points(shape) for shape in shapes])
     centre = data.xpos[base]
     footprint = float(np.hypot(points[:, 0] - centre[0], points[:, 1] - centre[1]).max())
+    outline = robot_footprint(
+        shapes,
+        (float(centre[0]), float(centre[1])),
+        yaw_of(data.xquat[base]),
+        spec.footprint,
+        spec.footprint_padding_m,
+    )
     return RobotGeometry(
-        wheel_radius_m, track_m, footprint, float(points[:, 2].min()), float(points[:, 2].max())
+        wheel_radius_m, track_m, footprint, float(points[:, 2].min()), float(points[:, 2].max()), outline
     )

@@ -23,6 +23,7 @@ import numpy as np
 from robot_nav.control.base import VelocityCommand, wheel_speeds
 from robot_nav.geometry import Pose2D, yaw_of
 from robot_nav.grid.rasterize import HeightBand
+from robot_nav.robot.footprint import Footprint
 
 FLOOR_CLEARANCE_M = 0.01
 """The height band starts this far above the robot's lowest point (the floor), so rugs
@@ -39,6 +40,9 @@ class RobotGeometry:
     """Farthest collision surface point from the base's vertical axis."""
     bottom_z_m: float
     top_z_m: float
+    footprint: Footprint
+    """The outline on the floor in the base frame, padded (:mod:`robot_nav.robot.footprint`):
+    the scenario's ``robot.footprint`` or the collision geoms' outline."""
 
     @property
     def height_band(self) -> HeightBand:
