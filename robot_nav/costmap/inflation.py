@@ -13,6 +13,15 @@ centre of the nearest occupied cell, the grid's Euclidean distance transform
   as Nav2's ``(unsigned char)`` cast does, so at most :data:`MAX_NON_OBSTACLE` (252);
 * ``d > inflation_radius_m`` (and every cell of a map with no obstacle): :data:`FREE` (0).
 
+A robot that is not round has a circumscribed radius beyond its inscribed one
+(``circumscribed_radius_m``, :class:`robot_nav.robot.footprint.Footprint`): a cell with
+``inscribed_radius_m < d <= circumscribed_radius_m`` is "possibly in collision" (the
+footprint may or may not touch the obstacle, depending on the heading). Its cost is the
+decaying band's, at least :attr:`InflationParams.possibly_circumscribed_cost` (the cost
+at the circumscribed radius, Nav2's ``possibly_circumscribed_cost``), which is therefore
+the threshold a planner or controller tests to know whether the footprint needs a
+check. For a round robot the two radii are one and the threshold is :data:`INSCRIBED`.
+
 Only occupied cells inflate; unknown cells keep 255 but spread no cost (Nav2's layer
 also inflates from lethal cells only). Distances are compared with a tolerance of
 ``1e-9`` cell so a radius of exactly k cells includes the cells k cells away.
@@ -71,6 +80,8 @@ class InflationParams:
     inscribed_radius_m: float
     inflation_radius_m: float = 0.6
     cost_scaling_factor: float = 5.0
+    circumscribed_radius_m: float | None = None
+    """The robot's circumscribed radius (None: that of a round robot, the inscribed one)."""
 
     def __post_init__(self) -> None:
         names = ("inscribed_radius_m", "inflation_radius_m", "cost_scaling_factor")
@@ -80,6 +91,32 @@ class InflationParams:
                 f"costmap inflation_radius_m ({self.inflation_radius_m} m) must be at least "
                 f"inscribed_radius_m ({self.inscribed_radius_m} m)"
             )
+        if self.circumscribed_radius_m is not None:
+            check_circumscribed(self.circumscribed_radius_m, self.inscribed_radius_m, self.inflation_radius_m)
+
+    @property
+    def circumscribed_m(self) -> float:
+        """The circumscribed radius: ``circumscribed_radius_m``, or for a round robot the
+        inscribed radius."""
+        circumscribed = self.circumscribed_radius_m
+        return self.inscribed_radius_m if circumscribed is None else circumscribed
+
+    @property
+    def possibly_circumscribed_cost(self) -> int:
+        """The cost at the circumscribed radius (Nav2's ``possibly_circumscribed_cost``):
+        a cell costing less is farther than that from every obstacle, so no heading of the
+        footprint there touches one; :data:`INSCRIBED` for a round robot."""
+        return int(inflation_cost(np.array([self.circumscribed_m]), self, 1.0)[0])
+
+
+def check_circumscribed(circumscribed_m: float, inscribed_m: float, inflation_m: float) -> None:
+    """Raise ParameterError unless the circumscribed radius is finite and lies between
+    the inscribed radius and the inflation radius (beyond it no cost tells the band)."""
+    if not (math.isfinite(circumscribed_m) and inscribed_m <= circumscribed_m <= inflation_m):
+        raise ParameterError(
+            f"costmap circumscribed_radius_m ({circumscribed_m} m) must lie between inscribed_radius_m "
+            f"({inscribed_m} m) and inflation_radius_m ({inflation_m} m)"
+        )
 
 
 @dataclass(frozen=True, eq=False)
