@@ -1,22 +1,28 @@
 """``robot_nav/Navigate-v0``: a Gymnasium environment over the step-wise episode.
 
-One world (scene and robot compiled, rasterised, inflated) is built per environment, and
-every ``reset`` starts a new episode in it, as :class:`robot_nav.sim.episode.Episode`
+Every task runs in its own world (scene and robot compiled, rasterised, inflated), built
+when a task first needs it and kept while tasks use it (:mod:`robot_nav.gym.tasks`), and
+every ``reset`` starts a new episode there, as :class:`robot_nav.sim.episode.Episode`
 runs them: a step is one control tick of the scenario's control rate. The spaces are in
 :mod:`robot_nav.gym.spaces`, the default reward in :mod:`robot_nav.gym.reward`.
 
-* ``scenario``: a scenario file (the same task on every reset) or a sweep file (a reset
-  draws a task from its task distribution with the environment's generator, so
-  ``reset(seed=s)`` gives the same task for the same ``s``; ``options={"task": i}`` picks
-  the sweep's task ``i``, row ``i`` of ``robot-nav sweep``).
+* ``scenario``: a scenario file (the same task on every reset) or any sweep file, of one
+  scene or over many worlds (a ``worlds:`` list, a folder, the generator): a reset draws
+  a task from its task distribution with the environment's generator, so
+  ``reset(seed=s)`` gives the same task for the same ``s``; ``options={"task": k}``
+  starts the sweep's task ``k`` (row ``k`` of ``robot-nav sweep``) in its world.
 * ``terminated`` when the episode ends ``reached``, ``collision``, ``no_path`` or
   ``error``; ``truncated`` when it reaches its time limit (``timeout``). An episode whose
   task is over at its reset (no path on the map, or a start within the goal tolerance)
   reports it at the first step, which moves nothing.
 * ``info`` (from ``reset`` and every ``step``): ``outcome`` (None while running),
-  ``time_s``, ``collisions`` (so far), ``distance_to_goal_m`` (along the map), ``task``
-  (the sweep index, or None), and ``expert_command``: the action (linear m/s, angular
-  rad/s, float64) the scenario's own navigator and controller would command now, zeros
+  ``time_s``, ``collisions`` (so far), ``path_distance_to_goal_m`` (the shortest path
+  along the map, what the default reward's progress is measured on),
+  ``straight_distance_to_goal_m`` (the straight line, as ``obs["goal"][0]``),
+  ``distance_to_goal_m`` (the same as ``path_distance_to_goal_m``, its older name),
+  ``task`` (the sweep's task number, or None), ``world`` (the index of its world), and
+  ``expert_command``: the action the scenario's own navigator and controller would
+  command now (in the action space's units: m/s and rad/s, or normalised; float64), zeros
   once the episode ended. Driving the environment with it reproduces ``robot-nav run``
   of the task exactly. At the end, ``result``: the episode's
   :class:`~robot_nav.sim.result.RunResult` as its result file holds it.
@@ -25,13 +31,21 @@ runs them: a step is one control tick of the scenario's control rate. The spaces
   tick, and ends the episode when it gives up, as ``robot-nav run`` would. With
   ``expert=False`` no agent runs (``info`` has no ``expert_command``), so a policy pays
   for no planning or control past the first plan, which decides ``no_path``.
+* ``action_space``, ``dtype``, ``pose``, ``path_waypoints``, ``path_spacing_m``: the
+  spaces' options (:class:`~robot_nav.gym.spaces.SpaceOptions`); ``kept_worlds``: how
+  many built worlds stay built.
 * ``render_mode="rgb_array"``: ``render()`` returns the current state from the overview
   camera with the plan, the trail, the goal and the lidar drawn (off-screen MuJoCo
   rendering; no GL is touched without it).
+* Copies: ``copy.deepcopy(env)`` and ``pickle`` make a fresh environment from the same
+  arguments (its worlds built anew, its generator's state carried over): the copy does
+  not continue an episode; it must be reset (stepping it first raises
+  EpisodeNotRunning), and resets as the original would.
 """
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -40,54 +54,78 @@ import numpy as np
 
 from robot_nav.errors import EpisodeNotRunning, ParameterError
 from robot_nav.gym.reward import GoalDistance, ProgressReward, RewardFunction, Transition
-from robot_nav.gym.spaces import space_layout
-from robot_nav.gym.tasks import ChosenTask, TaskSource
+from robot_nav.gym.spaces import SpaceOptions, space_layout
+from robot_nav.gym.tasks import KEPT_WORLDS, ChosenTask, TaskSource
 from robot_nav.outcomes import Outcome
 from robot_nav.runtime import set_up
 from robot_nav.sim.episode import Episode
 from robot_nav.sim.observation import Observation, StepResult
-from robot_nav.sim.world import build_world_of
 
 TRUNCATING = (Outcome.TIMEOUT,)
 """Outcomes that truncate an episode; every other outcome terminates it."""
+BUNDLED_SCENARIOS = Path(__file__).resolve().parents[2] / "scenarios"
+"""The checkout's scenarios folder, whose sweeps a missing ``scenario`` names."""
+
+
+def missing_scenario() -> ParameterError:
+    """The error of an environment made without ``scenario``, naming the bundled sweeps."""
+    sweeps = sorted(
+        str(path.relative_to(BUNDLED_SCENARIOS.parent))
+        for folder in ("sweeps", "generated")
+        for path in (BUNDLED_SCENARIOS / folder).glob("*.yaml")
+    )
+    bundled = f"; the bundled sweeps: {', '.join(sweeps)}" if sweeps else ""
+    return ParameterError(
+        "robot_nav/Navigate-v0 needs scenario=: a scenario or sweep file, e.g. "
+        f"gymnasium.make('robot_nav/Navigate-v0', scenario='scenarios/sweeps/office_random.yaml'){bundled}"
+    )
 
 
 class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
     """Navigate to the goal of a scenario's or a sweep's task (see the module docstring).
 
-    Raises ScenarioError or SceneError for a bad file (one line naming file and key),
-    ParameterError for an unknown render mode or a bad reset option, RenderError when
-    rendering is asked for and cannot start.
+    Raises ParameterError without a scenario, for an unknown render mode, a space option
+    not offered, a bad reset option or a NaN or infinite action; ScenarioError or
+    SceneError for a bad file (one line naming file and key); RenderError when rendering
+    is asked for and cannot start.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 20}  # noqa: RUF012 - Gymnasium's class attribute
 
     def __init__(
         self,
-        scenario: str | Path,
+        scenario: str | Path | None = None,
         render_mode: str | None = None,
         reward: RewardFunction | None = None,
         render_width: int = 640,
         render_height: int = 480,
         expert: bool = True,
+        action_space: str = "velocity",
+        dtype: str | None = None,
+        pose: str = "map",
+        path_waypoints: int = 0,
+        path_spacing_m: float = 0.5,
+        kept_worlds: int = KEPT_WORLDS,
     ) -> None:
+        self._arguments = {key: value for key, value in locals().items() if key not in ("self", "__class__")}
+        if scenario is None:
+            raise missing_scenario()
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ParameterError(
                 f"render_mode {render_mode!r} is not offered; choose one of {self.metadata['render_modes']}"
             )
+        options = SpaceOptions(action_space, dtype, pose, path_waypoints, path_spacing_m)
         set_up()  # robot_nav's kernel cache and work clock, before any kernel runs
         self.render_mode = render_mode
-        self._tasks = TaskSource(scenario)
-        self._world = build_world_of(self._tasks.world_settings, self._tasks.path)
-        self._tasks.attach(self._world)
+        self._tasks = TaskSource(scenario, kept_worlds)
         first = self._tasks.choose(np.random.default_rng(0), 0 if self._tasks.is_sweep else None)
-        self._layout = space_layout(self._world, first.scenario)
+        self._layout = space_layout(first.world, first.scenario, options, bounded=not self._tasks.many_worlds)
         self.action_space = self._layout.action_space
         self.observation_space = self._layout.observation_space
-        self.metadata = {**self.metadata, "render_fps": self._world.settings.control_rate_hz}
+        self.metadata = {**self.metadata, "render_fps": first.world.settings.control_rate_hz}
         self._reward = reward if reward is not None else ProgressReward()
         self._expert = expert
-        self._episode = Episode(self._world, sense=True, reference=expert)
+        self._episode = Episode(first.world, sense=True, reference=expert)
         self._render_size = (render_width, render_height)
         self._view: Any = None
         self._task: ChosenTask | None = None
@@ -97,10 +135,15 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         self._scan_of: object = None
         self._scan = self._layout.scan(None)
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        """Copies and pickles are fresh environments of the same arguments, with this
+        one's generator state (see the module docstring)."""
+        return (_remade, (type(self), self._arguments, self.np_random.bit_generator.state))
+
     @property
     def episode(self) -> Episode:
-        """The step-wise episode underneath (read it; stepping it directly bypasses the
-        environment)."""
+        """The step-wise episode underneath, in the current task's world (read it;
+        stepping it directly bypasses the environment)."""
         return self._episode
 
     def reset(
@@ -113,10 +156,13 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         unknown = sorted(set(options) - {"task"})
         if unknown:
             raise ParameterError(f"unknown reset option {unknown[0]!r}; the environment takes 'task'")
-        self._task = self._tasks.choose(self.np_random, options.get("task"))
-        scenario = self._task.scenario
-        observation = self._episode.reset(scenario)
-        self._goal = GoalDistance(self._world.grid, scenario.goal_xy_m)
+        self._task = task = self._tasks.choose(self.np_random, options.get("task"))
+        if task.world is not self._episode.world:
+            self._episode.close()
+            self._episode = Episode(task.world, sense=True, reference=self._expert)
+            self._close_view()
+        observation = self._episode.reset(task.scenario)
+        self._goal = GoalDistance(task.world.grid, task.scenario.goal_xy_m)
         self._distance_m = self._goal.at(observation.pose.x_m, observation.pose.y_m)
         self._reported_end = False
         if self._view is not None:
@@ -125,7 +171,8 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
 
     def step(self, action: np.ndarray) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
         """One control tick driving with ``action`` (clipped to the action box). Raises
-        EpisodeNotRunning before a reset and after the end was reported."""
+        EpisodeNotRunning before a reset and after the end was reported, ParameterError
+        for a NaN or infinite action."""
         if self._task is None:
             raise EpisodeNotRunning("no episode has started; call reset() first")
         episode = self._episode
@@ -144,7 +191,7 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         self._distance_m = distance_m
         outcome = episode.outcome
         reward = self._reward(
-            Transition(progress_m, distance_m, outcome, new_collisions, self._world.tick_s, step)
+            Transition(progress_m, distance_m, outcome, new_collisions, episode.world.tick_s, step)
         )
         self._reported_end = outcome is not None
         return (
@@ -161,24 +208,43 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         assert self._task is not None
         if observation.scan is not self._scan_of:
             self._scan_of, self._scan = observation.scan, self._layout.scan(observation.scan)
-        return self._layout.observe(observation, self._task.scenario.goal_xy_m, self._scan.copy())
+        scenario = self._task.scenario
+        return self._layout.observe(
+            observation, scenario.goal_xy_m, self._scan.copy(), scenario.start, self._episode.state.path_m
+        )
 
     def _info(self) -> dict[str, Any]:
-        episode = self._episode
+        episode, task = self._episode, self._task
+        pose = episode.observation().pose if task is not None else None
+        straight_m = math.nan
+        if task is not None and pose is not None:
+            goal = task.scenario.goal_xy_m
+            straight_m = math.hypot(goal[0] - pose.x_m, goal[1] - pose.y_m)
         info: dict[str, Any] = {
             "outcome": None if episode.outcome is None else str(episode.outcome),
-            "time_s": float(self._world.data.time),
+            "time_s": float(episode.world.data.time),
             "collisions": len(episode.state.collisions),
             "distance_to_goal_m": self._distance_m,
-            "task": self._task.index if self._task is not None else None,
+            "path_distance_to_goal_m": self._distance_m,
+            "straight_distance_to_goal_m": straight_m,
+            "task": task.index if task is not None else None,
+            "world": task.world_index if task is not None else None,
         }
         if self._expert:
-            reference = episode.reference
-            command = (0.0, 0.0) if reference is None else (reference.linear_mps, reference.angular_radps)
-            info["expert_command"] = np.array(command)
+            info["expert_command"] = self._expert_action(episode.reference)
         if episode.outcome is not None:
             info["result"] = episode.result().to_dict()
         return info
+
+    def _expert_action(self, reference: Any) -> np.ndarray:
+        """The reference command as an action (zeros without one)."""
+        if reference is None:
+            return np.zeros(2)
+        command = np.array([reference.linear_mps, reference.angular_radps])
+        layout = self._layout
+        if layout.options.action_space == "normalized":
+            command = command / np.array([layout.top_linear_mps, layout.top_angular_radps])
+        return command
 
     def render(self) -> np.ndarray | None:
         """The current state as an RGB array (with ``render_mode="rgb_array"``), else None."""
@@ -192,10 +258,20 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
             self._view = EpisodeView(self._episode.plan, VideoParams(width=width, height=height))
         return self._view.frame(self._episode.state, self._episode.trail_m(), self._episode.outcome)
 
+    def _close_view(self) -> None:
+        if self._view is not None:
+            self._view.close()
+            self._view = None
+
     def close(self) -> None:
         """End a running episode's hold on MuJoCo's warnings and free the renderer, if
         one was made."""
         self._episode.close()
-        if self._view is not None:
-            self._view.close()
-            self._view = None
+        self._close_view()
+
+
+def _remade(kind: type[NavigationEnv], arguments: dict[str, Any], rng_state: dict[str, Any]) -> NavigationEnv:
+    """A fresh environment of ``arguments`` whose generator is in ``rng_state``."""
+    env = kind(**arguments)
+    env.np_random.bit_generator.state = rng_state
+    return env
