@@ -31,7 +31,9 @@ class PathWaypoints:
         along_m = np.concatenate(([0.0], np.cumsum(lengths_m)))
         nearest_m = _nearest_arc_length(path, segments, lengths_m, along_m, np.asarray(robot_xy_m))
         wanted_m = np.minimum(nearest_m + self.spacing_m * np.arange(1, self.count + 1), along_m[-1])
-        return np.column_stack((np.interp(wanted_m, along_m, path[:, 0]), np.interp(wanted_m, along_m, path[:, 1])))
+        return np.column_stack(
+            (np.interp(wanted_m, along_m, path[:, 0]), np.interp(wanted_m, along_m, path[:, 1]))
+        )
 
 
 def _nearest_arc_length(

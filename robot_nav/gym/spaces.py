@@ -134,14 +134,21 @@ class SpaceLayout:
             low_xy, high_xy = [-reach_m, -reach_m], [reach_m, reach_m]
         else:
             low_xy, high_xy = list(self.extent_m[:2]), list(self.extent_m[2:])
+
+        def box(low: object, high: object, shape: tuple[int, ...] = ()) -> spaces.Box:
+            low, high = np.asarray(low, dtype=real), np.asarray(high, dtype=real)
+            shape = shape or low.shape
+            return spaces.Box(np.broadcast_to(low, shape), np.broadcast_to(high, shape), dtype=real)
+
+        scan = self._dtype(np.float32)
         entries = {
-            "scan": spaces.Box(0.0, self.lidar.range_max_m, (self.lidar.rays,), dtype=self._dtype(np.float32)),
-            "goal": spaces.Box(np.array([0.0, -math.pi]), np.array([reach_m, math.pi]), dtype=real),
-            "velocity": spaces.Box(-velocity, velocity, dtype=real),
-            "pose": spaces.Box(np.array([*low_xy, -math.pi]), np.array([*high_xy, math.pi]), dtype=real),
+            "scan": spaces.Box(scan(0.0), scan(self.lidar.range_max_m), (self.lidar.rays,), dtype=scan),
+            "goal": box([0.0, -math.pi], [reach_m, math.pi]),
+            "velocity": box(-velocity, velocity),
+            "pose": box([*low_xy, -math.pi], [*high_xy, math.pi]),
         }
         if self.options.path_waypoints:
-            entries["path"] = spaces.Box(-reach_m, reach_m, (self.options.path_waypoints, 2), dtype=real)
+            entries["path"] = box(-reach_m, reach_m, (self.options.path_waypoints, 2))
         return spaces.Dict(entries)
 
     def command(self, action: np.ndarray) -> VelocityCommand:
@@ -156,7 +163,9 @@ class SpaceLayout:
         linear, angular = values.tolist()
         top_linear, top_angular = self.top_linear_mps, self.top_angular_radps
         if self.options.action_space == "normalized":
-            return VelocityCommand(_clamp(linear, -1.0, 1.0) * top_linear, _clamp(angular, -1.0, 1.0) * top_angular)
+            return VelocityCommand(
+                _clamp(linear, -1.0, 1.0) * top_linear, _clamp(angular, -1.0, 1.0) * top_angular
+            )
         return VelocityCommand(
             _clamp(linear, -top_linear, top_linear), _clamp(angular, -top_angular, top_angular)
         )
