@@ -71,7 +71,7 @@ def missing_scenario() -> ParameterError:
     """The error of an environment made without ``scenario``, naming the bundled sweeps."""
     sweeps = sorted(
         str(path.relative_to(BUNDLED_SCENARIOS.parent))
-        for folder in ("sweeps", "generated")
+        for folder in ("sweeps", "generated", "crowds", "real_maps")
         for path in (BUNDLED_SCENARIOS / folder).glob("*.yaml")
     )
     bundled = f"; the bundled sweeps: {', '.join(sweeps)}" if sweeps else ""

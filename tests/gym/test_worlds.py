@@ -3,11 +3,13 @@ it; worlds built once and kept while used; one space for every world."""
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import gymnasium
 import numpy as np
 import pytest
+from gymnasium.utils.env_checker import check_env
 
 import robot_nav.gym  # noqa: F401  (registers the environment)
 from robot_nav.gym import ENV_ID
@@ -113,4 +115,15 @@ def test_a_sweep_of_generated_worlds_is_an_environment(tmp_path: Path) -> None:
     assert (scenario.start, scenario.goal_xy_m, info["world"]) == (task.start, task.goal_xy_m, 1)
     assert scenario.world.scene.read_text() == settings.scene.read_text()
     assert env.observation_space.contains(observation)
+    env.close()
+
+
+def test_gymnasium_checks_pass_over_many_worlds(two_worlds: Path) -> None:
+    env = gymnasium.make(ENV_ID, scenario=two_worlds, action_space="normalized")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        # the one warning: the map entries are unbounded, as Gymnasium's own MuJoCo envs' are
+        warnings.filterwarnings("ignore", message=".*maximum value is infinity")
+        warnings.filterwarnings("ignore", message=".*minimum value is -infinity")
+        check_env(env.unwrapped, skip_render_check=True)
     env.close()
