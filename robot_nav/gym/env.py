@@ -118,6 +118,7 @@ class NavigationEnv(gymnasium.Env[dict[str, np.ndarray], np.ndarray]):
         set_up()  # robot_nav's kernel cache and work clock, before any kernel runs
         self.render_mode = render_mode
         self._tasks = TaskSource(scenario, kept_worlds)
+        self._arguments["scenario"] = self._tasks.path  # absolute: a copy may load it anywhere
         first = self._tasks.choose(np.random.default_rng(0), 0 if self._tasks.is_sweep else None)
         self._layout = space_layout(first.world, first.scenario, options, bounded=not self._tasks.many_worlds)
         self.action_space = self._layout.action_space

@@ -77,7 +77,10 @@ class TaskSource:
     it, from the environment's generator, so the same seed gives the same task."""
 
     def __init__(self, path: str | Path, kept_worlds: int = KEPT_WORLDS) -> None:
-        """Read and validate the file. Raises ScenarioError."""
+        """Read and validate the file. Raises ScenarioError, and ParameterError for
+        ``kept_worlds`` below 1."""
+        if isinstance(kept_worlds, bool) or not isinstance(kept_worlds, int) or kept_worlds < 1:
+            raise ParameterError(f"kept_worlds must be a whole number >= 1, got {kept_worlds!r}")
         source, document = load_document(path)
         self.path = source
         self._sweep: Sweep | None = None
@@ -86,7 +89,7 @@ class TaskSource:
             self._sweep = sweep_from_dict(document, source)
         else:
             self._scenario = scenario_from_dict(document, source)
-        self._kept_worlds = max(1, kept_worlds)
+        self._kept_worlds = kept_worlds
         self._built: OrderedDict[int, _BuiltWorld] = OrderedDict()
         self._written: set[int] = set()
         self._folder: tempfile.TemporaryDirectory[str] | None = None

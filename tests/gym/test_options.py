@@ -131,7 +131,7 @@ def test_the_goal_distances_are_named_for_what_they_measure(room_sweep: Path) ->
 
 @pytest.mark.parametrize("copier", [copy.deepcopy, lambda env: pickle.loads(pickle.dumps(env))])
 def test_a_copy_must_be_reset_and_then_runs_as_the_original(room_sweep: Path, copier) -> None:
-    env = gymnasium.make(ENV_ID, scenario=room_sweep).unwrapped
+    env = gymnasium.make(ENV_ID, scenario=room_sweep)
     env.reset(seed=4)
     _drive(env, 3)
     twin = copier(env)

@@ -12,6 +12,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import robot_nav.gym  # noqa: F401  (registers the environment)
+from robot_nav.errors import ParameterError
 from robot_nav.gym import ENV_ID
 from robot_nav.gym.tasks import task_number, task_place
 from robot_nav.sim.runner import run_scenario
@@ -127,3 +128,8 @@ def test_gymnasium_checks_pass_over_many_worlds(two_worlds: Path) -> None:
         warnings.filterwarnings("ignore", message=".*minimum value is -infinity")
         check_env(env.unwrapped, skip_render_check=True)
     env.close()
+
+
+def test_kept_worlds_is_at_least_one(two_worlds: Path) -> None:
+    with pytest.raises(ParameterError, match="kept_worlds must be a whole number >= 1, got 0"):
+        gymnasium.make(ENV_ID, scenario=two_worlds, kept_worlds=0)
