@@ -8,6 +8,15 @@ Gymnasium::
     import robot_nav.gym  # noqa: F401  (registers the environment)
 
     env = gymnasium.make("robot_nav/Navigate-v0", scenario="scenarios/sweeps/office_random.yaml")
+    # any sweep: over many worlds too, each task in its own world
+    env = gymnasium.make(
+        "robot_nav/Navigate-v0",
+        scenario="scenarios/generated/apartment_suite.yaml",
+        action_space="normalized",  # [-1, 1] scaled to the wheels' range
+        dtype="float32",  # one dtype for the whole observation
+        pose="start",  # the pose in the start's frame
+        path_waypoints=8,  # the next 8 waypoints of the plan, in the robot's frame
+    )
 
 Gymnasium 1.x no longer loads environment plugins from entry points (its plugin system
 was removed in 1.0), so where nothing has imported ``robot_nav.gym`` yet, Gymnasium's

@@ -41,6 +41,18 @@ runs them: a step is one control tick of the scenario's control rate. The spaces
   arguments (its worlds built anew, its generator's state carried over): the copy does
   not continue an episode; it must be reset (stepping it first raises
   EpisodeNotRunning), and resets as the original would.
+* With ``action_space="normalized"`` the expert's command is scaled into [-1, 1], and
+  driving with it reproduces ``robot-nav run`` to rounding (the same outcome and arrival
+  time; poses within about 1e-14 m), not bit for bit.
+* Vector environments: ``gymnasium.make_vec(..., vectorization_mode="async")`` steps one
+  environment per worker process, but a step costs about a millisecond of CPU or less
+  (0.5 ms on a free core) and the traffic between processes (the action out; the
+  observation through shared memory, reward, flags and the ``info`` dict pickled back,
+  then merged per key) costs as much again: measured, the workers spend about 1.6 ms of
+  CPU per step against 0.9 ms in one process, and the main process 0.3 ms. With two
+  workers on two cores the async vector runs at about the rate of one environment, not
+  twice it; it pays where cores outnumber the workers and steps are dearer (large maps,
+  crowds, rendering). ``vectorization_mode="sync"`` costs the ``info`` merging only.
 """
 
 from __future__ import annotations
