@@ -145,3 +145,23 @@ def test_a_copy_must_be_reset_and_then_runs_as_the_original(room_sweep: Path, co
     assert runs[0][0] == runs[1][0]
     assert all(np.array_equal(a, b) for a, b in zip(runs[0][1:3], runs[1][1:3], strict=True))
     assert not np.array_equal(runs[1][1], runs[1][2])  # the copy moves
+
+
+def test_gymnasium_checks_pass_with_every_option(room_sweep: Path) -> None:
+    env = gymnasium.make(
+        ENV_ID,
+        scenario=room_sweep,
+        action_space="normalized",
+        dtype="float32",
+        pose="start",
+        path_waypoints=3,
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped, skip_render_check=True)
+    observation, _ = env.reset(seed=2)
+    assert set(observation) == {"scan", "goal", "velocity", "pose", "path"}
+    for _ in range(5):
+        observation, *_ = env.step(env.action_space.sample())
+        assert env.observation_space.contains(observation)
+    env.close()
