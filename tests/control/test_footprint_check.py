@@ -10,11 +10,13 @@ import pytest
 
 from robot_nav.control.base import VelocityCommand
 from robot_nav.control.footprint_check import arc_collision, footprint_collides, projection_step_s
-from robot_nav.costmap import LETHAL, NO_INFORMATION, Costmap, InflationParams
+from robot_nav.control.regulated_pure_pursuit import arc_collides
+from robot_nav.costmap import INSCRIBED, LETHAL, NO_INFORMATION, Costmap, InflationParams, inflation_costmap
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import GridSpec
 from robot_nav.robot.footprint import Footprint
+from tests.conftest import grid_from_mask
 
 RESOLUTION_M = 0.05
 LONG = Footprint.polygon([[0.3, 0.1], [-0.3, 0.1], [-0.3, -0.1], [0.3, -0.1]])
@@ -91,3 +93,23 @@ def test_outline_on_a_lethal_cell_collides_at_the_current_pose() -> None:
 def test_negative_horizon_is_refused() -> None:
     with pytest.raises(ParameterError, match="horizon_s"):
         arc_collision(costmap_with(), Pose2D(2.0, 1.0), AHEAD, LONG, horizon_s=-1.0)
+
+
+def test_footprint_check_refuses_the_corner_cut_the_escape_rule_allows() -> None:
+    """The issue's escape-rule case: a round robot inside a wall's inscribed band may, by
+    the rule (its centre's cells, none lethal, the last out of the band), take an arc
+    that dips towards the wall; its outline along that arc overlaps the wall."""
+    wall = np.zeros((20, 80), dtype=bool)
+    wall[0, :] = True  # a wall along y in [0, 0.05] m
+    # the inscribed band: the robot's radius 0.19 m plus a cell, as the world's costmap has it
+    grid = inflation_costmap(grid_from_mask(wall, RESOLUTION_M), InflationParams(0.24, 0.6, 5.0))
+    robot = Footprint.circle(0.19)
+    start = Pose2D(1.0, 0.24, -0.3)  # its cell 0.2 m from the wall cells: inscribed
+    dip = VelocityCommand(0.5, 1.0)  # the centre dips to y = 0.218 m, then turns away
+    here = grid.cost_at_world(start.x_m, start.y_m)
+    assert here == INSCRIBED
+    centre = (start.x_m, start.y_m, start.yaw_rad, dip.linear_mps, dip.angular_radps)
+    assert not arc_collides(
+        grid.cost, 0.0, 0.0, RESOLUTION_M, *centre, 1.0, RESOLUTION_M, here
+    )  # the rule allows it
+    assert arc_collision(grid, start, dip, robot, horizon_s=1.0).collides  # the outline meets the wall
