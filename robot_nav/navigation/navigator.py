@@ -17,12 +17,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from robot_nav.control.base import STOP, Controller, VelocityCommand
-from robot_nav.control.pure_pursuit import advance_on_path, arc_lengths, as_polyline
 from robot_nav.costmap.inflation import INSCRIBED
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, StartOccupied
 from robot_nav.geometry import Pose2D
+from robot_nav.geometry.path import advance_on_path, arc_lengths, as_polyline, distance_along
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
@@ -314,8 +314,7 @@ class Navigator:
             pose.y_m,
             self.params.max_robot_pose_search_dist_m,
         )
-        segment = self._segment
-        self._along_m = arc_m[segment] + fraction * (arc_m[segment + 1] - arc_m[segment])
+        self._along_m = distance_along(arc_m, self._segment, fraction)
 
     def _blocked(self) -> bool:
         """Whether the rest of the path, beyond the robot's inscribed radius, crosses a

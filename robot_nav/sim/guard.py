@@ -55,7 +55,8 @@ class ProximityGuard:
         self.enabled = not movable
         self._robot = robot
         self._spec = spec
-        self._tick_s = tick_s
+        self.tick_s = tick_s
+        """The control tick the guard's bounds are for (s)."""
         self._footprint_m = robot.geometry.footprint_radius_m
         if not self.enabled:
             return
@@ -78,26 +79,26 @@ class ProximityGuard:
         self._needed_m = self._footprint_m + diagonal + margin
         self._people_needed_m = self._footprint_m + margin
 
-    def travel_m(self, data: mujoco.MjData, whole_robot: bool = True) -> float:
-        """An upper bound on how far the base (or, with ``whole_robot``, any point of the
-        robot) can move during the next tick, from the current velocity."""
-        speed = self._robot.planar_speed_mps(data)
-        if whole_robot:
-            speed += abs(self._robot.yaw_rate_radps(data)) * self._footprint_m
-        tick = self._tick_s
-        return speed * tick + 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
-
     def travels_m(self, data: mujoco.MjData) -> tuple[float, float]:
-        """``(travel_m(data, whole_robot=False), travel_m(data))`` from one read of the
-        velocity, with the same arithmetic."""
+        """Upper bounds on how far the base and how far any point of the robot can move
+        during the next tick, from the current velocity: ``(base, whole robot)`` in
+        metres (the speed over the tick, plus what the largest acceleration,
+        :data:`ACCELERATION_BOUND_MPS2`, adds; the whole robot's adds the yaw rate times
+        the footprint radius to the speed)."""
         address = self._robot.dof_address
         vx, vy, _, _, _, yaw_rate = data.qvel[address : address + 6].tolist()
         speed = math.hypot(vx, vy)
-        tick = self._tick_s
+        tick = self.tick_s
         slack_m = 0.5 * self.ACCELERATION_BOUND_MPS2 * tick * tick
         base_m = speed * tick + slack_m
         speed += abs(yaw_rate) * self._footprint_m
         return base_m, speed * tick + slack_m
+
+    def travel_m(self, data: mujoco.MjData, whole_robot: bool = True) -> float:
+        """One of :meth:`travels_m`'s bounds: any point of the robot's, or with
+        ``whole_robot=False`` the base's."""
+        base_m, whole_m = self.travels_m(data)
+        return whole_m if whole_robot else base_m
 
     def clear(
         self,

@@ -64,13 +64,15 @@ def test_speed_regulation() -> None:
 
 def test_velocity_scaled_lookahead_and_rate_limits() -> None:
     params = PurePursuitParams(lookahead_time_s=1.5, min_lookahead_m=0.3, max_lookahead_m=0.9)
-    assert lookahead_distance(params, 0.4) == pytest.approx(0.6)
-    assert lookahead_distance(params, 0.1) == pytest.approx(0.3)
-    assert lookahead_distance(params, 1.0) == pytest.approx(0.9)
-    assert lookahead_distance(PurePursuitParams(lookahead_m=0.45), 1.0) == 0.45
-    assert rate_limited(1.0, 0.0, 0.8, 0.05) == pytest.approx(0.04)
-    assert rate_limited(-1.0, 0.1, 0.8, 0.05) == pytest.approx(0.06)
-    assert rate_limited(0.12, 0.1, 0.8, 0.05) == pytest.approx(0.12)
+    bounds = (params.min_lookahead_m, params.max_lookahead_m)
+    assert lookahead_distance(0.4, params.lookahead_m, params.lookahead_time_s, *bounds) == pytest.approx(0.6)
+    assert lookahead_distance(0.1, params.lookahead_m, params.lookahead_time_s, *bounds) == pytest.approx(0.3)
+    assert lookahead_distance(1.0, params.lookahead_m, params.lookahead_time_s, *bounds) == pytest.approx(0.9)
+    assert lookahead_distance(1.0, 0.45, None, *bounds) == 0.45
+    # one rate both ways: a symmetric limit
+    assert rate_limited(1.0, 0.0, 0.8, 0.8, 0.05) == pytest.approx(0.04)
+    assert rate_limited(-1.0, 0.1, 0.8, 0.8, 0.05) == pytest.approx(0.06)
+    assert rate_limited(0.12, 0.1, 0.8, 0.8, 0.05) == pytest.approx(0.12)
 
 
 def test_corner_shrinks_lookahead_to_the_vertex() -> None:
@@ -118,5 +120,5 @@ def test_path_helpers_reject_segments_outside_the_path() -> None:
         lookahead_point(L_PATH, 5, 0.0, 0.0, 0.0, 0.5)
     with pytest.raises(ParameterError, match="N >= 2"):
         lookahead_point(np.array([[0.0, 0.0]]), 0, 0.0, 0.0, 0.0, 0.5)
-    with pytest.raises(ParameterError, match="first_segment 2"):
+    with pytest.raises(ParameterError, match="segment 2 is not a segment"):
         project_onto_path(L_PATH, 0.0, 0.0, first_segment=2)

@@ -24,14 +24,12 @@ from robot_nav.control import RegulatedPurePursuitController, RegulatedPurePursu
 from robot_nav.control.regulated_pure_pursuit import (
     COLLISION_AHEAD,
     approach_limited_speed,
-    collision_imminent,
     cost_limited_speed,
     curvature_limited_speed,
-    lookahead_distance,
     obstacle_distance_from_cost,
-    projected_poses,
     rate_limited,
     regulated_linear_speed,
+    regulated_lookahead_m,
     remaining_length,
     rotation_speed,
     sharp_corner_ahead,
@@ -43,6 +41,7 @@ from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import GridSpec
 from tests.conftest import grid_from_rows
+from tests.oracles.arc import collision_imminent, projected_poses
 
 P = RegulatedPurePursuitParams()
 DT = 0.05
@@ -70,17 +69,17 @@ def _controller(costmap: Costmap = FREE_MAP, **changes: object) -> RegulatedPure
 
 
 def test_fixed_lookahead_ignores_speed() -> None:
-    assert lookahead_distance(P, 0.0) == 0.6
-    assert lookahead_distance(P, 2.0) == 0.6
+    assert regulated_lookahead_m(P, 0.0) == 0.6
+    assert regulated_lookahead_m(P, 2.0) == 0.6
 
 
 def test_velocity_scaled_lookahead_is_speed_times_time_clamped() -> None:
     params = dataclasses.replace(P, use_velocity_scaled_lookahead_dist=True)  # time 1.5 s, [0.3, 0.9]
-    assert lookahead_distance(params, 0.4) == pytest.approx(0.6)  # 0.4 * 1.5
-    assert lookahead_distance(params, -0.4) == pytest.approx(0.6)  # |speed|: reversing looks as far
-    assert lookahead_distance(params, 0.1) == pytest.approx(0.3)  # 0.15 -> clamped up to min 0.3
-    assert lookahead_distance(params, 0.0) == pytest.approx(0.3)
-    assert lookahead_distance(params, 1.0) == pytest.approx(0.9)  # 1.5 -> clamped down to max 0.9
+    assert regulated_lookahead_m(params, 0.4) == pytest.approx(0.6)  # 0.4 * 1.5
+    assert regulated_lookahead_m(params, -0.4) == pytest.approx(0.6)  # |speed|: reversing looks as far
+    assert regulated_lookahead_m(params, 0.1) == pytest.approx(0.3)  # 0.15 -> clamped up to min 0.3
+    assert regulated_lookahead_m(params, 0.0) == pytest.approx(0.3)
+    assert regulated_lookahead_m(params, 1.0) == pytest.approx(0.9)  # 1.5 -> clamped down to max 0.9
 
 
 # --------------------------------------------------------------------------- regulations
@@ -262,6 +261,8 @@ def test_rate_limit_across_a_sign_change_uses_the_decrease_limit() -> None:
 
 
 # --------------------------------------------------------------------------- projection / collision
+# (the numpy oracle, tests/oracles/arc.py, against hand-derived numbers; the compiled check
+# against the oracle at the end of this file)
 
 
 def test_projected_poses_straight_line() -> None:
@@ -914,7 +915,7 @@ def test_inconsistent_pairs_name_both_keys() -> None:
     horizon_s=st.floats(0.05, 2.0),
     current_cost=st.sampled_from([0, 131, INSCRIBED, LETHAL, 255]),
 )
-def test_compiled_arc_check_equals_the_numpy_functions(
+def test_compiled_arc_check_equals_the_numpy_oracle(
     x_m: float,
     y_m: float,
     yaw_rad: float,
@@ -923,7 +924,7 @@ def test_compiled_arc_check_equals_the_numpy_functions(
     horizon_s: float,
     current_cost: int,
 ) -> None:
-    from robot_nav.control.regulated_pure_pursuit import arc_collides
+    from robot_nav.control.collision import arc_collides
 
     costmap = _costmap(["....#....?"] * 3 + ["...#......"] * 7, resolution_m=0.1)
     pose = Pose2D(x_m, y_m, yaw_rad)

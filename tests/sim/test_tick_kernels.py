@@ -1,8 +1,8 @@
-"""The per-tick shortcuts (issue 20) return exactly what the code they replace returned:
-the compiled path projection against the numpy searchsorted and projection, the carrot as
-floats against the checked lookahead point, the guard's fused travel bounds against its
-two calls, the compiled stability sums against numpy's, and the lidar's compiled
-readings against its numpy ones."""
+"""The per-tick shortcuts (issue 20) return exactly what the code they replaced returned
+(kept as oracles in ``tests/oracles/``): the compiled path projection against the numpy
+searchsorted and projection, the guard's travel bounds from one read of the velocity
+against the robot's speed readings, the compiled stability sums against numpy's, and the
+lidar's compiled readings against its numpy ones."""
 
 from __future__ import annotations
 
@@ -13,31 +13,17 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from robot_nav.control.pure_pursuit import (
-    _project,
-    advance_on_path,
-    arc_lengths,
-    lookahead_point,
-    lookahead_xy,
-)
+from robot_nav.geometry.path import advance_on_path, arc_lengths
 from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import finish_ranges
 from robot_nav.sim.monitors import StabilityMonitor, _health
 from robot_nav.sim.world import build_world
 from tests.conftest import REPO_ROOT
+from tests.oracles.guard import robot_travel_m
+from tests.oracles.lidar import numpy_ranges
+from tests.oracles.path import numpy_advance
 
 FREE_BODY = "<mujoco><worldbody><body><freejoint/><geom size='0.1'/></body></worldbody></mujoco>"
-
-
-def _numpy_advance(
-    points: np.ndarray, cumulative_m: np.ndarray, segment: int, x_m: float, y_m: float, search_dist_m: float
-) -> tuple[int, float]:
-    """advance_on_path as it was before it was compiled."""
-    limit_m = cumulative_m[segment] + search_dist_m
-    window_end = int(np.searchsorted(cumulative_m, limit_m, side="right"))
-    window_end = min(len(points) - 1, max(window_end, segment + 1))
-    found, fraction = _project(points, x_m, y_m, segment, window_end)
-    return min(int(found), len(points) - 2), float(fraction)
 
 
 @settings(max_examples=200, deadline=None)
@@ -58,16 +44,12 @@ def test_advance_on_path_matches_searchsorted_and_projection(
     for _ in range(20):
         segment = int(rng.integers(vertices - 1))
         x_m, y_m = rng.normal(points.mean(axis=0), 1.0)
-        assert advance_on_path(points, cumulative, segment, x_m, y_m, search_m) == _numpy_advance(
+        assert advance_on_path(points, cumulative, segment, x_m, y_m, search_m) == numpy_advance(
             points, cumulative, segment, x_m, y_m, search_m
         )
-        fraction = float(rng.uniform())
-        lookahead_m = float(rng.uniform(0.05, 2.0))
-        point = lookahead_point(points, segment, fraction, x_m, y_m, lookahead_m)
-        assert lookahead_xy(points, segment, fraction, x_m, y_m, lookahead_m) == (point[0], point[1])
 
 
-def test_fused_travel_bounds_are_the_guards_own() -> None:
+def test_the_guards_travel_bounds_are_the_robots_speed_readings() -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_living_to_study.yaml")
     world = build_world(scenario.world)
     world.reset(scenario.start)
@@ -77,8 +59,9 @@ def test_fused_travel_bounds_are_the_guards_own() -> None:
     for _ in range(200):
         data.qvel[address : address + 6] = rng.normal(0.0, 1.0, 6) * rng.choice([1e-6, 1.0, 30.0])
         base_m, whole_m = guard.travels_m(data)
-        assert base_m == guard.travel_m(data, whole_robot=False)
-        assert whole_m == guard.travel_m(data)
+        assert base_m == robot_travel_m(world.robot, data, guard.tick_s, whole_robot=False)
+        assert whole_m == robot_travel_m(world.robot, data, guard.tick_s, whole_robot=True)
+        assert (guard.travel_m(data, whole_robot=False), guard.travel_m(data)) == (base_m, whole_m)
 
 
 def test_stability_sums_fall_back_to_numpy_near_overflow() -> None:
@@ -110,29 +93,6 @@ def test_the_warning_handler_nests() -> None:
     assert mujoco.get_mju_user_warning() is before
 
 
-def _numpy_ranges(
-    distances: np.ndarray,
-    geom_ids: np.ndarray,
-    rng: np.random.Generator,
-    noise_std_m: float,
-    range_min_m: float,
-    range_max_m: float,
-    dropped: np.ndarray,
-) -> np.ndarray:
-    """The lidar's readings as numpy worked them out before they were compiled."""
-    ranges = distances.copy()
-    hit = geom_ids >= 0
-    hidden = np.zeros(len(ranges), dtype=np.bool_)
-    hidden[hit] = dropped[geom_ids[hit]]
-    if noise_std_m > 0.0:
-        ranges = ranges + rng.normal(0.0, noise_std_m, len(ranges))
-    ranges[~hit] = math.inf
-    ranges[hit & (ranges > range_max_m)] = math.inf
-    ranges[hit & (ranges < range_min_m)] = math.nan
-    ranges[hidden] = math.nan
-    return ranges
-
-
 @settings(max_examples=100, deadline=None)
 @given(seed=st.integers(0, 2**32 - 1), noise_std_m=st.sampled_from([0.0, 0.01, 0.3]))
 def test_lidar_readings_match_the_numpy_version(seed: int, noise_std_m: float) -> None:
@@ -143,7 +103,7 @@ def test_lidar_readings_match_the_numpy_version(seed: int, noise_std_m: float) -
     distances[:5] = (0.12, 12.0, 0.0, 11.999, 0.1200001)
     dropped = rng.random(geoms) < 0.3
     replay = np.random.default_rng(seed)
-    expected = _numpy_ranges(distances, geom_ids, replay, noise_std_m, 0.12, 12.0, dropped)
+    expected = numpy_ranges(distances, geom_ids, replay, noise_std_m, 0.12, 12.0, dropped)
     draws = np.random.default_rng(seed).standard_normal(rays) if noise_std_m > 0.0 else np.zeros(rays)
     ranges = np.empty(rays)
     finish_ranges(distances, geom_ids, draws, noise_std_m, 0.12, 12.0, dropped, ranges)
