@@ -22,9 +22,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from robot_nav.errors import ParameterError, PlanningError
+from robot_nav.people.crowd_inputs import ForceConstants, MovingDiscs, People, Routes, WalkGrid
 from robot_nav.people.routes import PeopleSpace, RouteParams, RoutePlanner, draw_goal, draw_starts
 from robot_nav.people.settings import CrowdParams
-from robot_nav.people.social_force import OFF_ROUTE, crowd_step
+from robot_nav.people.social_force_step import OFF_ROUTE, crowd_step_of_tuples
 
 NOTICE_GAP_M = 0.05
 NOTICE_SPEED_MPS = 0.2
@@ -111,10 +112,19 @@ class Crowd:
         self._planner = RoutePlanner(space)
         self.routes_planned = 0
         """Routes planned so far (the first ones included), for cost accounting."""
-        self._packed = params.social_force.packed()
+        self._constants = tuple(
+            ForceConstants.of(params.social_force, params.radius_m, params.goal_tolerance_m)
+        )
+        """The kernel's inputs as plain tuples (see ``crowd_step_of_tuples``): the constants,
+        the grid, the discs (remade with the discs' buffers) and the people and their routes
+        (remade with the routes)."""
         self._top_speed_mps = params.social_force.max_speed_factor * params.speed_mps[1]
         spec = space.spec
-        self._grid_placement = (spec.origin_x_m, spec.origin_y_m, spec.resolution_m)
+        self._grid = tuple(
+            WalkGrid(
+                space.walkable, space.nearest_blocked_m, spec.origin_x_m, spec.origin_y_m, spec.resolution_m
+            )
+        )
         count = params.count
         self.positions_m = draw_starts(
             space,
@@ -140,7 +150,8 @@ class Crowd:
         self._events = np.zeros(count, dtype=np.int8)
         self._scratch = np.zeros((count, 2))
         robot_disc_m = self.robot_radius_m if params.reacts_to_robot else self.robot_radius_m - BUMP_DEPTH_M
-        self._discs = (np.zeros((1, 2)), np.zeros((1, 2)), np.array([robot_disc_m]))
+        self._discs = MovingDiscs(np.zeros((1, 2)), np.zeros((1, 2)), np.array([robot_disc_m]))
+        self._discs_tuple = tuple(self._discs)
         self._aware = np.full(params.count, params.reacts_to_robot, dtype=np.bool_)
         """Who steers around the robot: everyone who reacts to it, else who noticed it."""
         self._pack_routes()
@@ -182,36 +193,9 @@ class Crowd:
                 f"crowd tick {dt_s} s is too long: at {self._top_speed_mps:.2f} m/s a person would move more "
                 f"than {self.space.inflated_radius_m:.3f} m; step the crowd more often"
             )
-        others_xy, others_velocity, others_radius = self._others(robot_xy_m, robot_velocity_mps, others)
-        space = self.space
-        origin_x_m, origin_y_m, cell_m = self._grid_placement
-        happened = crowd_step(
-            float(dt_s),
-            self._packed,
-            self.params.radius_m,
-            self.params.goal_tolerance_m,
-            self.positions_m,
-            self.velocities_mps,
-            self._facing,
-            self.headings_rad,
-            self.preferred_speed_mps,
-            self._route_points,
-            self._route_arc,
-            self._route_begin,
-            self._route_end,
-            self._route_index,
-            self._stall_s,
-            others_xy,
-            others_velocity,
-            others_radius,
-            self._aware,
-            space.walkable,
-            space.nearest_blocked_m,
-            origin_x_m,
-            origin_y_m,
-            cell_m,
-            self._events,
-            self._scratch,
+        self._others(robot_xy_m, robot_velocity_mps, others)
+        happened = crowd_step_of_tuples(
+            float(dt_s), self._constants, self._people, self._routes_tuple, self._discs_tuple, self._grid
         )
         self.time_s += float(dt_s)
         if not self.params.reacts_to_robot:
@@ -270,12 +254,12 @@ class Crowd:
         robot_xy_m: Sequence[float] | np.ndarray,
         robot_velocity_mps: Sequence[float] | np.ndarray,
         others: Discs | None,
-    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The moving discs of this tick as (K, 2), (K, 2), (K,) float64 arrays: the robot
-        first (in buffers kept between ticks), then ``others``. People who ignore the
-        robot do not steer around it, but bump into it: they stop at a disc
-        :data:`BUMP_DEPTH_M` inside its footprint, where their legs touch it, rather than
-        walk through it (a person who walks into something stops)."""
+    ) -> None:
+        """Write the moving discs of this tick into ``_discs``, (K, 2), (K, 2), (K,) float64
+        arrays: the robot first (in buffers kept between ticks), then ``others``. People
+        who ignore the robot do not steer around it, but bump into it: they stop at a
+        disc :data:`BUMP_DEPTH_M` inside its footprint, where their legs touch it, rather
+        than walk through it (a person who walks into something stops)."""
         extra = 0 if others is None else len(others.radius_m)
         xy, velocity, radius = self._discs
         if len(radius) != 1 + extra:
@@ -283,14 +267,14 @@ class Crowd:
             radius[0] = (
                 self.robot_radius_m if self.params.reacts_to_robot else self.robot_radius_m - BUMP_DEPTH_M
             )
-            self._discs = (xy, velocity, radius)
+            self._discs = MovingDiscs(xy, velocity, radius)
+            self._discs_tuple = tuple(self._discs)
         xy[0] = robot_xy_m
         velocity[0] = robot_velocity_mps
         if others is not None and extra:
             xy[1:] = others.xy_m
             velocity[1:] = others.velocity_mps
             radius[1:] = others.radius_m
-        return xy, velocity, radius
 
     def _new_goal(self, index: int) -> tuple[np.ndarray, np.ndarray]:
         """A new goal for person ``index`` and the route to it; after :data:`GOAL_TRIES`
@@ -321,16 +305,30 @@ class Crowd:
         if changed is None:
             progress = np.zeros(len(lengths), dtype=np.int64)
         else:
-            progress = self._route_index - self._route_begin
+            progress = self._route_index - self._route_layout.begin
             progress[list(changed)] = 0
         if self._routes:
-            self._route_points = np.ascontiguousarray(np.concatenate(self._routes))
-            self._route_arc = np.concatenate([self._arc(index) for index in range(len(self._routes))])
+            points = np.ascontiguousarray(np.concatenate(self._routes))
+            arc = np.concatenate([self._arc(index) for index in range(len(self._routes))])
         else:
-            self._route_points, self._route_arc = np.zeros((1, 2)), np.zeros(1)
-        self._route_begin = begins
-        self._route_end = ends
+            points, arc = np.zeros((1, 2)), np.zeros(1)
+        self._route_layout = Routes(points, arc, begins, ends)
         self._route_index = begins + progress
+        self._routes_tuple = tuple(self._route_layout)
+        self._people = tuple(
+            People(
+                self.positions_m,
+                self.velocities_mps,
+                self._facing,
+                self.headings_rad,
+                self.preferred_speed_mps,
+                self._route_index,
+                self._stall_s,
+                self._aware,
+                self._events,
+                self._scratch,
+            )
+        )
 
     def _arc(self, index: int) -> np.ndarray:
         """Person ``index``'s route's arc lengths (made once per route)."""
