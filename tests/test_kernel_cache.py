@@ -33,7 +33,7 @@ def _kernel_modules() -> list[str]:
 
 def test_every_kernel_module_imports_the_cache_module_before_its_kernels() -> None:
     modules = _kernel_modules()
-    assert "robot_nav.planning.kernels" in modules and "robot_nav.people.social_force" in modules
+    assert "robot_nav.planning.kernels" in modules and "robot_nav.people.social_force_step" in modules
     for module in modules:
         tree = ast.parse((REPO_ROOT / Path(*module.split("."))).with_suffix(".py").read_text())
         imports = [

@@ -36,24 +36,36 @@ unsigned, because numba adds a negative-index wrap-around to every access with a
 signed index (about 15 % of the search time here); the smaller child in a sift is chosen without
 a branch.
 
-Compiling: with an empty numba cache the first plan compiles its kernel variant (and the
-smaller kernels it calls) before it runs; later processes load the machine code from
-numba's on-disk cache. :func:`compile_listener` tells a caller (the CLI) when a compile
-actually happens, so that it can say why the first run is slow; this module prints nothing.
+Compiling and inputs: see :mod:`robot_nav.planning.search` (the kernels ready to call)
+and :mod:`robot_nav.planning.search_inputs` (their named inputs). The search and the
+kernels it calls share this file: numba's disk cache notices an edit of a kernel's own
+file only.
 """
 
 from __future__ import annotations
 
-import contextlib
-import functools
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 
 import numba
 import numpy as np
-from numba.core import event as numba_event
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
+from robot_nav.planning.compile_events import COMPILE_EVENT, compile_listener
+from robot_nav.planning.search_inputs import SearchBuffers, SearchCosts, SearchQuery
+
+__all__ = ["COMPILE_EVENT", "compile_listener", "pad_mask"]
+
+
+def __getattr__(name: str) -> object:
+    """``search_kernel``, which lives in :mod:`robot_nav.planning.search` (it imports
+    this module), importable from here too."""
+    if name == "search_kernel":
+        from robot_nav.planning.search import search_kernel
+
+        return search_kernel
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 HEURISTIC_ZERO = 0
 HEURISTIC_MANHATTAN = 1
@@ -82,7 +94,9 @@ _U3 = np.uint64(3)
 _U4 = np.uint64(4)
 
 SearchKernel = Callable[..., tuple[int, int, np.ndarray, int]]
-"""A compiled kernel: (status, nodes expanded, path cells (N, 2), diagonal steps)."""
+"""A compiled kernel: the plain tuples of a :class:`SearchBuffers`, a :class:`SearchCosts`
+and a :class:`SearchQuery` in; (status, nodes expanded, path cells (N, 2), diagonal
+steps) out."""
 
 
 @numba.njit(cache=True, inline="always")
@@ -266,26 +280,7 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
     crash, "'descr' is NULL", when a benchmark loads two variants)."""
 
     def search(
-        passable: np.ndarray,
-        best_g: np.ndarray,
-        mark: np.ndarray,
-        parent_step: np.ndarray,
-        heap: np.ndarray,
-        capacity: int,
-        generation: int,
-        cost: np.ndarray,
-        cost_penalty: np.ndarray,
-        counts: np.ndarray,
-        rows: int,
-        cols: int,
-        start: int,
-        goal: int,
-        neighbours: int,
-        weight: float,
-        line: np.ndarray,
-        d1: float,
-        d2: float,
-        increment_limit: float,
+        buffers: SearchBuffers, costs: SearchCosts, query: SearchQuery
     ) -> tuple[int, int, np.ndarray, int]:
         """Best-first search: A* (and so Dijkstra with the zero heuristic) with the
         priority search strategy, or bidirectional A*; on the padded ``passable`` mask.
@@ -313,6 +308,17 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
         Returns (status, nodes expanded, path cells (N, 2) as (row, col), empty
         unless found; diagonal steps of the path).
         """
+        passable, best_g, mark, parent_step = (
+            buffers.passable,
+            buffers.best_g,
+            buffers.mark,
+            buffers.parent_step,
+        )
+        heap, capacity, generation = buffers.heap, buffers.capacity, buffers.generation
+        cost, cost_penalty, counts = costs.cost, costs.cost_penalty, costs.counts
+        rows, cols, start, goal = query.rows, query.cols, query.start, query.goal
+        neighbours, weight, line = query.neighbours, query.weight, query.line
+        d1, d2, increment_limit = query.line_weight, query.goal_weight, query.increment_limit
         width = cols + 2
         row_stride = np.uint64(width)
         cells = np.uint64((rows + 2) * width)
@@ -459,41 +465,18 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
             _write_chain(parent_step, cells, width, goal_p, meet, path, forward_count - 1, 1)
         return STATUS_FOUND, expanded, path, diagonal
 
-    search.__name__ = f"search_{'bidirectional' if bidirectional else 'best_first'}_h{kind}"
-    search.__qualname__ = f"_search_source.<locals>.{search.__name__}"
-    return numba.njit(cache=True)(search)
+    name = f"search_{'bidirectional' if bidirectional else 'best_first'}_h{kind}"
+    search.__name__ = name
+    search.__qualname__ = f"_search_source.<locals>.{name}"
+    compiled = numba.njit(cache=True)(search)
 
+    def search_of_tuples(buffers: tuple, costs: tuple, query: tuple) -> tuple[int, int, np.ndarray, int]:  # type: ignore[type-arg]
+        """The search of the plain tuples of its named inputs."""
+        return compiled(SearchBuffers(*buffers), SearchCosts(*costs), SearchQuery(*query))  # type: ignore[no-any-return]
 
-def _warmed(kernel: SearchKernel) -> SearchKernel:
-    """Run ``kernel`` once on a 3 x 3 grid with the argument types the planners use,
-    so that compiling (or loading from numba's disk cache) is not timed later."""
-    cells = 5 * 5
-    passable = np.zeros(cells, dtype=np.bool_)
-    pad_mask(np.ones(9, dtype=np.bool_), 3, 3, passable)
-    capacity = 32
-    kernel(
-        passable,
-        np.empty(2 * cells),
-        np.zeros(2 * cells, dtype=np.int32),
-        np.zeros(2 * cells, dtype=np.int8),
-        np.empty(3 * 2 * capacity),
-        capacity,
-        2,
-        np.zeros(0, dtype=np.uint8),
-        np.zeros(256),
-        np.zeros(0, dtype=np.int32),
-        3,
-        3,
-        0,
-        8,
-        8,
-        1.0,
-        np.zeros(4),
-        0.0,
-        1.0,
-        math.inf,
-    )
-    return kernel
+    search_of_tuples.__name__ = f"{name}_of_tuples"
+    search_of_tuples.__qualname__ = f"_search_source.<locals>.{name}_of_tuples"
+    return numba.njit(cache=True)(search_of_tuples)
 
 
 _KINDS = frozenset(
@@ -506,51 +489,3 @@ _KINDS = frozenset(
         HEURISTIC_LINE_EUCLIDEAN,
     )
 )
-
-
-@functools.cache
-def search_kernel(heuristic_kind: int, bidirectional: bool) -> SearchKernel:
-    """The search kernel compiled for one heuristic kind (a ``HEURISTIC_*`` code):
-    best-first (A*, Dijkstra, the priority strategy) or bidirectional A*, ready to
-    call. Raises KeyError for an unknown kind."""
-    if heuristic_kind not in _KINDS:
-        raise KeyError(f"unknown heuristic kind {heuristic_kind}")
-    return _warmed(_search_source(heuristic_kind, bidirectional))
-
-
-COMPILE_EVENT = "numba:compile"
-"""numba's event (numba.core.event) broadcast around each compile of a dispatcher: after
-a miss in its on-disk cache, never for a load from that cache or a signature already
-compiled in this process."""
-
-
-class _CompileListener(numba_event.Listener):
-    """Passes the start of each compile of a ``package`` function on to a callback."""
-
-    def __init__(self, on_compile: Callable[[str], None], package: str) -> None:
-        self._on_compile = on_compile
-        self._package = package
-
-    def on_start(self, event: numba_event.Event) -> None:
-        data = event.data if isinstance(event.data, dict) else {}
-        py_func = getattr(data.get("dispatcher"), "py_func", None)
-        module = getattr(py_func, "__module__", None) or ""
-        if module == self._package or module.startswith(self._package + "."):
-            self._on_compile(f"{module}.{py_func.__qualname__}")
-
-    def on_end(self, event: numba_event.Event) -> None:
-        """Nothing: the callback hears of the start only."""
-
-
-@contextlib.contextmanager
-def compile_listener(on_compile: Callable[[str], None], package: str = "robot_nav") -> Iterator[None]:
-    """While the block runs, call ``on_compile(name)`` (module and qualified name of the
-    function) each time numba begins compiling a function of ``package`` in this
-    process: a search kernel variant (see :func:`search_kernel`), or any other of the
-    package's compiled kernels (costmap, smoothing, control). Nothing is called when a
-    kernel loads from numba's on-disk cache or is already compiled in this process, so a
-    call means the cache was empty (a first run) or stale (the kernel's source changed).
-    A kernel compiled inside another kernel's compile is reported too, after it; compiles
-    in other processes (sweep workers) are not seen."""
-    with numba_event.install_listener(COMPILE_EVENT, _CompileListener(on_compile, package)):
-        yield
