@@ -14,13 +14,11 @@ from dataclasses import dataclass
 from numbers import Real
 from typing import ClassVar
 
-import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
-from robot_nav.planning.metrics import clearance_along, sample_polyline
+from robot_nav.planning.smoothing_checks import Checker, make_checker, min_clearance
 
 _DUPLICATE_M = 1e-9  # consecutive points closer than this are one point
 _COLLINEAR_RAD = 1e-6  # a vertex that turns less than this is no corner
@@ -109,118 +107,6 @@ class _Corners:
         return self.points_m[self.key]
 
 
-@dataclass(frozen=True, eq=False)
-class _Checker:
-    """What a piece of the smoothed path must satisfy on ``grid`` (``free`` is its FREE
-    mask): clearance at least ``required_m`` on arcs (``inf``: what the input had around
-    the corner, see :func:`_fitting_radius`); on straight parts of deduplicated
-    input segment ``m``, clearance at least ``segment_floor_m[m]`` and, where
-    ``segment_free[m]``, FREE cells."""
-
-    grid: InflatedGrid
-    free: np.ndarray
-    required_m: float
-    segment_floor_m: np.ndarray
-    segment_free: np.ndarray
-
-    def passes(self, polyline_m: np.ndarray, floor_m: float, need_free: bool) -> bool:
-        """True if every half-cell sample of the polyline (those of
-        :func:`~robot_nav.planning.metrics.sample_polyline`) has clearance >= ``floor_m``
-        and, with ``need_free``, lies on a FREE cell (a sample off the grid has clearance
-        0 and no FREE cell)."""
-        spec = self.grid.spec
-        return bool(
-            _samples_pass(
-                np.ascontiguousarray(polyline_m, dtype=np.float64).reshape(-1, 2),
-                spec.resolution_m / 2.0,
-                spec.origin_x_m,
-                spec.origin_y_m,
-                spec.resolution_m,
-                self.grid.clearance_m,
-                self.free,
-                float(floor_m),
-                need_free,
-            )
-        )
-
-
-@numba.njit(cache=True)
-def _sample_passes(x_m, y_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free):  # type: ignore[no-untyped-def]
-    rows, cols = clearance_m.shape
-    col = math.floor((x_m - origin_x_m) / resolution_m)
-    row = math.floor((y_m - origin_y_m) / resolution_m)
-    if not (0 <= row < rows and 0 <= col < cols):
-        return floor_m <= 0.0 and not need_free
-    return clearance_m[row, col] >= floor_m and (not need_free or free[row, col])
-
-
-@numba.njit(cache=True)
-def _segment_checks(
-    points, spacing_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floors_m, all_free
-):  # type: ignore[no-untyped-def]
-    """Per segment of ``points``: the smallest clearance of its half-cell samples (those
-    of sample_polyline on the segment alone, both ends included; 0 off the grid) into
-    ``floors_m``, and whether all lie on FREE cells into ``all_free``."""
-    rows, cols = clearance_m.shape
-    for segment in range(len(points) - 1):
-        dx = points[segment + 1, 0] - points[segment, 0]
-        dy = points[segment + 1, 1] - points[segment, 1]
-        count = max(1, math.ceil(math.sqrt(dx * dx + dy * dy) / spacing_m))
-        lowest = math.inf
-        on_free = True
-        for step in range(count + 1):
-            x_m, y_m = points[segment, 0], points[segment, 1]
-            if step > 0:
-                fraction = step / count
-                x_m = points[segment, 0] + fraction * dx
-                y_m = points[segment, 1] + fraction * dy
-            col = math.floor((x_m - origin_x_m) / resolution_m)
-            row = math.floor((y_m - origin_y_m) / resolution_m)
-            if 0 <= row < rows and 0 <= col < cols:
-                lowest = min(lowest, clearance_m[row, col])
-                on_free = on_free and free[row, col]
-            else:
-                lowest = min(lowest, 0.0)
-                on_free = False
-        floors_m[segment] = lowest
-        all_free[segment] = on_free
-
-
-@numba.njit(cache=True)
-def _samples_pass(
-    points, spacing_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free
-):  # type: ignore[no-untyped-def]
-    """:meth:`_Checker.passes` compiled: the samples are computed as sample_polyline
-    computes them (the same arithmetic, so the same points) and checked one by one."""
-    if len(points) == 0:
-        return True
-    if not _sample_passes(
-        points[0, 0],
-        points[0, 1],
-        origin_x_m,
-        origin_y_m,
-        resolution_m,
-        clearance_m,
-        free,
-        floor_m,
-        need_free,
-    ):
-        return False
-    for segment in range(len(points) - 1):
-        dx = points[segment + 1, 0] - points[segment, 0]
-        dy = points[segment + 1, 1] - points[segment, 1]
-        count = max(1, math.ceil(math.sqrt(dx * dx + dy * dy) / spacing_m))
-        for step in range(count):
-            fraction = (step + 1) / count
-            x_m = points[segment, 0] + fraction * dx
-            y_m = points[segment, 1] + fraction * dy
-            if not _sample_passes(
-                x_m, y_m, origin_x_m, origin_y_m, resolution_m, clearance_m, free, floor_m, need_free
-            ):
-                return False
-    return True
-
-
 def path_curvature(points_m: np.ndarray) -> np.ndarray:
     """Signed curvature in 1/m (positive turning left) at each interior point of a
     polyline: the inverse radius of the circle through the point and its two neighbours.
@@ -277,17 +163,17 @@ def smooth_corners(
     negative or NaN ``min_clearance_m``.
     """
     points = _validated_points(points_m)
-    input_clearance_m = _min_clearance(grid, points)
+    input_clearance_m = min_clearance(grid, points)
     required_m = math.inf if min_clearance_m is None else _validated_clearance(min_clearance_m)
     corner_radii_m = np.zeros(max(len(points) - 2, 0))
     if len(points) < 3:
         return SmoothedPath(points.copy(), input_clearance_m, corner_radii_m)
     corners = _find_corners(points)
-    checker = _make_checker(grid, corners.points_m, required_m)
+    checker = make_checker(grid, corners.points_m, required_m)
     radii_m = _choose_radii(corners, checker, params)
     smoothed = _repaired_path(corners, checker, radii_m, params.sample_spacing_m)
     corner_radii_m[corners.input_rows[corners.key[1:-1]] - 1] = radii_m[1:-1]
-    return SmoothedPath(smoothed, _min_clearance(grid, smoothed), corner_radii_m)
+    return SmoothedPath(smoothed, min_clearance(grid, smoothed), corner_radii_m)
 
 
 def _validated_points(points_m: np.ndarray) -> np.ndarray:
@@ -306,11 +192,6 @@ def _validated_clearance(min_clearance_m: float) -> float:
     if isinstance(min_clearance_m, bool) or not isinstance(min_clearance_m, Real) or not min_clearance_m >= 0:
         raise ParameterError(f"min_clearance_m must be >= 0 metres or None, got {min_clearance_m!r}")
     return float(min_clearance_m)
-
-
-def _min_clearance(grid: InflatedGrid, points_m: np.ndarray) -> float:
-    samples = sample_polyline(points_m, grid.spec.resolution_m / 2.0)
-    return float(clearance_along(grid, samples).min())
 
 
 def _find_corners(points_m: np.ndarray) -> _Corners:
@@ -344,34 +225,12 @@ def _turn_rad(before_m: np.ndarray, vertex_m: np.ndarray, after_m: np.ndarray) -
     return math.atan2(abs(cross), float(np.dot(incoming, outgoing)))
 
 
-def _make_checker(grid: InflatedGrid, points_m: np.ndarray, required_m: float) -> _Checker:
-    """The checks of the smoothed path; straight parts are held to each deduplicated
-    input segment's own clearance (capped at ``required_m``) and FREE cells."""
-    free = grid.traversable
-    spec = grid.spec
-    floors_m = np.empty(len(points_m) - 1)
-    segment_free = np.empty(len(points_m) - 1, dtype=np.bool_)
-    _segment_checks(
-        np.ascontiguousarray(points_m, dtype=np.float64),
-        spec.resolution_m / 2.0,
-        spec.origin_x_m,
-        spec.origin_y_m,
-        spec.resolution_m,
-        grid.clearance_m,
-        free,
-        floors_m,
-        segment_free,
-    )
-    np.minimum(floors_m, required_m, out=floors_m)
-    return _Checker(grid, free, required_m, floors_m, segment_free)
-
-
 def _tangents_m(corners: _Corners, radii_m: np.ndarray) -> np.ndarray:
     """Distance from each key point to its arc's tangent points (0 at the ends)."""
     return radii_m * np.tan(corners.turns_rad / 2.0)
 
 
-def _choose_radii(corners: _Corners, checker: _Checker, params: SmootherParams) -> np.ndarray:
+def _choose_radii(corners: _Corners, checker: Checker, params: SmootherParams) -> np.ndarray:
     """Radius of the arc at each key point (0 at the ends and where no arc fits), from
     the start forwards: each corner may use what the previous arc left of its incoming
     segment and its outgoing segment less what the next corner could use of it, at most
@@ -402,7 +261,7 @@ def _kept_back_m(corners: _Corners, index: int, params: SmootherParams) -> float
 
 
 def _fitting_radius(
-    corners: _Corners, index: int, top_m: float, checker: _Checker, params: SmootherParams
+    corners: _Corners, index: int, top_m: float, checker: Checker, params: SmootherParams
 ) -> float:
     """The largest radius tried, at most ``top_m``, whose arc at key point ``index``
     passes the checks; 0 if none does. Tries a descending ladder that includes
@@ -476,7 +335,7 @@ def _arc_points(corners: _Corners, index: int, radius_m: float, spacing_m: float
     return arc_m
 
 
-def _repaired_path(corners: _Corners, checker: _Checker, radii_m: np.ndarray, spacing_m: float) -> np.ndarray:
+def _repaired_path(corners: _Corners, checker: Checker, radii_m: np.ndarray, spacing_m: float) -> np.ndarray:
     """The smoothed polyline; where a straight part misses its segment's checks (a
     sub-segment is sampled at other places than the whole), the arcs at both its ends
     are dropped and the path rebuilt. Ends when every straight part passes: one with no
@@ -494,7 +353,7 @@ def _repaired_path(corners: _Corners, checker: _Checker, radii_m: np.ndarray, sp
         radii_m[ends] = 0.0
 
 
-def _failing_segments(checker: _Checker, points_m: np.ndarray, labels: np.ndarray) -> np.ndarray:
+def _failing_segments(checker: Checker, points_m: np.ndarray, labels: np.ndarray) -> np.ndarray:
     """The deduplicated input segments whose straight parts in the path miss their checks."""
     failing = set()
     for index in np.flatnonzero(labels != _ARC):

@@ -87,7 +87,7 @@ def test_a_sweep_compiles_every_kernel_under_the_notice_and_none_in_its_workers(
     names = {name for _, name in compiled}
     for kernel in (
         "robot_nav.planning.postprocess.segment_is_free",
-        "robot_nav.planning.smoothing._samples_pass",
+        "robot_nav.planning.smoothing_checks._samples_pass",
         "robot_nav.control.collision.arc_collides",
         "robot_nav.costmap.layers._apply_scan",
         "robot_nav.costmap.inflation.any_marked_within",

@@ -12,13 +12,8 @@ from robot_nav.grid.occupancy import OccupancyGrid
 from robot_nav.planning import make_planner
 from robot_nav.planning.metrics import clearance_along, path_metrics, sample_polyline
 from robot_nav.planning.postprocess import smooth_path
-from robot_nav.planning.smoothing import (
-    SmootherParams,
-    _Checker,
-    _make_checker,
-    path_curvature,
-    smooth_corners,
-)
+from robot_nav.planning.smoothing import SmootherParams, path_curvature, smooth_corners
+from robot_nav.planning.smoothing_checks import Checker, make_checker
 from tests.conftest import grid_from_mask, grid_from_rows
 
 RESOLUTION_M = 0.1
@@ -365,10 +360,10 @@ def test_compiled_checks_sample_as_sample_polyline_does(seed, points, floor_m, n
     expected = bool(np.all(clearance_along(grid, samples) >= floor_m)) and (
         not need_free or bool(on_free.all())
     )
-    checker = _Checker(grid, free, math.inf, np.zeros(0), np.zeros(0, dtype=bool))
+    checker = Checker(grid, free, math.inf, np.zeros(0), np.zeros(0, dtype=bool))
     assert checker.passes(polyline, floor_m, need_free) == expected
     if len(polyline) >= 2:
-        made = _make_checker(grid, polyline, 0.7)
+        made = make_checker(grid, polyline, 0.7)
         for segment in range(len(polyline) - 1):
             part = sample_polyline(polyline[segment : segment + 2], 0.05)
             assert made.segment_floor_m[segment] == min(0.7, float(clearance_along(grid, part).min()))
