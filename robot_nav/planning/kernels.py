@@ -279,9 +279,9 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
     loaded from the disk cache into one process, could take each other's symbols (a
     crash, "'descr' is NULL", when a benchmark loads two variants)."""
 
-    def search(
-        buffers: SearchBuffers, costs: SearchCosts, query: SearchQuery
-    ) -> tuple[int, int, np.ndarray, int]:
+    def search(  # type: ignore[no-untyped-def]
+        buffer_values, cost_values, query_values
+    ):
         """Best-first search: A* (and so Dijkstra with the zero heuristic) with the
         priority search strategy, or bidirectional A*; on the padded ``passable`` mask.
 
@@ -305,9 +305,15 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
         node being expanded on the backward side. ``counts`` (flat rows * cols, zeroed
         by the caller; empty for none) gets the expansions per cell.
 
+        The inputs are the plain tuples of a :class:`SearchBuffers`, a
+        :class:`SearchCosts` and a :class:`SearchQuery` (numba types a plain tuple at
+        the call in C, a NamedTuple in Python, element by element), named again here.
         Returns (status, nodes expanded, path cells (N, 2) as (row, col), empty
         unless found; diagonal steps of the path).
         """
+        buffers = SearchBuffers(*buffer_values)
+        costs = SearchCosts(*cost_values)
+        query = SearchQuery(*query_values)
         passable, best_g, mark, parent_step = (
             buffers.passable,
             buffers.best_g,
@@ -468,15 +474,7 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
     name = f"search_{'bidirectional' if bidirectional else 'best_first'}_h{kind}"
     search.__name__ = name
     search.__qualname__ = f"_search_source.<locals>.{name}"
-    compiled = numba.njit(cache=True)(search)
-
-    def search_of_tuples(buffers: tuple, costs: tuple, query: tuple) -> tuple[int, int, np.ndarray, int]:  # type: ignore[type-arg]
-        """The search of the plain tuples of its named inputs."""
-        return compiled(SearchBuffers(*buffers), SearchCosts(*costs), SearchQuery(*query))  # type: ignore[no-any-return]
-
-    search_of_tuples.__name__ = f"{name}_of_tuples"
-    search_of_tuples.__qualname__ = f"_search_source.<locals>.{name}_of_tuples"
-    return numba.njit(cache=True)(search_of_tuples)
+    return numba.njit(cache=True)(search)
 
 
 _KINDS = frozenset(
