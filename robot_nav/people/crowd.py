@@ -25,7 +25,7 @@ from robot_nav.errors import ParameterError, PlanningError
 from robot_nav.people.crowd_inputs import ForceConstants, MovingDiscs, People, Routes, WalkGrid
 from robot_nav.people.routes import PeopleSpace, RouteParams, RoutePlanner, draw_goal, draw_starts
 from robot_nav.people.settings import CrowdParams
-from robot_nav.people.social_force_step import OFF_ROUTE, crowd_step_of_tuples
+from robot_nav.people.social_force_step import OFF_ROUTE, crowd_step
 
 NOTICE_GAP_M = 0.05
 NOTICE_SPEED_MPS = 0.2
@@ -115,7 +115,7 @@ class Crowd:
         self._constants = tuple(
             ForceConstants.of(params.social_force, params.radius_m, params.goal_tolerance_m)
         )
-        """The kernel's inputs as plain tuples (see ``crowd_step_of_tuples``): the constants,
+        """The kernel's inputs as plain tuples (see ``crowd_step``): the constants,
         the grid, the discs (remade with the discs' buffers) and the people and their routes
         (remade with the routes)."""
         self._top_speed_mps = params.social_force.max_speed_factor * params.speed_mps[1]
@@ -194,7 +194,7 @@ class Crowd:
                 f"than {self.space.inflated_radius_m:.3f} m; step the crowd more often"
             )
         self._others(robot_xy_m, robot_velocity_mps, others)
-        happened = crowd_step_of_tuples(
+        happened = crowd_step(
             float(dt_s), self._constants, self._people, self._routes_tuple, self._discs_tuple, self._grid
         )
         self.time_s += float(dt_s)

@@ -7,9 +7,9 @@ route laid out in one array, :class:`MovingDiscs` the robot and the patrols of a
 :class:`WalkGrid` the walkable cells and the nearest blocked cell of each.
 
 Numba types a NamedTuple argument in Python, element by element (tens of microseconds
-for the crowd's 26 arrays and numbers), a plain tuple in C: the crowd calls the kernel
-through :func:`~robot_nav.people.social_force_step.crowd_step_of_tuples`, with the plain
-tuples of these, which it turns back into these NamedTuples inside."""
+for the crowd's 26 arrays and numbers), a plain tuple in C: the crowd hands
+:func:`~robot_nav.people.social_force_step.crowd_step` the plain tuples of these, which
+it turns back into these NamedTuples inside."""
 
 from __future__ import annotations
 

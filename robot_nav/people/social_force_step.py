@@ -181,18 +181,41 @@ def _follow_route(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True)
-def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no-untyped-def]
-    """One tick of ``dt_s`` seconds of the crowd, in place.
+def crowd_step(dt_s, constant_values, people_values, route_values, disc_values, grid_values):  # type: ignore[no-untyped-def]
+    """One tick of ``dt_s`` seconds of the crowd, in place: the forces, the integration
+    under the wall rule, the bodies pushed apart, then the velocities and headings.
 
-    ``constants``, ``people``, ``routes``, ``discs`` and ``grid`` are the NamedTuples of
-    :mod:`robot_nav.people.crowd_inputs`: the model's constants, the people (whose arrays
-    are updated in place), their routes, the moving discs of this tick (the robot first,
-    then patrols; K rows, K may be 0) and the grid people walk on. People never overlap a
-    disc, and steer around each but the robot, which person i steers around only where
+    The inputs are the plain tuples (``tuple(people)``, ...) of the NamedTuples of
+    :mod:`robot_nav.people.crowd_inputs` (numba types a plain tuple at the call in C, a
+    NamedTuple in Python, element by element: tens of microseconds for the crowd's 26
+    arrays and numbers, every tick), named again here: the model's
+    :class:`~robot_nav.people.crowd_inputs.ForceConstants`, the
+    :class:`~robot_nav.people.crowd_inputs.People` (whose arrays are updated in place),
+    their :class:`~robot_nav.people.crowd_inputs.Routes`, the
+    :class:`~robot_nav.people.crowd_inputs.MovingDiscs` of this tick (the robot first,
+    then patrols; K rows, K may be 0) and the
+    :class:`~robot_nav.people.crowd_inputs.WalkGrid` people walk on. People never overlap
+    a disc, and steer around each but the robot, which person i steers around only where
     ``people.steers_around_robot[i]`` (the others bump into it). Writes one event code
     per person into ``people.events`` (:data:`NO_EVENT`, :data:`ARRIVED`,
     :data:`OFF_ROUTE`, :data:`STALLED`) and returns how many are not :data:`NO_EVENT`.
     """
+    constants = ForceConstants(*constant_values)
+    people = People(*people_values)
+    discs = MovingDiscs(*disc_values)
+    grid = WalkGrid(*grid_values)
+    _forces(dt_s, constants, people, Routes(*route_values), discs, grid)
+    _integrate(dt_s, constants, people, grid)
+    _separate(constants, people, discs, grid)
+    return _settle(dt_s, constants, people)
+
+
+@numba.njit(cache=True)
+def _forces(dt_s, constants, people, routes, discs, grid):  # type: ignore[no-untyped-def]
+    """Follow the routes (progress, stall time and events) and write each person's
+    acceleration into ``people.scratch``: the driving term, the other people's and the
+    discs' repulsion and the nearest wall's, all from the positions at the start of the
+    tick."""
     tau = constants.relaxation_time_s
     agent_strength = constants.agent_strength_mps2
     agent_range = constants.agent_range_m
@@ -200,40 +223,22 @@ def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no
     wall_range = constants.wall_range_m
     cos_half_view = constants.cos_half_view
     behind_weight = constants.behind_weight
-    max_speed_factor = constants.max_speed_factor
     lookahead_m = constants.lookahead_m
     replan_distance_m = constants.replan_distance_m
     stall_time_s = constants.stall_time_s
-    facing_time_s = constants.facing_time_s
     anticipation_s = constants.anticipation_s
     evade_right_weight = constants.evade_right_weight
     radius_m = constants.radius_m
     goal_tolerance_m = constants.goal_tolerance_m
-    positions = people.positions
-    velocities = people.velocities
-    facing = people.facing
-    headings = people.headings
-    desired_speed = people.desired_speed
-    route_index = people.route_index
-    stall_s = people.stall_s
-    robot_steers = people.steers_around_robot
-    events = people.events
-    scratch = people.scratch
-    route_points = routes.points
-    route_arc = routes.arc
-    route_begin = routes.begin
-    route_end = routes.end
-    others_xy = discs.xy
-    others_velocity = discs.velocity
-    others_radius = discs.radius
-    walkable = grid.walkable
-    nearest_blocked = grid.nearest_blocked
-    origin_x = grid.origin_x_m
-    origin_y = grid.origin_y_m
-    cell_m = grid.cell_m
+    positions, velocities, desired_speed = people.positions, people.velocities, people.desired_speed
+    route_index, stall_s, robot_steers = people.route_index, people.stall_s, people.steers_around_robot
+    events, scratch = people.events, people.scratch
+    route_points, route_arc, route_begin, route_end = routes.points, routes.arc, routes.begin, routes.end
+    others_xy, others_velocity, others_radius = discs.xy, discs.velocity, discs.radius
+    walkable, nearest_blocked, cell_m = grid.walkable, grid.nearest_blocked, grid.cell_m
+    origin_x, origin_y = grid.origin_x_m, grid.origin_y_m
     count = positions.shape[0]
     others = others_xy.shape[0]
-    # forces, all from the positions at the start of the tick (scratch: accelerations)
     for i in range(count):
         x = positions[i, 0]
         y = positions[i, 1]
@@ -325,8 +330,17 @@ def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no
             force_y += magnitude * normal_y
         scratch[i, 0] = force_x
         scratch[i, 1] = force_y
-    # integrate, cap the speed and keep out of walls (scratch: the new positions)
-    for i in range(count):
+
+
+@numba.njit(cache=True)
+def _integrate(dt_s, constants, people, grid):  # type: ignore[no-untyped-def]
+    """Integrate the accelerations in ``people.scratch``, cap the speeds and keep out of
+    walls (the wall rule): ``people.scratch`` becomes the new positions."""
+    positions, velocities, scratch = people.positions, people.velocities, people.scratch
+    desired_speed, max_speed_factor = people.desired_speed, constants.max_speed_factor
+    walkable, nearest_blocked, cell_m = grid.walkable, grid.nearest_blocked, grid.cell_m
+    origin_x, origin_y = grid.origin_x_m, grid.origin_y_m
+    for i in range(positions.shape[0]):
         x = positions[i, 0]
         y = positions[i, 1]
         new_vx = velocities[i, 0] + scratch[i, 0] * dt_s
@@ -341,7 +355,19 @@ def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no
         )
         scratch[i, 0] = new_x
         scratch[i, 1] = new_y
-    # bodies: push overlapping people apart, and people out of the moving discs
+
+
+@numba.njit(cache=True)
+def _separate(constants, people, discs, grid):  # type: ignore[no-untyped-def]
+    """The body rule on the new positions in ``people.scratch``: push overlapping people
+    apart by half the overlap each, and people out of the moving discs by the whole
+    overlap, each only into a walkable cell."""
+    scratch, radius_m = people.scratch, constants.radius_m
+    others_xy, others_radius = discs.xy, discs.radius
+    walkable, nearest_blocked, cell_m = grid.walkable, grid.nearest_blocked, grid.cell_m
+    origin_x, origin_y = grid.origin_x_m, grid.origin_y_m
+    count = scratch.shape[0]
+    others = others_xy.shape[0]
     for i in range(count):
         for j in range(i + 1, count):
             away_x = scratch[i, 0] - scratch[j, 0]
@@ -394,10 +420,22 @@ def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no
                 overlap * away_x / distance,
                 overlap * away_y / distance,
             )
-    # the velocity is the motion made; the drawn heading turns towards it
-    blend = min(1.0, dt_s / facing_time_s)
+
+
+@numba.njit(cache=True)
+def _settle(dt_s, constants, people):  # type: ignore[no-untyped-def]
+    """Move the people to the new positions in ``people.scratch``: the velocity is the
+    motion made, the drawn heading turns towards it. Returns how many events happened."""
+    positions, velocities, facing, headings = (
+        people.positions,
+        people.velocities,
+        people.facing,
+        people.headings,
+    )
+    events, scratch = people.events, people.scratch
+    blend = min(1.0, dt_s / constants.facing_time_s)
     happened = 0
-    for i in range(count):
+    for i in range(positions.shape[0]):
         if events[i] != NO_EVENT:
             happened += 1
         velocities[i, 0] = (scratch[i, 0] - positions[i, 0]) / dt_s
@@ -409,19 +447,3 @@ def crowd_step(dt_s, constants, people, routes, discs, grid):  # type: ignore[no
         if math.hypot(facing[i, 0], facing[i, 1]) > 0.05:
             headings[i] = math.atan2(facing[i, 1], facing[i, 0])
     return happened
-
-
-@numba.njit(cache=True)
-def crowd_step_of_tuples(dt_s, constants, people, routes, discs, grid):  # type: ignore[no-untyped-def]
-    """:func:`crowd_step` of the plain tuples of its NamedTuples (``tuple(people)``, ...).
-    Numba types a NamedTuple argument in Python, element by element (tens of
-    microseconds for the crowd's 26 arrays and numbers, every tick), a plain tuple in C;
-    the crowd keeps the plain tuples of its inputs and calls this."""
-    return crowd_step(
-        dt_s,
-        ForceConstants(*constants),
-        People(*people),
-        Routes(*routes),
-        MovingDiscs(*discs),
-        WalkGrid(*grid),
-    )
