@@ -18,16 +18,8 @@ expansion counts are bit-for-bit those of a search without costs. Every step sti
 costs at least its length, so the octile, euclidean and chebyshev heuristics stay
 admissible and consistent.
 
-Workspaces: the kernels keep no state of their own; the caller passes the buffers (see
-:class:`~robot_nav.planning.planners.SearchWorkspace`) and a generation number, so that
-nothing is cleared or allocated per query but the path returned. A node's ``best_g``
-and ``parent_step`` are valid only where ``mark[node] >= generation``: ``mark ==
-generation`` means reached (open), ``generation + 1`` closed, anything lower not yet
-reached in this query. The caller advances the generation by 2 per query. ``heap``
-holds two heaps of ``capacity`` entries each, an entry being three float64 (f, -g,
-node) side by side, so that a sift step reads one place rather than three arrays; a
-search that would overflow a heap stops with :data:`STATUS_HEAP_FULL` and the caller
-repeats it with bigger heaps (the repeat searches exactly as an unbounded heap would).
+Workspaces: the kernels keep no state of their own; the caller passes the buffers and a
+generation number (see :mod:`robot_nav.planning.workspace`).
 
 Speed: each kernel is compiled per heuristic and per variant (best-first or
 bidirectional) with both as constants, so the loop holds one heuristic's arithmetic and
@@ -53,6 +45,7 @@ import numpy as np
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.planning.compile_events import COMPILE_EVENT, compile_listener
 from robot_nav.planning.search_inputs import SearchBuffers, SearchCosts, SearchQuery
+from robot_nav.planning.workspace import pad_mask
 
 __all__ = ["COMPILE_EVENT", "compile_listener", "pad_mask"]
 
@@ -254,19 +247,6 @@ def _drop_stale(heap, base, size, mark, best_g, state, open_mark):  # type: igno
             break
         size = _heap_pop(heap, base, size)
     return size
-
-
-@numba.njit(cache=True)
-def pad_mask(free: np.ndarray, rows: int, cols: int, passable: np.ndarray) -> None:
-    """Write the flat bool ``free`` mask of a rows x cols grid into the bool
-    ``passable`` (at least ``(rows + 2) * (cols + 2)`` long) with a blocked one-cell
-    border: the kernels' padded layout."""
-    width = cols + 2
-    passable[: (rows + 2) * width] = False
-    for row in range(rows):
-        base = (row + 1) * width + 1
-        for col in range(cols):
-            passable[base + col] = free[row * cols + col]
 
 
 def _search_source(kind: int, bidirectional: bool) -> SearchKernel:

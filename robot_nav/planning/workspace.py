@@ -1,14 +1,42 @@
 """The buffers a planner's searches reuse between queries (:class:`SearchWorkspace`):
 sized once per grid size, never cleared, each query stamped with a generation of its
-own."""
+own, and the padded layout of the traversable mask (:func:`pad_mask`).
+
+Workspaces: the kernels keep no state of their own; the caller passes the buffers (see
+:class:`SearchWorkspace`) and a generation number, so that
+nothing is cleared or allocated per query but the path returned. A node's ``best_g``
+and ``parent_step`` are valid only where ``mark[node] >= generation``: ``mark ==
+generation`` means reached (open), ``generation + 1`` closed, anything lower not yet
+reached in this query. The caller advances the generation by 2 per query. ``heap``
+holds two heaps of ``capacity`` entries each, an entry being three float64 (f, -g,
+node) side by side, so that a sift step reads one place rather than three arrays; a
+search that would overflow a heap stops with
+:data:`~robot_nav.planning.kernels.STATUS_HEAP_FULL` and the caller
+repeats it with bigger heaps (the repeat searches exactly as an unbounded heap would).
+"""
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
+from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
-from robot_nav.planning import kernels
+
+
+@numba.njit(cache=True)
+def pad_mask(free: np.ndarray, rows: int, cols: int, passable: np.ndarray) -> None:
+    """Write the flat bool ``free`` mask of a rows x cols grid into the bool
+    ``passable`` (at least ``(rows + 2) * (cols + 2)`` long) with a blocked one-cell
+    border: the kernels' padded layout."""
+    width = cols + 2
+    passable[: (rows + 2) * width] = False
+    for row in range(rows):
+        base = (row + 1) * width + 1
+        for col in range(cols):
+            passable[base + col] = free[row * cols + col]
+
 
 NO_COSTS = np.zeros(0, dtype=np.uint8)
 """The kernels' "no costs" cost array (empty)."""
@@ -74,7 +102,7 @@ class SearchWorkspace:
             self._resize_heaps(self._first_capacity)
         elif self.heap_capacity < cells and self._first_capacity is None:
             self._resize_heaps(cells)
-        kernels.pad_mask(np.ascontiguousarray(grid.traversable).reshape(-1), rows, cols, self.passable)
+        pad_mask(np.ascontiguousarray(grid.traversable).reshape(-1), rows, cols, self.passable)
         self.grid = grid
 
     def next_generation(self) -> int:
