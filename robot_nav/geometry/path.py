@@ -19,6 +19,8 @@ from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in r
 from robot_nav.errors import ParameterError
 from robot_nav.geometry.pose import wrap_angle
 
+_FLOAT64 = np.dtype(np.float64)
+
 
 def as_polyline(path_points_m: np.ndarray) -> np.ndarray:
     """``path_points_m`` as an (N, 2) float64 array, a one-point path doubled so that it
@@ -105,12 +107,18 @@ def lookahead_point(
 
 def _checked(points: np.ndarray | list[list[float]], segment: int) -> np.ndarray:
     """``points`` as a float64 array (the same object when it is one), checked to be a
-    path of at least two points of which ``segment`` is a segment."""
-    coords = np.asarray(points, dtype=np.float64)
-    if coords.ndim != 2 or coords.shape[1] != 2 or len(coords) < 2:
-        raise ParameterError(f"a path needs (N >= 2, 2) points, got shape {coords.shape}")
-    if not 0 <= segment < len(coords) - 1:
-        raise ParameterError(f"segment {segment} is not a segment of a {len(coords)}-point path")
+    path of at least two points of which ``segment`` is a segment. (A follower asks every
+    tick: the float64 array it keeps is taken as it is, and checked in a few
+    comparisons.)"""
+    if type(points) is np.ndarray and points.dtype is _FLOAT64:
+        coords = points
+    else:
+        coords = np.asarray(points, dtype=np.float64)
+    shape = coords.shape
+    if len(shape) != 2 or shape[1] != 2 or shape[0] < 2:
+        raise ParameterError(f"a path needs (N >= 2, 2) points, got shape {shape}")
+    if not 0 <= segment < shape[0] - 1:
+        raise ParameterError(f"segment {segment} is not a segment of a {shape[0]}-point path")
     return coords
 
 
