@@ -9,7 +9,6 @@ import math
 
 import numba
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.control.base import VelocityCommand
 from robot_nav.costmap import INSCRIBED, LETHAL, NO_INFORMATION, Costmap
 from robot_nav.geometry import Pose2D

@@ -10,7 +10,6 @@ import math
 
 import numba
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.people.crowd_inputs import ForceConstants, MovingDiscs, People, Routes, WalkGrid
 
 NO_EVENT = 0

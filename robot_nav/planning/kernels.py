@@ -42,7 +42,6 @@ from collections.abc import Callable
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.planning.compile_events import COMPILE_EVENT, compile_listener
 from robot_nav.planning.search_inputs import SearchBuffers, SearchCosts, SearchQuery
 from robot_nav.planning.workspace import pad_mask
