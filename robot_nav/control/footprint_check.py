@@ -200,3 +200,18 @@ def arc_collision(
         unknown_collides=bool(unknown_collides),
     )
     return ArcCheck(None if index < 0 else index * step_s, int(checked))
+
+
+def collision_horizon(
+    command: VelocityCommand, carrot_m: float, max_time_s: float, min_check_dist_m: float
+) -> tuple[float, float]:
+    """How far a controller's footprint check looks along ``command``: (time horizon s,
+    distance limit m). Driving, regulated pure pursuit's: ``max_time_s`` (Nav2's
+    ``max_allowed_time_to_collision_up_to_carrot``) of travel, but at least
+    ``min_check_dist_m`` and no farther than the carrot; turning in place (below
+    :data:`MIN_LINEAR_MPS`), the turn for ``max_time_s`` where the centre stays."""
+    linear = abs(command.linear_mps)
+    if linear < MIN_LINEAR_MPS:
+        return max_time_s, 0.0
+    distance_m = min(carrot_m, max(linear * max_time_s, min_check_dist_m))
+    return distance_m / linear, distance_m

@@ -27,6 +27,7 @@ import numpy as np
 
 from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.control.collision import ARC_STEP_M_PER_RAD, arc_collides, motion_collides
+from robot_nav.control.footprint_check import arc_collision, collision_horizon
 from robot_nav.control.pursuit import curvature, rate_limited
 from robot_nav.control.regulation import (
     approach_limited_speed,
@@ -50,6 +51,7 @@ from robot_nav.geometry.path import (
     remaining_length,
     turn_angles,
 )
+from robot_nav.robot.footprint import Footprint
 from robot_nav.validation import require_non_negative
 
 __all__ = [
@@ -181,8 +183,18 @@ class RegulatedPurePursuitController:
         self.costmap = costmap
         self._has_unknown = costmap is not None and bool(np.any(costmap.cost == NO_INFORMATION))
         self.stop_reason: str | None = None
+        self.footprint: Footprint | None = None
+        """The footprint the collision check projects (:meth:`use_footprint`); None: the
+        robot's centre against inscribed cells, with the escape rule."""
         self.set_path(np.zeros((1, 2)))
         self.reset()
+
+    def use_footprint(self, footprint: Footprint) -> None:
+        """Check motions with ``footprint``: a motion is allowed if and only if the
+        footprint along it overlaps no lethal (or unknown) cell
+        (:func:`~robot_nav.control.footprint_check.arc_collision`), turning in place too;
+        the escape rule for a robot inside an inscribed band goes."""
+        self.footprint = footprint
 
     def reset(self) -> None:
         """Forget the motion state (a new episode): the robot first turns to the path's
@@ -269,7 +281,10 @@ class RegulatedPurePursuitController:
             params.max_angular_accel_radps2,
             dt_s,
         )
-        return VelocityCommand(0.0, float(angular))
+        turn = VelocityCommand(0.0, float(angular))
+        if self.footprint is not None and self._footprint_ahead(pose, turn, 0.0):
+            return STOP  # a footprint that is not round may not turn here either
+        return turn
 
     def _pursue(
         self,
@@ -344,6 +359,8 @@ class RegulatedPurePursuitController:
         person close, or none in view) the base check decides nothing new."""
         assert self.costmap is not None
         params = self.params
+        if self.footprint is not None:
+            return self._footprint_ahead(pose, command, carrot_m)
         linear = command.linear_mps
         if abs(linear) < 1e-6 or carrot_m < 1e-6:
             return False  # turning in place sweeps nothing for a round robot
@@ -359,3 +376,22 @@ class RegulatedPurePursuitController:
             return False
         base_here = int(base.cell_value(base.cost, pose.x_m, pose.y_m, NO_INFORMATION))
         return base_here < INSCRIBED and motion_collides(base, pose, command, horizon_s, base_here)
+
+    def _footprint_ahead(self, pose: Pose2D, command: VelocityCommand, carrot_m: float) -> bool:
+        """Whether the footprint along ``command`` (as far as
+        :func:`~robot_nav.control.footprint_check.collision_horizon` says) overlaps a
+        lethal or unknown cell; a region the costmap proves clear is not looked up."""
+        assert self.costmap is not None and self.footprint is not None
+        params = self.params
+        horizon_s, distance_m = collision_horizon(
+            command,
+            carrot_m,
+            params.max_allowed_time_to_collision_up_to_carrot_s,
+            params.min_collision_check_dist_m,
+        )
+        beyond_band_m = max(
+            0.0, self.footprint.circumscribed_radius_m - self.costmap.params.inscribed_radius_m
+        )
+        if self._surely_clear(pose, distance_m + beyond_band_m):
+            return False
+        return arc_collision(self.costmap, pose, command, self.footprint, horizon_s, distance_m).collides

@@ -15,6 +15,7 @@ import numpy as np
 
 from robot_nav.control.base import Controller, VelocityCommand
 from robot_nav.control.registry import make_controller
+from robot_nav.control.regulated_pure_pursuit import RegulatedPurePursuitController
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.global_planner import GlobalPath
 from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord, RecoveryRecord
@@ -40,6 +41,11 @@ class ReferenceAgent:
             costmap = people_layer.costmap if people_layer is not None else world.live_costmap.costmap
         self.plan = plan
         self.controller: Controller = make_controller(settings.controller, costmap)
+        if scenario.world.robot.footprint is not None and isinstance(
+            self.controller, RegulatedPurePursuitController
+        ):
+            # opt-in for now: a footprint the scenario gives is what the controller checks
+            self.controller.use_footprint(world.robot.geometry.footprint)
         self.navigator = Navigator(
             settings.navigation,
             global_planner(world, settings),

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from robot_nav.control.base import VelocityCommand
+from robot_nav.control.collision import arc_collides
 from robot_nav.control.footprint_check import arc_collision, footprint_collides, projection_step_s
-from robot_nav.control.regulated_pure_pursuit import arc_collides
 from robot_nav.costmap import INSCRIBED, LETHAL, NO_INFORMATION, Costmap, InflationParams, inflation_costmap
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
