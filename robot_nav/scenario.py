@@ -31,8 +31,9 @@ with ``robot-nav sweep --export-task`` carries its seed so.
 
 ``robot`` is a file whose parts have the built-in robot's names, or a mapping that
 names them: ``{file, base, left_wheel, right_wheel, left_actuator, right_actuator,
-motor_kv}`` (:class:`~robot_nav.robot.spec.RobotSpec`; ``motor_kv`` only for wheels
-driven by motor actuators).
+motor_kv, footprint, footprint_padding}`` (:class:`~robot_nav.robot.spec.RobotSpec`;
+``motor_kv`` only for wheels driven by motor actuators; ``footprint`` and
+``footprint_padding`` as in Nav2, :mod:`robot_nav.robot.footprint`).
 
 ``planner`` takes ``method`` (a bundled planner, an installed plugin's name or an import
 string ``package.module:attr``, see :mod:`robot_nav.plugins`), ``smooth`` and
