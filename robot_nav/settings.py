@@ -128,11 +128,15 @@ class CostmapSettings:
         except ParameterError as exc:
             raise ParameterError(str(exc), key="costmap") from None
 
-    def params(self, inscribed_radius_m: float) -> InflationParams:
-        """The inflation parameters for a robot of this inscribed radius. Raises
-        ParameterError for an inflation radius below it."""
+    def params(
+        self, inscribed_radius_m: float, circumscribed_radius_m: float | None = None
+    ) -> InflationParams:
+        """The inflation parameters for a robot of these inscribed and circumscribed radii
+        (None: a round robot's). Raises ParameterError for an inflation radius below them."""
         given = {name: getattr(self, name) for name in self.KEYS.values() if getattr(self, name) is not None}
-        return InflationParams(inscribed_radius_m=inscribed_radius_m, **given)
+        return InflationParams(
+            inscribed_radius_m=inscribed_radius_m, circumscribed_radius_m=circumscribed_radius_m, **given
+        )
 
 
 @dataclass(frozen=True)

@@ -177,12 +177,20 @@ def build_world(settings: WorldSettings) -> World:
     # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
     # (centre distances at which the footprint may touch) is the footprint plus one cell
     inscribed_radius_m = geometry.footprint_radius_m + settings.grid.resolution_m
+    circumscribed_radius_m = None
+    if settings.robot.footprint is not None:  # opt-in for now: Nav2's radii of the given footprint
+        inscribed_radius_m = geometry.footprint.inscribed_radius_m + settings.grid.resolution_m
+        circumscribed_radius_m = geometry.footprint.circumscribed_radius_m + settings.grid.resolution_m
     try:
-        inflation = settings.costmap.params(inscribed_radius_m)
+        inflation = settings.costmap.params(inscribed_radius_m, circumscribed_radius_m)
     except ParameterError:
+        radius, reach_m, outline_m = "inscribed", inscribed_radius_m, geometry.footprint_radius_m
+        if circumscribed_radius_m is not None:
+            radius, reach_m = "circumscribed", circumscribed_radius_m
+            outline_m = geometry.footprint.circumscribed_radius_m
         raise ParameterError(
-            f"key 'costmap.inflation_radius': must be at least the robot's inscribed radius "
-            f"{inscribed_radius_m:.3f} m (footprint {geometry.footprint_radius_m:.3f} m plus one cell)"
+            f"key 'costmap.inflation_radius': must be at least the robot's {radius} radius "
+            f"{reach_m:.3f} m (footprint {outline_m:.3f} m plus one cell)"
         ) from None
     costmap = inflation_costmap(grid, inflation)
     timestep = float(model.opt.timestep)

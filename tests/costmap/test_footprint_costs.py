@@ -12,7 +12,10 @@ import pytest
 from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, InflationParams, inflation_costmap
 from robot_nav.errors import ParameterError
 from robot_nav.robot.footprint import Footprint
-from tests.conftest import grid_from_rows
+from robot_nav.robot.spec import RobotSpec
+from robot_nav.settings import WorldSettings
+from robot_nav.sim.world import build_world
+from tests.conftest import REPO_ROOT, grid_from_rows
 
 RECTANGLE = Footprint.polygon([[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]])
 
@@ -49,3 +52,21 @@ def test_round_robot_costs_are_unchanged_by_naming_its_circumscribed_radius() ->
 def test_circumscribed_radius_must_lie_between_inscribed_and_inflation(circumscribed_m: float) -> None:
     with pytest.raises(ParameterError, match="circumscribed_radius_m"):
         InflationParams(0.1, 0.6, circumscribed_radius_m=circumscribed_m)
+
+
+def test_world_costmap_takes_a_given_footprints_radii_and_keeps_a_round_robots() -> None:
+    """Opt-in: a scenario's ``robot.footprint`` sets the costmap's inscribed and
+    circumscribed radii (each plus a cell, as the world allows for rasterisation); without
+    one the costmap is the round robot's, as before."""
+    scene = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
+    round_world = build_world(WorldSettings(scene=scene))
+    params = round_world.costmap.params
+    cell_m = round_world.grid.spec.resolution_m
+    assert params.circumscribed_radius_m is None
+    assert params.inscribed_radius_m == round_world.robot.geometry.footprint_radius_m + cell_m
+    given = RobotSpec(footprint=((0.25, 0.15), (-0.2, 0.15), (-0.2, -0.15), (0.25, -0.15)))
+    world = build_world(WorldSettings(scene=scene, robot=given))
+    params = world.costmap.params
+    assert params.inscribed_radius_m == pytest.approx(0.15 + cell_m)
+    assert params.circumscribed_radius_m == pytest.approx(math.hypot(0.25, 0.15) + cell_m)
+    assert params.possibly_circumscribed_cost < INSCRIBED
