@@ -110,11 +110,12 @@ def _first_collision(  # type: ignore[no-untyped-def]
     horizon_s,
     max_distance_m,
     unknown_collides,
+    first_pose,
 ):
     """The index of the first pose along the arc whose footprint collides (pose 0 the
-    current one, pose k after k steps of ``step_s``; poses while ``k * step_s`` is below
-    ``horizon_s`` and within ``max_distance_m`` of the start) or -1, and how many poses
-    were checked."""
+    current one, pose k after k steps of ``step_s``; poses from ``first_pose`` on, while
+    ``k * step_s`` is below ``horizon_s`` and within ``max_distance_m`` of the start) or
+    -1, and how many poses were checked."""
     count = len(outline_x_m)
     xs = np.empty(count)
     ys = np.empty(count)
@@ -125,15 +126,17 @@ def _first_collision(  # type: ignore[no-untyped-def]
         for i in range(count):
             xs[i] = x + outline_x_m[i] * cos_yaw - outline_y_m[i] * sin_yaw
             ys[i] = y + outline_x_m[i] * sin_yaw + outline_y_m[i] * cos_yaw
-        if _outline_collides(cost, origin_x_m, origin_y_m, resolution_m, xs, ys, unknown_collides):
-            return k, k + 1
+        if k >= first_pose and _outline_collides(
+            cost, origin_x_m, origin_y_m, resolution_m, xs, ys, unknown_collides
+        ):
+            return k, k + 1 - first_pose
         if step_s <= 0.0 or (k + 1) * step_s >= horizon_s:
-            return -1, k + 1
+            return -1, max(0, k + 1 - first_pose)
         x += step_s * linear_mps * math.cos(yaw)
         y += step_s * linear_mps * math.sin(yaw)
         yaw += step_s * angular_radps
         if math.hypot(x - x_m, y - y_m) > max_distance_m:
-            return -1, k + 1
+            return -1, max(0, k + 1 - first_pose)
         k += 1
 
 
@@ -167,10 +170,12 @@ def arc_collision(
     horizon_s: float,
     max_distance_m: float = math.inf,
     unknown_collides: bool = True,
+    include_current: bool = True,
 ) -> ArcCheck:
     """Check ``footprint`` along the arc ``command`` drives from ``pose`` for up to
-    ``horizon_s`` seconds and ``max_distance_m`` from the start (the current pose always
-    checked), as the module docstring says.
+    ``horizon_s`` seconds and ``max_distance_m`` from the start, as the module docstring
+    says; the current pose first unless ``include_current`` is False (a recovery moving
+    out of an overlap it is in).
 
     Raises ParameterError for a negative or non-finite horizon or a negative distance.
     """
@@ -198,6 +203,7 @@ def arc_collision(
         horizon_s=float(horizon_s),
         max_distance_m=float(max_distance_m),
         unknown_collides=bool(unknown_collides),
+        first_pose=0 if include_current else 1,
     )
     return ArcCheck(None if index < 0 else index * step_s, int(checked))
 

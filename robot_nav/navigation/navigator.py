@@ -32,6 +32,7 @@ from robot_nav.navigation.recovery import BackUp, Recovery, start_recovery
 from robot_nav.outcomes import Outcome
 from robot_nav.planning.metrics import sample_polyline
 from robot_nav.planning.postprocess import Path
+from robot_nav.robot.footprint import Footprint
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sensors.people_tracker import Sighting
 
@@ -256,11 +257,22 @@ class Navigator:
             return None
         self._crowded_since_s = None
         self._recovery = BackUp(
-            time_s, pose, self.people_layer, params.yield_backup_dist_m, params.yield_speed_mps
+            time_s,
+            pose,
+            self.people_layer,
+            params.yield_backup_dist_m,
+            params.yield_speed_mps,
+            self._footprint(),
         )
         self.recoveries.append(RecoveryRecord(time_s, YIELD, "person", pose.x_m, pose.y_m))
         self._anchor = (time_s, pose.x_m, pose.y_m)
         return self._recovery.command(time_s, pose, self.scans_taken) or STOP
+
+    def _footprint(self) -> Footprint | None:
+        """The footprint the controller checks (its ``footprint``), which recoveries check
+        too; None for a controller that checks none."""
+        footprint = getattr(self.controller, "footprint", None)
+        return footprint if isinstance(footprint, Footprint) else None
 
     def _follow(self, time_s: float, path_m: np.ndarray) -> None:
         self.path_m = path_m
@@ -353,6 +365,7 @@ class Navigator:
             self.params,
             self.scans_taken,
             self.scanning,
+            self._footprint(),
         )
         self.recoveries.append(RecoveryRecord(time_s, self._recovery.name, trigger, pose.x_m, pose.y_m))
         self._recoveries_used += 1

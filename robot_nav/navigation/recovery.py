@@ -3,7 +3,10 @@
 Each behaviour is started at a sim time and pose, then asked for a command at every
 control tick until it says it is done (it returns None). None of them drives into a
 cell the live costmap calls lethal or inscribed: spinning sweeps nothing for a round
-robot, and backing up stops short of such a cell.
+robot, and backing up stops short of such a cell. Given the robot's footprint (a robot
+whose scenario gives ``robot.footprint``), spinning and backing up instead stop where the
+footprint, turned or moved on by :data:`CHECK_CELLS` cells, would overlap a lethal or
+unknown cell (:func:`~robot_nav.control.footprint_check.arc_collision`).
 """
 
 from __future__ import annotations
@@ -12,14 +15,31 @@ import math
 from typing import Protocol
 
 from robot_nav.control.base import STOP, VelocityCommand
+from robot_nav.control.footprint_check import arc_collision
 from robot_nav.costmap.inflation import INSCRIBED, NO_INFORMATION
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import NavigationParams
+from robot_nav.robot.footprint import Footprint
 
 BEHAVIOURS = ("clear", "wait", "spin", "backup")
 """The recovery behaviours, in the order they take turns."""
+CHECK_CELLS = 2.0
+"""How far ahead a recovery checks its motion, in costmap cells (of travel backing up, of
+the footprint's farthest point spinning)."""
+
+
+def _footprint_blocked(
+    costmap: LiveCostmap | PeopleLayer, pose: Pose2D, command: VelocityCommand, footprint: Footprint
+) -> bool:
+    """Whether ``footprint`` moving by ``command`` from ``pose`` would overlap a lethal or
+    unknown cell within :data:`CHECK_CELLS` cells of motion (the current pose left out:
+    a robot overlapping a cell now may move out of it)."""
+    reach_m = CHECK_CELLS * costmap.costmap.spec.resolution_m
+    speed_mps = abs(command.linear_mps) or abs(command.angular_radps) * footprint.circumscribed_radius_m
+    horizon_s = reach_m / speed_mps + 1e-9  # the pose at the reach included
+    return arc_collision(costmap.costmap, pose, command, footprint, horizon_s, include_current=False).collides
 
 
 class Recovery(Protocol):
@@ -68,7 +88,17 @@ class Spin:
 
     name = "spin"
 
-    def __init__(self, time_s: float, pose: Pose2D, angle_rad: float, speed_radps: float) -> None:
+    def __init__(
+        self,
+        time_s: float,
+        pose: Pose2D,
+        angle_rad: float,
+        speed_radps: float,
+        costmap: LiveCostmap | None = None,
+        footprint: Footprint | None = None,
+    ) -> None:
+        self._costmap = costmap
+        self._footprint = footprint
         self._angle_rad = angle_rad
         self._speed_radps = speed_radps
         self._turned_rad = 0.0
@@ -82,7 +112,15 @@ class Spin:
         remaining_rad = self._angle_rad - self._turned_rad
         if remaining_rad <= 0.02 or time_s >= self._give_up_s:
             return None
-        return VelocityCommand(0.0, min(self._speed_radps, max(0.3, 2.0 * remaining_rad)))
+        command = VelocityCommand(0.0, min(self._speed_radps, max(0.3, 2.0 * remaining_rad)))
+        footprint, costmap = self._footprint, self._costmap
+        if (
+            footprint is not None
+            and costmap is not None
+            and _footprint_blocked(costmap, pose, command, footprint)
+        ):
+            return None
+        return command
 
 
 class BackUp:
@@ -99,7 +137,9 @@ class BackUp:
         costmap: LiveCostmap | PeopleLayer,
         distance_m: float,
         speed_mps: float,
+        footprint: Footprint | None = None,
     ) -> None:
+        self._footprint = footprint
         self._start = pose
         self._distance_m = distance_m
         self._speed_mps = speed_mps
@@ -114,6 +154,10 @@ class BackUp:
         return VelocityCommand(-self._speed_mps, 0.0)
 
     def _blocked_behind(self, pose: Pose2D) -> bool:
+        if self._footprint is not None:
+            return _footprint_blocked(
+                self._costmap, pose, VelocityCommand(-self._speed_mps, 0.0), self._footprint
+            )
         costmap = self._costmap.costmap
         resolution_m = costmap.spec.resolution_m
         steps = max(1, math.ceil(self._check_m / resolution_m))
@@ -134,14 +178,16 @@ def start_recovery(
     params: NavigationParams,
     scans_taken: int,
     scanning: bool,
+    footprint: Footprint | None = None,
 ) -> Recovery:
     """Start the ``index``-th recovery of an episode (behaviours take turns in
-    :data:`BEHAVIOURS` order); ``scanning``: whether a scanner takes scans."""
+    :data:`BEHAVIOURS` order); ``scanning``: whether a scanner takes scans; ``footprint``:
+    the footprint spinning and backing up check (None: the round robot's checks)."""
     name = BEHAVIOURS[index % len(BEHAVIOURS)]
     if name == "clear":
         return ClearAround(costmap, pose, params.reset_distance_m, scans_taken, scanning)
     if name == "wait":
         return Wait(time_s, params.wait_duration_s)
     if name == "spin":
-        return Spin(time_s, pose, params.spin_dist_rad, params.spin_speed_radps)
-    return BackUp(time_s, pose, costmap, params.backup_dist_m, params.backup_speed_mps)
+        return Spin(time_s, pose, params.spin_dist_rad, params.spin_speed_radps, costmap, footprint)
+    return BackUp(time_s, pose, costmap, params.backup_dist_m, params.backup_speed_mps, footprint)
