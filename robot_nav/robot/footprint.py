@@ -295,7 +295,13 @@ def outline_footprint(geoms: Sequence[GeomOutline]) -> Footprint:
     if geoms[largest].round_on_axis:
         return Footprint.circle(float(np.hypot(points[:, 0], points[:, 1]).max()))
     hull = convex_hull(points)
-    return Footprint.polygon([tuple(point) for point in hull.tolist()])
+    try:
+        return Footprint.polygon([tuple(point) for point in hull.tolist()])
+    except FootprintError as exc:
+        raise FootprintError(
+            "robot.footprint",
+            f"the outline of the robot's collision geoms will not do ({exc.problem}); give the footprint",
+        ) from None
 
 
 def geom_outline(shape: Shape, base_xy_m: tuple[float, float], base_yaw_rad: float) -> GeomOutline:

@@ -10,7 +10,13 @@ import numpy as np
 import pytest
 
 from robot_nav.errors import ScenarioError
-from robot_nav.robot.footprint import CIRCLE_VERTICES, Footprint, FootprintError
+from robot_nav.robot.footprint import (
+    CIRCLE_VERTICES,
+    Footprint,
+    FootprintError,
+    GeomOutline,
+    outline_footprint,
+)
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.scene import compose_scene
@@ -180,3 +186,9 @@ def test_scenario_reads_footprint_and_padding(tmp_path: Path) -> None:
     spec = load_scenario(path).world.robot
     assert spec.footprint == ((0.25, 0.2), (-0.25, 0.2), (-0.25, -0.2), (0.25, -0.2))
     assert spec.footprint_padding_m == 0.02
+
+
+def test_outline_that_leaves_the_origin_outside_asks_for_the_footprint() -> None:
+    ahead = GeomOutline(np.array([[0.1, -0.1], [0.5, -0.1], [0.5, 0.1], [0.1, 0.1]]), round_on_axis=False)
+    with pytest.raises(FootprintError, match=r"^robot\.footprint: the outline .* give the footprint$"):
+        outline_footprint([ahead])
