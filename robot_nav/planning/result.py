@@ -22,7 +22,9 @@ class PlanResult:
     out: :mod:`robot_nav.kernel_clock`). ``cost_cells`` is the path's cost
     as the search priced it: ``length_cells`` for a search without costs, else the sum
     of step length x (1 + penalty of the cell entered), see :func:`cell_path_cost`
-    (``nan`` when not given).
+    (``nan`` when not given). ``poses``, from planners in (x, y, yaw) (``hybrid_astar``),
+    is an (M, 3) array of the path's poses (x_m, y_m, yaw_rad), start first; None from
+    planners that give cells only.
     """
 
     method: str
@@ -34,6 +36,7 @@ class PlanResult:
     expansions: np.ndarray | None
     search_wall_time_s: float
     cost_cells: float = math.nan
+    poses: np.ndarray | None = None
 
     def world_points(self, spec: GridSpec) -> np.ndarray:
         """The path's cell centres as an (N, 2) array of world (x, y) in metres."""

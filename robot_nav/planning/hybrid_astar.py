@@ -1,0 +1,351 @@
+"""``hybrid_astar``: a footprint-aware planner in (x, y, yaw) for a differential drive, in
+the manner of Nav2's Smac State Lattice / Hybrid-A* planners.
+
+It searches the state lattice of :mod:`robot_nav.planning.lattice`: cell centres times
+``angle_quantization_bins`` headings, moved between by straight moves along the heading
+(forward, and backward with ``allow_reverse_expansion``) and turns in place by one heading
+(a differential drive: Nav2's ``minimum_turning_radius`` 0, so there are no arcs and
+Nav2's ``non_straight_penalty`` and ``change_penalty``, which price arcs, do not apply).
+Every motion's footprint sweep is tested against the lethal cells (never a false "free",
+see :mod:`~robot_nav.planning.lattice`); the heuristic is the obstacle-aware distance
+field from the goal (:func:`~robot_nav.planning.lattice_kernels.distance_heuristic`),
+admissible and consistent, so the path is the cheapest on the lattice.
+
+The grid it expects: the occupancy grid inflated by the footprint's *inscribed* radius
+(or less). Its FREE cells are where the centre may be (UNKNOWN ones too with
+``allow_unknown``); its OCCUPIED cells are lethal, and so are UNKNOWN ones without
+``allow_unknown``, and, when a costmap is given, the costmap's LETHAL cells (and its
+NO_INFORMATION ones without ``allow_unknown``). A grid inflated by the circumscribed
+radius plans as a round robot would: the footprint test then only adds to it.
+
+The costmap, when given (same grid spec), also prices cells: a move ending in a cell of
+cost v costs its length times ``1 + cost_penalty * min(v, 252) / 252``. Costs are in cells.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+
+from robot_nav.costmap.inflation import LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
+from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied
+from robot_nav.grid.distance_transform import distance_to_mask
+from robot_nav.grid.inflate import InflatedGrid
+from robot_nav.grid.occupancy import CellClass
+from robot_nav.kernel_clock import work_clock
+from robot_nav.planning import lattice_kernels as kernels
+from robot_nav.planning.lattice import HEADING_BINS, Lattice, build_lattice, crossed_cells
+from robot_nav.planning.result import PlanResult
+
+Cell = tuple[int, int]
+Footprint = tuple[tuple[float, float], ...]
+
+DEFAULT_FOOTPRINT: Footprint = ((0.15, 0.15), (-0.15, 0.15), (-0.15, -0.15), (0.15, -0.15))
+"""A 0.3 m square about the base's origin; the run set-up passes the robot's own."""
+
+
+@dataclass(frozen=True)
+class HybridAStarParams:
+    """Parameters of :class:`HybridAStarPlanner`, under Nav2's Smac planner names.
+
+    ``footprint``: the robot's outline in its base frame, metres, counter-clockwise or
+    not, at least 3 points with the origin inside (Nav2's ``footprint``; any (N, 2)
+    sequence is taken and kept as a tuple of pairs). ``angle_quantization_bins``: the
+    number of headings, 4, 8 or 16 (the grid's move directions, see
+    :mod:`~robot_nav.planning.lattice`). ``allow_reverse_expansion``: also drive
+    backwards, each backward move costing ``reverse_penalty`` (>= 1) times a forward one.
+    ``rotation_penalty`` (>= 0): the cost (cells) of one turn in place to the next
+    heading, times the cell's cost pricing. ``cost_penalty`` (>= 0): how strongly the
+    costmap prices cells (see the module docstring). ``max_iterations``: expansions
+    before giving up (-1: none). ``allow_unknown``: unknown cells are passable.
+
+    Raises ParameterError naming the key of a value out of range.
+    """
+
+    footprint: Footprint = DEFAULT_FOOTPRINT
+    angle_quantization_bins: int = 16
+    allow_reverse_expansion: bool = False
+    reverse_penalty: float = 2.1
+    rotation_penalty: float = 5.0
+    cost_penalty: float = 2.0
+    max_iterations: int = 1_000_000
+    allow_unknown: bool = False
+
+    KEYS: ClassVar[dict[str, str]] = {
+        name: name
+        for name in (
+            "footprint",
+            "angle_quantization_bins",
+            "allow_reverse_expansion",
+            "reverse_penalty",
+            "rotation_penalty",
+            "cost_penalty",
+            "max_iterations",
+            "allow_unknown",
+        )
+    }
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "footprint", checked_footprint(self.footprint))
+        if self.angle_quantization_bins not in HEADING_BINS or isinstance(self.angle_quantization_bins, bool):
+            raise ParameterError(
+                f"angle_quantization_bins must be one of {', '.join(map(str, HEADING_BINS))}, "
+                f"got {self.angle_quantization_bins!r}",
+                key="angle_quantization_bins",
+            )
+        for key in ("allow_reverse_expansion", "allow_unknown"):
+            if not isinstance(getattr(self, key), bool):
+                raise ParameterError(f"{key} must be true or false, got {getattr(self, key)!r}", key=key)
+        for key, least in (("reverse_penalty", 1.0), ("rotation_penalty", 0.0), ("cost_penalty", 0.0)):
+            value = getattr(self, key)
+            if (
+                isinstance(value, bool)
+                or not (isinstance(value, int | float) and math.isfinite(value))
+                or value < least
+            ):
+                raise ParameterError(f"{key} must be a finite number >= {least:g}, got {value!r}", key=key)
+        limit = self.max_iterations
+        if isinstance(limit, bool) or not isinstance(limit, int) or limit < -1:
+            raise ParameterError(
+                f"max_iterations must be an integer >= -1, got {limit!r}", key="max_iterations"
+            )
+
+
+def checked_footprint(points: object) -> Footprint:
+    """``points`` as a tuple of (x, y) float pairs. Raises ParameterError (key
+    ``footprint``) unless they are at least 3 finite pairs enclosing a non-zero area
+    with the origin strictly inside."""
+    try:
+        array = np.asarray(points, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"footprint must be a list of [x, y] points, got {points!r}", key="footprint"
+        ) from None
+    if array.ndim != 2 or array.shape[1] != 2 or len(array) < 3 or not np.isfinite(array).all():
+        raise ParameterError(
+            f"footprint must be at least 3 finite [x, y] points in metres, got {points!r}", key="footprint"
+        )
+    xs, ys = array[:, 0], array[:, 1]
+    area = 0.5 * float(np.sum(xs * np.roll(ys, -1) - np.roll(xs, -1) * ys))
+    if abs(area) < 1e-12 or not _origin_inside(array):
+        raise ParameterError(
+            "footprint must enclose an area with the robot's origin (0, 0) inside it", key="footprint"
+        )
+    return tuple((float(x), float(y)) for x, y in array)
+
+
+def _origin_inside(polygon: np.ndarray) -> bool:
+    """Whether (0, 0) lies strictly inside the polygon (even-odd rule; on an edge: no)."""
+    inside = False
+    for (x1, y1), (x2, y2) in zip(polygon, np.roll(polygon, -1, axis=0), strict=True):
+        if (
+            abs(x1 * y2 - x2 * y1) < 1e-15
+            and min(x1, x2) <= 0 <= max(x1, x2)
+            and min(y1, y2) <= 0 <= max(y1, y2)
+        ):
+            return False
+        if (y1 > 0) != (y2 > 0) and x1 - y1 * (x2 - x1) / (y2 - y1) > 0:
+            inside = not inside
+    return inside
+
+
+def lattice_field(
+    grid: InflatedGrid, costmap: Costmap | None, allow_unknown: bool, priced: bool
+) -> kernels.LatticeField:
+    """What the search reads of ``grid`` and ``costmap`` (see the module docstring);
+    ``priced``: fill the costs (else zeros). Raises ParameterError for a costmap of
+    another grid spec."""
+    if costmap is not None and costmap.spec != grid.spec:
+        raise ParameterError(f"costmap spec {costmap.spec} does not match the grid's {grid.spec}")
+    unknown = grid.classes == CellClass.UNKNOWN
+    lethal = grid.classes == CellClass.OCCUPIED
+    if costmap is not None:
+        lethal |= costmap.cost == LETHAL
+        unknown |= costmap.cost == NO_INFORMATION
+    if not allow_unknown:
+        lethal |= unknown
+    centre_ok = (grid.traversable | (unknown if allow_unknown else False)) & ~lethal
+    bordered = np.pad(lethal, 1, constant_values=True)
+    cost = np.zeros(grid.spec.shape)
+    if priced and costmap is not None:
+        cost = np.minimum(costmap.cost, MAX_NON_OBSTACLE).astype(np.float64) / MAX_NON_OBSTACLE
+    return kernels.LatticeField(
+        centre_ok=np.ascontiguousarray(centre_ok),
+        lethal=np.ascontiguousarray(lethal),
+        lethal_distance=np.ascontiguousarray(distance_to_mask(bordered)[1:-1, 1:-1]),
+        cost=np.ascontiguousarray(cost),
+    )
+
+
+class HybridAStarPlanner:
+    """The ``hybrid_astar`` planner (see the module docstring). Keeps the map view of
+    the grid and costmap last planned on (recognised by identity) and the heuristic of
+    the goal last planned to; not safe to share between threads."""
+
+    name: ClassVar[str] = "hybrid_astar"
+
+    def __init__(self, params: HybridAStarParams | None = None) -> None:
+        self.params = params or HybridAStarParams()
+        self._field_of: tuple[object, ...] = ()
+        self._field: kernels.LatticeField | None = None
+        self._heuristic_of: tuple[object, ...] = ()
+        self._heuristic = np.zeros((0, 0))
+
+    def lattice(self, resolution_m: float) -> Lattice:
+        """The lattice of the params' footprint on a grid of ``resolution_m`` cells."""
+        params = self.params
+        cells = tuple((x / resolution_m, y / resolution_m) for x, y in params.footprint)
+        return build_lattice(cells, params.angle_quantization_bins, params.allow_reverse_expansion)
+
+    def plan(
+        self,
+        grid: InflatedGrid,
+        start_cell: Cell,
+        goal_cell: Cell,
+        costmap: Costmap | None = None,
+        *,
+        start_yaw_rad: float | None = None,
+        goal_yaw_rad: float | None = None,
+    ) -> PlanResult:
+        """A path whose footprint sweep touches no lethal cell, from the centre of
+        ``start_cell`` (at ``start_yaw_rad``, or any heading where the footprint is free
+        when None) to the centre of ``goal_cell`` (at ``goal_yaw_rad``'s nearest heading,
+        or any). The result's ``poses`` are the lattice poses (x_m, y_m, yaw_rad), turns
+        in place included; ``cells`` the cells the centre passes, each a neighbour of the
+        one before; ``length_m`` the length the centre drives; ``cost_cells`` the search's
+        cost. Raises OutOfBounds, StartOccupied, GoalOccupied (a cell the centre may not
+        be in, or a footprint that collides there at every allowed heading), NoPathFound
+        (also after ``max_iterations`` expansions), ParameterError for a costmap of
+        another grid spec."""
+        params = self.params
+        lattice = self.lattice(grid.spec.resolution_m)
+        field = self._field_for(grid, costmap)
+        starts = self._endpoint_states(grid, lattice, field, start_cell, start_yaw_rad, "start")
+        goals = self._endpoint_states(grid, lattice, field, goal_cell, goal_yaw_rad, "goal")
+        query = kernels.LatticeQuery(
+            start_states=starts,
+            goal_row=int(goal_cell[0]),
+            goal_col=int(goal_cell[1]),
+            goal_heading=-1 if goal_yaw_rad is None else int(goals[0] % lattice.bins),
+            heuristic=self._heuristic_for(lattice, field, goal_cell),
+            max_iterations=params.max_iterations,
+            rotation_penalty=float(params.rotation_penalty),
+            reverse_penalty=float(params.reverse_penalty),
+            cost_penalty=float(params.cost_penalty),
+        )
+        begin = work_clock()
+        status, expanded, states, cost = kernels.lattice_search(lattice, field, query)
+        elapsed_s = work_clock() - begin
+        if status != kernels.STATUS_FOUND:
+            why = (
+                f"stopped after max_iterations ({params.max_iterations}) expansions"
+                if status == kernels.STATUS_ITERATION_LIMIT
+                else "no motion of the footprint joins them"
+            )
+            raise NoPathFound(
+                f"no path from {_describe(grid, start_cell)} to {_describe(grid, goal_cell)} "
+                f"({self.name} expanded {expanded} states): {why}",
+                nodes_expanded=int(expanded),
+            )
+        return _result(grid, lattice, states, int(expanded), float(cost), elapsed_s)
+
+    def _field_for(self, grid: InflatedGrid, costmap: Costmap | None) -> kernels.LatticeField:
+        params = self.params
+        key = (grid, costmap, params.allow_unknown, params.cost_penalty > 0.0)
+        if self._field is None or not _same(key, self._field_of):
+            self._field = lattice_field(grid, costmap, params.allow_unknown, params.cost_penalty > 0.0)
+            self._field_of = key
+            self._heuristic_of = ()
+        return self._field
+
+    def _heuristic_for(self, lattice: Lattice, field: kernels.LatticeField, goal_cell: Cell) -> np.ndarray:
+        key = (lattice, int(goal_cell[0]), int(goal_cell[1]))
+        if self._heuristic_of != key:
+            self._heuristic = kernels.distance_heuristic(lattice, field.centre_ok, key[1], key[2])
+            self._heuristic_of = key
+        return self._heuristic
+
+    def _endpoint_states(
+        self,
+        grid: InflatedGrid,
+        lattice: Lattice,
+        field: kernels.LatticeField,
+        cell: Cell,
+        yaw_rad: float | None,
+        role: str,
+    ) -> np.ndarray:
+        """The states at ``cell`` whose footprint is free (the heading nearest ``yaw_rad``
+        only, when given). Raises OutOfBounds, or StartOccupied / GoalOccupied by role."""
+        row, col = int(cell[0]), int(cell[1])
+        if not grid.spec.contains_cell(row, col):
+            raise OutOfBounds(
+                f"{role} cell (row {row}, col {col}) is outside the {grid.spec.rows} x {grid.spec.cols} grid"
+            )
+        error = StartOccupied if role == "start" else GoalOccupied
+        if not field.centre_ok[row, col]:
+            raise error(
+                f"{role} {_describe(grid, cell)} is {grid.class_at(row, col).name.lower()} "
+                f"(the robot's centre may only be in free cells of the inscribed inflation); move the {role}"
+            )
+        headings = range(lattice.bins) if yaw_rad is None else [_nearest_heading(lattice, yaw_rad)]
+        pose_stamps = lattice.bins * lattice.per_heading
+        free = [h for h in headings if kernels.stamp_free(lattice, field, pose_stamps + h, row, col)]
+        if not free:
+            at = "at every heading" if yaw_rad is None else f"at yaw {yaw_rad:.2f} rad"
+            raise error(
+                f"the footprint at {role} {_describe(grid, cell)} overlaps an obstacle {at}; move the {role}"
+            )
+        base = (row * grid.spec.cols + col) * lattice.bins
+        return np.array([base + h for h in free], dtype=np.int64)
+
+
+def _nearest_heading(lattice: Lattice, yaw_rad: float) -> int:
+    """The lattice heading nearest ``yaw_rad`` (the first of two equally near)."""
+    gaps = np.abs(np.remainder(lattice.heading_yaw - yaw_rad + math.pi, 2 * math.pi) - math.pi)
+    return int(np.argmin(gaps))
+
+
+def _describe(grid: InflatedGrid, cell: Cell) -> str:
+    x_m, y_m = grid.spec.cell_to_world(*cell)
+    return f"cell (row {cell[0]}, col {cell[1]}) at ({x_m:.2f}, {y_m:.2f}) m"
+
+
+def _result(
+    grid: InflatedGrid, lattice: Lattice, states: np.ndarray, expanded: int, cost: float, elapsed_s: float
+) -> PlanResult:
+    """The PlanResult of a lattice path (states start first)."""
+    bins, cols = lattice.bins, grid.spec.cols
+    cells_of = states // bins
+    rc = np.column_stack([cells_of // cols, cells_of % cols])
+    chain = [tuple(int(v) for v in rc[0])]
+    length_cells = 0.0
+    for (r0, c0), (r1, c1) in itertools.pairwise(rc):
+        step = (int(r1 - r0), int(c1 - c0))
+        if step == (0, 0):
+            continue
+        chain.extend((int(r0) + dr, int(c0) + dc) for dr, dc in crossed_cells(step))
+        chain.append((int(r1), int(c1)))
+        length_cells += math.hypot(*step)
+    xy = grid.spec.cells_to_world(rc)
+    poses = np.column_stack([xy, lattice.heading_yaw[states % bins]])
+    return PlanResult(
+        method=HybridAStarPlanner.name,
+        heuristic="distance_field",
+        cells=np.array(chain, dtype=np.int64),
+        length_cells=length_cells,
+        length_m=length_cells * grid.spec.resolution_m,
+        nodes_expanded=expanded,
+        expansions=None,
+        search_wall_time_s=elapsed_s,
+        cost_cells=cost,
+        poses=poses,
+    )
+
+
+def _same(key: tuple[object, ...], other: tuple[object, ...]) -> bool:
+    """Whether two keys hold the same objects (identity, not equality)."""
+    return len(key) == len(other) and all(a is b for a, b in zip(key, other, strict=True))
