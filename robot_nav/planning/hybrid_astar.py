@@ -2,10 +2,10 @@
 the manner of Nav2's Smac State Lattice / Hybrid-A* planners.
 
 It searches the state lattice of :mod:`robot_nav.planning.lattice`: cell centres times
-``angle_quantization_bins`` headings, moved between by straight moves along the heading
-(forward, and backward with ``allow_reverse_expansion``) and turns in place by one heading
-(a differential drive: Nav2's ``minimum_turning_radius`` 0, so there are no arcs and
-Nav2's ``non_straight_penalty`` and ``change_penalty``, which price arcs, do not apply).
+``angle_quantization_bins`` headings, moved between by straight moves along the heading,
+turning moves to the next heading of about ``minimum_turning_radius`` (none when it is 0)
+and, a differential drive, turns in place by one heading; backwards too with
+``allow_reverse_expansion``.
 Every motion's footprint sweep is tested against the lethal cells (never a false "free",
 see :mod:`~robot_nav.planning.lattice`); the heuristic is the obstacle-aware distance
 field from the goal (:func:`~robot_nav.planning.lattice_kernels.distance_heuristic`),
@@ -48,6 +48,17 @@ DEFAULT_FOOTPRINT: Footprint = ((0.15, 0.15), (-0.15, 0.15), (-0.15, -0.15), (0.
 """A 0.3 m square about the base's origin; the run set-up passes the robot's own."""
 
 
+_LEAST = {
+    "minimum_turning_radius": 0.0,
+    "reverse_penalty": 1.0,
+    "non_straight_penalty": 1.0,
+    "change_penalty": 0.0,
+    "rotation_penalty": 0.0,
+    "cost_penalty": 0.0,
+}
+"""The least value of each number parameter."""
+
+
 @dataclass(frozen=True)
 class HybridAStarParams:
     """Parameters of :class:`HybridAStarPlanner`, under Nav2's Smac planner names.
@@ -58,9 +69,12 @@ class HybridAStarParams:
     number of headings, 4, 8 or 16 (the grid's move directions, see
     :mod:`~robot_nav.planning.lattice`). ``allow_reverse_expansion``: also drive
     backwards, each backward move costing ``reverse_penalty`` (>= 1) times a forward one.
-    ``rotation_penalty`` (>= 0): the cost (cells) of one turn in place to the next
-    heading, times the cell's cost pricing. ``cost_penalty`` (>= 0): how strongly the
-    costmap prices cells (see the module docstring). ``max_iterations``: expansions
+    ``minimum_turning_radius`` (metres, >= 0): the radius of the turning moves (0: none,
+    the robot turns in place only); ``non_straight_penalty`` (>= 1) multiplies a turning
+    move's cost and ``change_penalty`` (>= 0) is added to that factor unless the move
+    before turned the same way. ``rotation_penalty`` (>= 0): the cost (cells) of one turn
+    in place to the next heading, times the cell's cost pricing. ``cost_penalty`` (>= 0):
+    how strongly the costmap prices cells (see the module docstring). ``max_iterations``: expansions
     before giving up (-1: none). ``allow_unknown``: unknown cells are passable.
 
     Raises ParameterError naming the key of a value out of range.
@@ -68,8 +82,11 @@ class HybridAStarParams:
 
     footprint: Footprint = DEFAULT_FOOTPRINT
     angle_quantization_bins: int = 16
+    minimum_turning_radius: float = 0.4
     allow_reverse_expansion: bool = False
     reverse_penalty: float = 2.1
+    non_straight_penalty: float = 1.2
+    change_penalty: float = 0.0
     rotation_penalty: float = 5.0
     cost_penalty: float = 2.0
     max_iterations: int = 1_000_000
@@ -80,8 +97,11 @@ class HybridAStarParams:
         for name in (
             "footprint",
             "angle_quantization_bins",
+            "minimum_turning_radius",
             "allow_reverse_expansion",
             "reverse_penalty",
+            "non_straight_penalty",
+            "change_penalty",
             "rotation_penalty",
             "cost_penalty",
             "max_iterations",
@@ -100,7 +120,7 @@ class HybridAStarParams:
         for key in ("allow_reverse_expansion", "allow_unknown"):
             if not isinstance(getattr(self, key), bool):
                 raise ParameterError(f"{key} must be true or false, got {getattr(self, key)!r}", key=key)
-        for key, least in (("reverse_penalty", 1.0), ("rotation_penalty", 0.0), ("cost_penalty", 0.0)):
+        for key, least in _LEAST.items():
             value = getattr(self, key)
             if (
                 isinstance(value, bool)
@@ -199,7 +219,10 @@ class HybridAStarPlanner:
         """The lattice of the params' footprint on a grid of ``resolution_m`` cells."""
         params = self.params
         cells = tuple((x / resolution_m, y / resolution_m) for x, y in params.footprint)
-        return build_lattice(cells, params.angle_quantization_bins, params.allow_reverse_expansion)
+        radius_cells = params.minimum_turning_radius / resolution_m
+        return build_lattice(
+            cells, params.angle_quantization_bins, params.allow_reverse_expansion, radius_cells
+        )
 
     def plan(
         self,
@@ -235,6 +258,8 @@ class HybridAStarPlanner:
             max_iterations=params.max_iterations,
             rotation_penalty=float(params.rotation_penalty),
             reverse_penalty=float(params.reverse_penalty),
+            non_straight_penalty=float(params.non_straight_penalty),
+            change_penalty=float(params.change_penalty),
             cost_penalty=float(params.cost_penalty),
         )
         begin = work_clock()

@@ -5,20 +5,28 @@ A lattice state is a cell centre and one of ``bins`` headings. With 4, 8 or 16 b
 headings are the directions of the grid's 4-, 8- or 16-neighbour moves (east first,
 counter-clockwise; the 16 are not evenly spaced: 0, 26.6, 45, 63.4, 90, ... degrees), so a
 straight move along a heading lands on a cell centre again and the lattice never drifts.
-A differential drive's primitives from heading h, in this order:
+A differential drive's primitives from heading h:
 
 * ``FORWARD``: one move along h (to the neighbour in direction h), heading kept;
 * ``LEFT`` / ``RIGHT``: a turn in place to the next heading counter-clockwise / clockwise;
-* ``REVERSE`` (only with reverse expansion): one move against h, heading kept.
+* ``ARC_LEFT`` / ``ARC_RIGHT`` (with a turning radius > 0): a turning move to the next
+  heading, to the cell nearest the end of the circular arc of that radius (at least one
+  cell ahead);
+* ``REVERSE`` (and ``REVERSE_LEFT`` / ``REVERSE_RIGHT`` with a turning radius), only with
+  reverse expansion: the same moves backwards.
+
+A primitive's motion is a straight move of the centre from the start cell's centre to
+the end cell's centre while turning at a steady rate from the start to the end heading.
 
 Each primitive carries the *stamp* of its sweep: the cells, relative to the start cell,
 whose closed square meets the region the footprint covers during the motion. The region
 is over-approximated by a convex polygon: the convex hull of the footprint at the start
 and at the end pose (exactly the swept region of a convex footprint translated along a
-straight line), grown for a turn in place by the largest sagitta of a footprint point's
-arc, ``rho_max * (1 - cos(delta / 2))`` (every point's arc lies within that distance of its
-chord). A non-convex footprint is replaced by its hull, which contains it. A primitive
-is collision-free if none of its stamp's cells is lethal: never a false "free".
+straight line), grown for a turn by ``rho_max * turn_drift(delta)``, the farthest a point
+at ``rho_max`` from the centre strays from the segment between its start and end while
+the robot turns by delta (see :func:`turn_drift`). A non-convex footprint is replaced by
+its hull, which contains it. A primitive is collision-free if none of its stamp's cells
+is lethal: never a false "free".
 
 Besides the primitives, ``bins`` pose stamps (the footprint standing at heading h) test
 a start or goal pose. Everything here is in cells; x runs along columns, y along rows.
@@ -32,8 +40,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-FORWARD, LEFT, RIGHT, REVERSE = 0, 1, 2, 3
-"""The primitive kinds, in their order within a heading."""
+FORWARD, LEFT, RIGHT, REVERSE, ARC_LEFT, ARC_RIGHT, REVERSE_LEFT, REVERSE_RIGHT = range(8)
+"""The primitive kinds (see the module docstring)."""
 
 _TOUCH_TOLERANCE = 1e-9
 """Shapes closer than this (cells) count as touching: a lethal cell the footprint only
@@ -73,10 +81,12 @@ class Lattice(NamedTuple):
     Primitive k = ``h * per_heading + kind`` for heading h; entry ``bins * per_heading
     + h`` of the stamp arrays is heading h's pose stamp. Per primitive: ``move_row`` /
     ``move_col`` the cell step, ``to_heading``, ``length`` the distance the centre moves
-    (cells), ``kind``, the up to two cells the centre passes between start and end
-    (``mid_rows`` / ``mid_cols``, ``mid_count`` of them: a 16-neighbour move crosses two),
+    (cells), ``kind``, the cells the centre crosses between start and end
+    (``mid_rows`` / ``mid_cols``, ``mid_count`` of them, see :func:`crossed_cells`),
     and ``reach`` the farthest the swept region gets from the start cell's centre. The
     stamp of entry k is ``stamp_rows/cols[stamp_start[k]:stamp_start[k + 1]]``.
+    ``step_rows/cols/length``: every distinct non-zero step of a primitive, and its
+    opposite, with its length (the moves of the distance heuristic).
     """
 
     bins: int
@@ -94,6 +104,9 @@ class Lattice(NamedTuple):
     stamp_start: np.ndarray
     stamp_rows: np.ndarray
     stamp_cols: np.ndarray
+    step_rows: np.ndarray
+    step_cols: np.ndarray
+    step_length: np.ndarray
 
 
 def heading_steps(bins: int) -> tuple[tuple[int, int], ...]:
@@ -154,69 +167,133 @@ def stamp_cells(hull: np.ndarray, pad: float) -> tuple[np.ndarray, np.ndarray]:
     return rows[meets].astype(np.int64), cols[meets].astype(np.int64)
 
 
-def _swept(
-    footprint: np.ndarray, yaws: np.ndarray, steps: tuple[tuple[int, int], ...], bins: int, k: int, kind: int
+def _turn_step(yaw_from: float, yaw_to: float, radius_cells: float) -> tuple[int, int]:
+    """The (row, col) step nearest the end of a circular arc of ``radius_cells`` from
+    heading ``yaw_from`` to ``yaw_to`` (at least one cell along ``yaw_from`` when the arc
+    is shorter than that)."""
+    turn = math.remainder(yaw_to - yaw_from, 2 * math.pi)
+    chord = 2.0 * radius_cells * abs(math.sin(turn / 2))
+    direction = yaw_from + turn / 2
+    step = (math.floor(chord * math.sin(direction) + 0.5), math.floor(chord * math.cos(direction) + 0.5))
+    if step == (0, 0):
+        return (round(math.sin(yaw_from) * 1.5), round(math.cos(yaw_from) * 1.5))
+    return step
+
+
+def _primitive(
+    footprint: np.ndarray,
+    yaws: np.ndarray,
+    steps: tuple[tuple[int, int], ...],
+    k: int,
+    kind: int,
+    radius: float,
 ) -> tuple[np.ndarray, float, tuple[int, int], int]:
-    """(hull, pad, (row, col) step, end heading) of heading k's primitive ``kind``."""
+    """(hull, pad, (row, col) step, end heading) of heading k's primitive ``kind``: the
+    footprint moving from the start pose to the end pose along a straight line of its
+    centre while turning at a steady rate (none for a move, all of it for a turn in place)."""
+    bins = len(steps)
+    end_heading = k
+    if kind in (LEFT, ARC_LEFT, REVERSE_LEFT):
+        end_heading = (k + 1) % bins
+    elif kind in (RIGHT, ARC_RIGHT, REVERSE_RIGHT):
+        end_heading = (k - 1) % bins
+    sign = -1 if kind in (REVERSE, REVERSE_LEFT, REVERSE_RIGHT) else 1
+    if kind in (LEFT, RIGHT):
+        step = (0, 0)
+    elif kind in (FORWARD, REVERSE):
+        step = steps[k]
+    else:
+        step = _turn_step(float(yaws[k]), float(yaws[end_heading]), radius)
+    step = (sign * step[0], sign * step[1])
     start = rotated(footprint, float(yaws[k]))
-    if kind in (FORWARD, REVERSE):
-        sign = 1 if kind == FORWARD else -1
-        step = (sign * steps[k][0], sign * steps[k][1])
-        moved = start + np.array([step[1], step[0]], dtype=np.float64)
-        return convex_hull(np.vstack([start, moved])), 0.0, step, k
-    end_heading = (k + 1) % bins if kind == LEFT else (k - 1) % bins
+    end = rotated(footprint, float(yaws[end_heading])) + np.array([step[1], step[0]], dtype=np.float64)
     turn = abs(math.remainder(float(yaws[end_heading] - yaws[k]), 2 * math.pi))
     rho = float(np.max(np.hypot(footprint[:, 0], footprint[:, 1])))
-    end = rotated(footprint, float(yaws[end_heading]))
-    return convex_hull(np.vstack([start, end])), rho * (1.0 - math.cos(turn / 2)), (0, 0), end_heading
+    return convex_hull(np.vstack([start, end])), rho * turn_drift(turn), step, end_heading
+
+
+def turn_drift(turn_rad: float) -> float:
+    """The farthest (per unit radius) a point turning steadily by ``turn_rad`` about a
+    centre gets from the point that moves at the same rate along its chord: how far a
+    footprint point of a primitive (a straight move of the centre while turning at a
+    steady rate) strays from the segment between its start and end positions. Sampled
+    finely and grown by 1 % and 1e-9."""
+    t = np.linspace(0.0, 1.0, 2001)
+    arc = np.exp(1j * t * turn_rad)
+    chord = (1.0 - t) + t * np.exp(1j * turn_rad)
+    return float(np.max(np.abs(arc - chord))) * 1.01 + 1e-9
 
 
 def crossed_cells(step: tuple[int, int]) -> list[tuple[int, int]]:
-    """The cells a centre crosses between a cell and its ``step`` neighbour: none for a
-    4- or 8-neighbour, the two beside the midpoint for a 16-neighbour (the move runs
-    through the middle of their shared side)."""
-    row, col = step
-    if abs(col) == 2:
-        return [(0, col // 2), (row, col // 2)]
-    if abs(row) == 2:
-        return [(row // 2, 0), (row // 2, col)]
-    return []
+    """The cells, start and end left out, that the straight line between the centres of
+    a cell and the cell ``step`` (row, col) from it crosses, in order, each a neighbour of
+    the one before (a line through a corner of four cells goes diagonally). Exact: the
+    crossings are compared in integers."""
+    rows, cols = abs(step[0]), abs(step[1])
+    row_sign, col_sign = (1 if step[0] > 0 else -1), (1 if step[1] > 0 else -1)
+    cells: list[tuple[int, int]] = []
+    row = col = crossed_cols = crossed_rows = 0
+    while crossed_cols < cols or crossed_rows < rows:
+        # the next column boundary lies at t = (2i + 1) / (2 cols), the next row one at (2j + 1) / (2 rows)
+        col_at = (2 * crossed_cols + 1) * rows if crossed_cols < cols else math.inf
+        row_at = (2 * crossed_rows + 1) * cols if crossed_rows < rows else math.inf
+        if col_at <= row_at:
+            col, crossed_cols = col + col_sign, crossed_cols + 1
+        if row_at <= col_at:
+            row, crossed_rows = row + row_sign, crossed_rows + 1
+        cells.append((row, col))
+    return cells[:-1]
+
+
+def primitive_kinds(reverse: bool, arcs: bool) -> tuple[int, ...]:
+    """The primitive kinds of every heading, in order."""
+    kinds = (FORWARD, LEFT, RIGHT) + ((ARC_LEFT, ARC_RIGHT) if arcs else ())
+    if reverse:
+        kinds += (REVERSE,) + ((REVERSE_LEFT, REVERSE_RIGHT) if arcs else ())
+    return kinds
 
 
 @functools.lru_cache(maxsize=32)
-def build_lattice(footprint_cells: tuple[tuple[float, float], ...], bins: int, reverse: bool) -> Lattice:
+def build_lattice(
+    footprint_cells: tuple[tuple[float, float], ...], bins: int, reverse: bool, turning_radius_cells: float
+) -> Lattice:
     """The lattice of ``bins`` headings for a footprint given in cells (x, y in the base
-    frame), with or without ``REVERSE`` primitives. Raises KeyError for a heading count
-    not in :data:`HEADING_BINS`."""
+    frame): with ``REVERSE`` primitives or not, with turning moves of about
+    ``turning_radius_cells`` (none for 0). Raises KeyError for a heading count not in
+    :data:`HEADING_BINS`."""
     steps = heading_steps(bins)
     footprint = convex_hull(np.array(footprint_cells, dtype=np.float64))
     yaws = np.array([math.atan2(row, col) for row, col in steps])
-    kinds = (FORWARD, LEFT, RIGHT, REVERSE) if reverse else (FORWARD, LEFT, RIGHT)
+    kinds = primitive_kinds(reverse, turning_radius_cells > 0.0)
     count = bins * len(kinds)
     move = np.zeros((count, 2), dtype=np.int64)
     to_heading = np.zeros(count, dtype=np.int64)
     length = np.zeros(count)
     kind_of = np.zeros(count, dtype=np.int64)
-    mids = np.zeros((count, 2, 2), dtype=np.int64)
-    mid_count = np.zeros(count, dtype=np.int64)
+    crossings: list[list[tuple[int, int]]] = []
     reach = np.zeros(count + bins)
     stamps: list[tuple[np.ndarray, np.ndarray]] = []
     for k in range(bins):
         for j, kind in enumerate(kinds):
             index = k * len(kinds) + j
-            hull, pad, step, end_heading = _swept(footprint, yaws, steps, bins, k, kind)
+            hull, pad, step, end_heading = _primitive(footprint, yaws, steps, k, kind, turning_radius_cells)
             move[index], to_heading[index], kind_of[index] = step, end_heading, kind
             length[index] = math.hypot(*step)
-            crossed = crossed_cells(step)
-            mid_count[index] = len(crossed)
-            for m, cell in enumerate(crossed):
-                mids[index, m] = cell
+            crossings.append(crossed_cells(step))
             reach[index] = float(np.max(np.hypot(hull[:, 0], hull[:, 1]))) + pad
             stamps.append(stamp_cells(hull, pad))
     for k in range(bins):
         hull = convex_hull(rotated(footprint, float(yaws[k])))
         reach[count + k] = float(np.max(np.hypot(hull[:, 0], hull[:, 1])))
         stamps.append(stamp_cells(hull, 0.0))
+    width = max(1, max(len(cells) for cells in crossings))
+    mids = np.zeros((count, width, 2), dtype=np.int64)
+    for index, cells in enumerate(crossings):
+        mids[index, : len(cells)] = np.array(cells, dtype=np.int64).reshape(-1, 2)
+    moves = sorted(
+        {(int(r), int(c)) for r, c in move if (r, c) != (0, 0)}
+        | {(-int(r), -int(c)) for r, c in move if (r, c) != (0, 0)}
+    )
     sizes = np.array([len(rows) for rows, _ in stamps], dtype=np.int64)
     return Lattice(
         bins=bins,
@@ -229,9 +306,12 @@ def build_lattice(footprint_cells: tuple[tuple[float, float], ...], bins: int, r
         kind=kind_of,
         mid_rows=np.ascontiguousarray(mids[:, :, 0]),
         mid_cols=np.ascontiguousarray(mids[:, :, 1]),
-        mid_count=mid_count,
+        mid_count=np.array([len(cells) for cells in crossings], dtype=np.int64),
         reach=reach,
         stamp_start=np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64),
         stamp_rows=np.concatenate([rows for rows, _ in stamps]),
         stamp_cols=np.concatenate([cols for _, cols in stamps]),
+        step_rows=np.array([r for r, _ in moves], dtype=np.int64),
+        step_cols=np.array([c for _, c in moves], dtype=np.int64),
+        step_length=np.array([math.hypot(r, c) for r, c in moves]),
     )

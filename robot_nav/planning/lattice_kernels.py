@@ -16,7 +16,16 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.planning.lattice import LEFT, REVERSE, RIGHT, Lattice
+from robot_nav.planning.lattice import (
+    ARC_LEFT,
+    ARC_RIGHT,
+    LEFT,
+    REVERSE,
+    REVERSE_LEFT,
+    REVERSE_RIGHT,
+    RIGHT,
+    Lattice,
+)
 
 STATUS_FOUND = 0
 STATUS_NO_PATH = 1
@@ -43,7 +52,8 @@ class LatticeField(NamedTuple):
 class LatticeQuery(NamedTuple):
     """One search: the candidate ``start_states`` (cost 0 each), the goal cell and heading
     (``goal_heading`` -1: any), the ``heuristic`` distance field (cells, ``inf`` where the
-    goal cannot be reached), the penalties and ``max_iterations`` (-1: no limit)."""
+    goal cannot be reached), the penalties (see :func:`_move_cost`) and ``max_iterations``
+    (-1: no limit)."""
 
     start_states: np.ndarray
     goal_row: int
@@ -53,6 +63,8 @@ class LatticeQuery(NamedTuple):
     max_iterations: int
     rotation_penalty: float
     reverse_penalty: float
+    non_straight_penalty: float
+    change_penalty: float
     cost_penalty: float
 
 
@@ -77,25 +89,24 @@ def stamp_free(lattice: Lattice, field: LatticeField, entry: int, row: int, col:
 @numba.njit(cache=True)
 def distance_heuristic(lattice: Lattice, centre_ok: np.ndarray, goal_row: int, goal_col: int) -> np.ndarray:
     """Cells of the shortest path from every cell to the goal cell over ``centre_ok``
-    cells, moving by the lattice's heading steps at their Euclidean length, with no other
-    test (``inf`` where none joins them). Every search move is such a step between such
-    cells, so the field is an admissible and consistent heuristic of every path's cost."""
+    cells, moving by the lattice's primitive steps (and their opposites) at their
+    Euclidean length, with no other test (``inf`` where none joins them). Every search
+    move is such a step between such cells costing at least its length, so the field is
+    an admissible and consistent heuristic of every path's cost."""
     rows, cols = centre_ok.shape
     distance = np.full((rows, cols), np.inf)
     distance[goal_row, goal_col] = 0.0
     heap = [(0.0, goal_row * cols + goal_col)]
-    steps = lattice.per_heading
     while heap:
         here, node = heapq.heappop(heap)
         row, col = node // cols, node % cols
         if here > distance[row, col]:
             continue
-        for h in range(lattice.bins):
-            k = h * steps
-            r, c = row + lattice.move_row[k], col + lattice.move_col[k]
+        for m in range(len(lattice.step_rows)):
+            r, c = row + lattice.step_rows[m], col + lattice.step_cols[m]
             if r < 0 or r >= rows or c < 0 or c >= cols or not centre_ok[r, c]:
                 continue
-            there = here + lattice.length[k]
+            there = here + lattice.step_length[m]
             if there < distance[r, c]:
                 distance[r, c] = there
                 heapq.heappush(heap, (there, r * cols + c))
@@ -103,19 +114,38 @@ def distance_heuristic(lattice: Lattice, centre_ok: np.ndarray, goal_row: int, g
 
 
 @numba.njit(cache=True)
+def _turn_sign(kind: int) -> int:
+    """+1 for a move turning left, -1 turning right, 0 for a straight move or a turn in
+    place."""
+    if kind in (ARC_LEFT, REVERSE_LEFT):
+        return 1
+    if kind in (ARC_RIGHT, REVERSE_RIGHT):
+        return -1
+    return 0
+
+
+@numba.njit(cache=True)
 def _move_cost(
-    lattice: Lattice, field: LatticeField, query: LatticeQuery, k: int, row: int, col: int
+    lattice: Lattice, field: LatticeField, query: LatticeQuery, k: int, row: int, col: int, previous: int
 ) -> float:
-    """The cost (cells) of primitive k ending at cell (row, col): a move's length times
-    ``1 + cost_penalty * cost`` (times ``reverse_penalty`` backwards), a turn in place
-    ``rotation_penalty * (1 + cost_penalty * cost)`` (Nav2's state lattice)."""
+    """The cost (cells) of primitive k ending at cell (row, col) after a primitive of
+    kind ``previous`` (-1 at a start), Nav2's penalties: ``pricing = 1 + cost_penalty *
+    cost`` of the end cell; a turn in place ``rotation_penalty * pricing``; a move its
+    length times ``pricing``, times ``non_straight_penalty`` for a turning move (plus
+    ``change_penalty`` unless the move before turned the same way), times
+    ``reverse_penalty`` backwards. Never less than the length (penalties >= 1)."""
     pricing = 1.0 + query.cost_penalty * field.cost[row, col]
     kind = lattice.kind[k]
     if kind in (LEFT, RIGHT):
         return query.rotation_penalty * pricing
-    if kind == REVERSE:
-        return lattice.length[k] * pricing * query.reverse_penalty
-    return lattice.length[k] * pricing
+    travel = lattice.length[k] * pricing
+    turn = _turn_sign(kind)
+    if turn != 0:
+        same = previous >= 0 and _turn_sign(previous) == turn
+        travel *= query.non_straight_penalty if same else query.non_straight_penalty + query.change_penalty
+    if kind in (REVERSE, REVERSE_LEFT, REVERSE_RIGHT):
+        travel *= query.reverse_penalty
+    return travel
 
 
 @numba.njit(cache=True)
@@ -160,6 +190,7 @@ def lattice_search(
     bins, per = lattice.bins, lattice.per_heading
     g = np.full(rows * cols * bins, np.inf)
     parent = np.full(rows * cols * bins, -1, dtype=np.int64)
+    via = np.full(rows * cols * bins, -1, dtype=np.int64)
     closed = np.zeros(rows * cols * bins, dtype=np.bool_)
     heap = [(0.0, 0.0, np.int64(0))]
     heap.pop()
@@ -195,11 +226,12 @@ def lattice_search(
             child = (r * cols + c) * bins + lattice.to_heading[k]
             if closed[child]:
                 continue
-            tentative = g[state] + _move_cost(lattice, field, query, k, r, c)
+            tentative = g[state] + _move_cost(lattice, field, query, k, r, c, via[state])
             h = query.heuristic[r, c]
             if h == np.inf or tentative >= g[child] or not stamp_free(lattice, field, k, row, col):
                 continue
             g[child] = tentative
             parent[child] = state
+            via[child] = lattice.kind[k]
             heapq.heappush(heap, (tentative + h, h, np.int64(child)))
     return STATUS_NO_PATH, expanded, np.zeros(0, dtype=np.int64), np.inf

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from robot_nav.errors import ParameterError
+from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
 from robot_nav.planning.planners import (
     AStarParams,
     AStarPlanner,
@@ -52,6 +53,7 @@ _PLANNERS: PluginRegistry[PlannerEntry] = PluginRegistry(
         "astar": PlannerEntry(AStarParams, AStarPlanner),
         "bidirectional_astar": PlannerEntry(BidirectionalAStarParams, BidirectionalAStarPlanner),
         "improved_astar": PlannerEntry(ImprovedAStarParams, ImprovedAStarPlanner),
+        "hybrid_astar": PlannerEntry(HybridAStarParams, HybridAStarPlanner),
     },
 )
 

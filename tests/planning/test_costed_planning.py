@@ -19,6 +19,9 @@ from robot_nav.planning.planners import step_penalty
 from robot_nav.planning.result import cell_path_cost
 from tests.conftest import grid_from_mask, grid_from_rows
 
+GRID_PLANNERS = [name for name in bundled_planner_names() if name != "hybrid_astar"]
+"""The bundled 2-D grid planners (hybrid_astar, in (x, y, yaw): test_hybrid_astar.py)."""
+
 ROBOT = InflationParams(inscribed_radius_m=0.17)
 CORRIDOR_START = (6, 7)
 CORRIDOR_GOAL = (6, 52)
@@ -60,7 +63,7 @@ def _cases() -> list[tuple[InflatedGrid, tuple[int, int], tuple[int, int]]]:
     return cases
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_cost_weight_zero_plans_exactly_as_without_costs(name: str) -> None:
     compared = 0
     for grid, start, goal in _cases():
@@ -85,7 +88,7 @@ def test_cost_weight_zero_plans_exactly_as_without_costs(name: str) -> None:
     assert compared >= 4
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_cost_weight_moves_the_path_off_the_wall(name: str) -> None:
     # the comparison above would see this: a weight > 0 changes the path and the counts
     grid = corridor()
@@ -104,7 +107,7 @@ def test_cost_weight_moves_the_path_off_the_wall(name: str) -> None:
     assert costed.cost_cells < cell_path_cost(plain.cells, penalty)
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 @pytest.mark.parametrize("seed", range(6))
 @pytest.mark.parametrize("grid_radius_m", [0.17, 0.27])
 def test_costed_paths_enter_only_free_cells_below_inscribed(
@@ -195,7 +198,7 @@ def test_improved_astar_with_infinite_limit_is_astar_on_costs() -> None:
         assert got.nodes_expanded == expected.nodes_expanded
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_cost_weight_without_a_costmap_prices_nothing_and_out_of_range_is_an_error(name: str) -> None:
     grid = corridor()
     weighted = make_planner(PlannerConfig.of(name, cost_weight=1.0)).plan(grid, CORRIDOR_START, CORRIDOR_GOAL)

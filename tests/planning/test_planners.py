@@ -20,6 +20,9 @@ from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planne
 from robot_nav.planning.result import cell_path_length
 from tests.conftest import grid_from_mask, grid_from_rows
 
+GRID_PLANNERS = [name for name in bundled_planner_names() if name != "hybrid_astar"]
+"""The bundled 2-D grid planners (hybrid_astar, in (x, y, yaw): test_hybrid_astar.py)."""
+
 OPTIMAL_CONFIGS = [
     PlannerConfig.of("dijkstra"),
     PlannerConfig.of("astar", heuristic="octile"),
@@ -57,7 +60,7 @@ def test_every_planner_returns_a_valid_path_or_raises_no_path(occupied: np.ndarr
         optimum = make_planner("dijkstra").plan(grid, start, goal).length_cells
     except NoPathFound:
         optimum = None
-    for name in bundled_planner_names():
+    for name in GRID_PLANNERS:
         planner = make_planner(PlannerConfig.of(name, count_expansions=True))
         if optimum is None:
             with pytest.raises(NoPathFound):
@@ -119,7 +122,7 @@ def test_improved_astar_with_infinite_limit_is_astar(occupied, data, heuristic) 
 
 def test_four_connected_paths_use_straight_moves_only() -> None:
     grid = grid_from_rows(["....", ".##.", "...."])
-    for name in bundled_planner_names():
+    for name in GRID_PLANNERS:
         result = make_planner(PlannerConfig.of(name, neighbours=4)).plan(grid, (0, 0), (2, 3))
         assert np.all(np.abs(np.diff(result.cells, axis=0)).sum(axis=1) == 1)
         assert result.length_cells == 5
@@ -127,7 +130,7 @@ def test_four_connected_paths_use_straight_moves_only() -> None:
 
 def test_no_corner_cutting_between_diagonal_obstacles() -> None:
     grid = grid_from_rows([".#", "#."])
-    for name in bundled_planner_names():
+    for name in GRID_PLANNERS:
         with pytest.raises(NoPathFound, match="separate free regions"):
             make_planner(name).plan(grid, (0, 1), (1, 0))
 
@@ -148,7 +151,7 @@ def test_endpoint_errors_say_what_to_do() -> None:
 
 def test_start_equal_to_goal_is_a_zero_length_path() -> None:
     grid = grid_from_rows(["..."])
-    for name in bundled_planner_names():
+    for name in GRID_PLANNERS:
         result = make_planner(name).plan(grid, (0, 1), (0, 1))
         assert result.cells.tolist() == [[0, 1]] and result.length_cells == 0.0
 

@@ -17,6 +17,9 @@ from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planne
 from robot_nav.planning.planners import SearchWorkspace
 from tests.conftest import grid_from_mask, grid_from_rows
 
+GRID_PLANNERS = [name for name in bundled_planner_names() if name != "hybrid_astar"]
+"""The bundled 2-D grid planners (hybrid_astar, in (x, y, yaw): test_hybrid_astar.py)."""
+
 
 def _random_grid(seed: int, shape: tuple[int, int], density: float):
     occupied = np.random.default_rng(seed).random(shape) < density
@@ -38,7 +41,7 @@ def _outcome(planner, grid, start, goal, costmap=None):
     return result.cells.tolist(), result.nodes_expanded, expansions, result.length_cells, result.cost_cells
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_a_reused_planner_gives_a_fresh_planners_results_across_queries_and_grids(name: str) -> None:
     grids = [_random_grid(1, (40, 60), 0.25), _random_grid(2, (12, 9), 0.2), _random_grid(3, (70, 50), 0.3)]
     costmaps = [inflation_costmap(grid, InflationParams(0.0, 0.4, 2.0)) for grid in grids]
@@ -81,7 +84,7 @@ def test_cells_written_in_place_are_seen_after_bind() -> None:
     assert len(expected.cells) > 6
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_per_cell_counts_only_when_asked_for(name: str) -> None:
     grid = _random_grid(4, (30, 30), 0.2)
     start, goal = _free_cells(grid, 2, seed=4)
@@ -101,7 +104,7 @@ def test_count_expansions_stays_out_of_the_config_repr() -> None:
     assert repr(PlannerConfig.of("astar", count_expansions=True)) == repr(PlannerConfig.of("astar"))
 
 
-@pytest.mark.parametrize("name", bundled_planner_names())
+@pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_a_replanning_loop_allocates_no_buffers(name: str) -> None:
     grid = _random_grid(5, (300, 300), 0.05)
     costmap = inflation_costmap(grid, InflationParams(0.0, 0.4, 2.0))
@@ -133,7 +136,7 @@ def test_a_replanning_loop_allocates_no_buffers(name: str) -> None:
 def test_a_full_heap_is_searched_again_with_bigger_heaps() -> None:
     grid = _random_grid(6, (40, 40), 0.2)
     start, goal = _free_cells(grid, 2, seed=6)
-    for name in bundled_planner_names():
+    for name in GRID_PLANNERS:
         config = PlannerConfig.of(name, count_expansions=True)
         expected = _outcome(make_planner(config), grid, start, goal)
         planner = make_planner(config)
