@@ -60,16 +60,20 @@ def _hits(polygon: np.ndarray, occupied: np.ndarray, spec: GridSpec) -> bool:
         return True
     res = spec.resolution_m
     edges = np.roll(polygon, -1, axis=0) - polygon
-    axes = [np.array([1.0, 0.0]), np.array([0.0, 1.0])] + [np.array([e[1], -e[0]]) for e in edges]
-    for row, col in np.argwhere(occupied):
-        corners = np.array([[col, row], [col + 1, row], [col, row + 1], [col + 1, row + 1]]) * res
-        if all(
-            (polygon @ axis).min() <= (corners @ axis).max()
-            and (corners @ axis).min() <= (polygon @ axis).max()
-            for axis in axes
-        ):
-            return True
-    return False
+    axes = np.array([[1.0, 0.0], [0.0, 1.0]] + [[e[1], -e[0]] for e in edges])
+    origin = np.array([spec.origin_x_m, spec.origin_y_m])
+    col0, row0 = (max(int(v), 0) for v in np.floor((lo - origin) / res) - 1)
+    col1, row1 = (int(v) + 2 for v in np.floor((hi - origin) / res))
+    near = np.argwhere(occupied[row0:row1, col0:col1])
+    if len(near) == 0:
+        return False
+    near += [row0, col0]
+    offsets = np.array([[0, 0], [1, 0], [0, 1], [1, 1]])
+    corners = (near[:, None, ::-1] + offsets[None, :, :]) * res  # (cells, 4, xy)
+    square = corners @ axes.T  # (cells, 4, axes)
+    shape = polygon @ axes.T  # (vertices, axes)
+    overlap = (square.min(axis=1) <= shape.max(axis=0)) & (shape.min(axis=0) <= square.max(axis=1))
+    return bool(np.any(overlap.all(axis=1)))
 
 
 def _sweep_samples(poses: np.ndarray, per_motion: int = 12) -> list[np.ndarray]:
@@ -95,6 +99,17 @@ def _assert_cell_chain(result, grid: InflatedGrid, start, goal) -> None:
     steps = np.abs(np.diff(cells, axis=0))
     assert np.all(steps.max(axis=1) == 1), "consecutive cells must be neighbours"
     assert grid.traversable[cells[:, 0], cells[:, 1]].all()
+
+
+def test_the_oracle_sees_a_footprint_touching_a_wall() -> None:
+    occupancy = _walled(60, 60, range(26, 34))  # the wall's lower side is at y = 1.50 m
+    occupied, spec = occupancy.occupied, occupancy.spec
+    assert not _hits(_footprint_at(np.array([0.5, 1.34, 0.0]), BOX), occupied, spec)
+    assert _hits(_footprint_at(np.array([0.5, 1.35, 0.0]), BOX), occupied, spec)  # touches
+    assert _hits(_footprint_at(np.array([0.5, 1.30, math.pi / 2]), BOX), occupied, spec)
+    assert not _hits(_footprint_at(np.array([1.5, 1.55, math.pi / 2]), BOX), occupied, spec)  # in the gap
+    assert _hits(_footprint_at(np.array([1.5, 1.55, 0.0]), BOX), occupied, spec)
+    assert _hits(_footprint_at(np.array([0.2, 0.5, 0.0]), BOX), occupied, spec)  # off the map
 
 
 def test_a_rectangle_gets_through_a_gap_its_circumscribed_circle_does_not() -> None:
