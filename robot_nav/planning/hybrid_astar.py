@@ -288,10 +288,14 @@ class HybridAStarPlanner:
         return self._field
 
     def _heuristic_for(self, lattice: Lattice, field: kernels.LatticeField, goal_cell: Cell) -> np.ndarray:
-        key = (lattice, int(goal_cell[0]), int(goal_cell[1]))
-        if self._heuristic_of != key:
-            self._heuristic = kernels.distance_heuristic(lattice, field.centre_ok, key[1], key[2])
-            self._heuristic_of = key
+        """The distance heuristic to ``goal_cell``, kept while the lattice, the field, the
+        cost penalty and the goal stay the same."""
+        penalty = float(self.params.cost_penalty)
+        row, col = int(goal_cell[0]), int(goal_cell[1])
+        kept = self._heuristic_of
+        if not (kept and kept[0] is lattice and kept[1] is field and kept[2:] == (penalty, row, col)):
+            self._heuristic = kernels.distance_heuristic(lattice, field, penalty, row, col)
+            self._heuristic_of = (lattice, field, penalty, row, col)
         return self._heuristic
 
     def _endpoint_states(

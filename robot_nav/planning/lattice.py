@@ -29,7 +29,10 @@ its hull, which contains it. A primitive is collision-free if none of its stamp'
 is lethal: never a false "free".
 
 Besides the primitives, ``bins`` pose stamps (the footprint standing at heading h) test
-a start or goal pose. Everything here is in cells; x runs along columns, y along rows.
+a start or goal pose. A primitive's stamp leaves out the cells of its start pose's stamp:
+a search only ever moves from a pose already found free (a start pose tested, or the end
+of a primitive, whose swept region holds the end pose). Everything here is in cells; x
+runs along columns, y along rows.
 """
 
 from __future__ import annotations
@@ -272,8 +275,10 @@ def build_lattice(
     kind_of = np.zeros(count, dtype=np.int64)
     crossings: list[list[tuple[int, int]]] = []
     reach = np.zeros(count + bins)
+    poses = [stamp_cells(convex_hull(rotated(footprint, float(yaw))), 0.0) for yaw in yaws]
     stamps: list[tuple[np.ndarray, np.ndarray]] = []
     for k in range(bins):
+        standing = set(zip(poses[k][0].tolist(), poses[k][1].tolist(), strict=True))
         for j, kind in enumerate(kinds):
             index = k * len(kinds) + j
             hull, pad, step, end_heading = _primitive(footprint, yaws, steps, k, kind, turning_radius_cells)
@@ -281,11 +286,13 @@ def build_lattice(
             length[index] = math.hypot(*step)
             crossings.append(crossed_cells(step))
             reach[index] = float(np.max(np.hypot(hull[:, 0], hull[:, 1]))) + pad
-            stamps.append(stamp_cells(hull, pad))
+            swept = stamp_cells(hull, pad)
+            keep = np.array([cell not in standing for cell in zip(*(a.tolist() for a in swept), strict=True)])
+            stamps.append((swept[0][keep], swept[1][keep]))
     for k in range(bins):
         hull = convex_hull(rotated(footprint, float(yaws[k])))
         reach[count + k] = float(np.max(np.hypot(hull[:, 0], hull[:, 1])))
-        stamps.append(stamp_cells(hull, 0.0))
+        stamps.append(poses[k])
     width = max(1, max(len(cells) for cells in crossings))
     mids = np.zeros((count, width, 2), dtype=np.int64)
     for index, cells in enumerate(crossings):

@@ -87,12 +87,16 @@ def stamp_free(lattice: Lattice, field: LatticeField, entry: int, row: int, col:
 
 
 @numba.njit(cache=True)
-def distance_heuristic(lattice: Lattice, centre_ok: np.ndarray, goal_row: int, goal_col: int) -> np.ndarray:
-    """Cells of the shortest path from every cell to the goal cell over ``centre_ok``
-    cells, moving by the lattice's primitive steps (and their opposites) at their
-    Euclidean length, with no other test (``inf`` where none joins them). Every search
-    move is such a step between such cells costing at least its length, so the field is
-    an admissible and consistent heuristic of every path's cost."""
+def distance_heuristic(
+    lattice: Lattice, field: LatticeField, cost_penalty: float, goal_row: int, goal_col: int
+) -> np.ndarray:
+    """Cells of the cheapest path from every cell to the goal cell over ``centre_ok``
+    cells, moving by the lattice's primitive steps (and their opposites), a step into cell
+    v costing its length times ``1 + cost_penalty * cost[v]``, with no other test (``inf``
+    where none joins them). Every search move is such a step between such cells and costs
+    at least that, so the field is an admissible and consistent heuristic of every path's
+    cost (Nav2's obstacle heuristic, a dynamic programme over the costmap, likewise)."""
+    centre_ok = field.centre_ok
     rows, cols = centre_ok.shape
     distance = np.full((rows, cols), np.inf)
     distance[goal_row, goal_col] = 0.0
@@ -102,11 +106,12 @@ def distance_heuristic(lattice: Lattice, centre_ok: np.ndarray, goal_row: int, g
         row, col = node // cols, node % cols
         if here > distance[row, col]:
             continue
+        pricing = 1.0 + cost_penalty * field.cost[row, col]
         for m in range(len(lattice.step_rows)):
             r, c = row + lattice.step_rows[m], col + lattice.step_cols[m]
             if r < 0 or r >= rows or c < 0 or c >= cols or not centre_ok[r, c]:
                 continue
-            there = here + lattice.step_length[m]
+            there = here + lattice.step_length[m] * pricing
             if there < distance[r, c]:
                 distance[r, c] = there
                 heapq.heappush(heap, (there, r * cols + c))
@@ -189,8 +194,8 @@ def lattice_search(
     rows, cols = field.centre_ok.shape
     bins, per = lattice.bins, lattice.per_heading
     g = np.full(rows * cols * bins, np.inf)
-    parent = np.full(rows * cols * bins, -1, dtype=np.int64)
-    via = np.full(rows * cols * bins, -1, dtype=np.int64)
+    parent = np.full(rows * cols * bins, -1, dtype=np.int32)
+    via = np.full(rows * cols * bins, -1, dtype=np.int8)
     closed = np.zeros(rows * cols * bins, dtype=np.bool_)
     heap = [(0.0, 0.0, np.int64(0))]
     heap.pop()
