@@ -122,9 +122,10 @@ def cmd_plan(args: argparse.Namespace) -> int:
     goal = loaded.point_to_cell(*args.goal)
     _check_endpoints(loaded, grid, {"start": (args.start, start), "goal": (args.goal, goal)}, args.inflate)
     options = {"heuristic": args.heuristic, "weight": args.weight, "increment_limit": args.increment_limit}
+    if hasattr(PlannerConfig.of(args.method).params, "neighbours"):  # not hybrid_astar, in (x, y, yaw)
+        options["neighbours"] = args.neighbours
     config = PlannerConfig.of(
         args.method,
-        neighbours=args.neighbours,
         count_expansions=args.png is not None,  # the picture colours expanded cells
         **{key: value for key, value in options.items() if value is not None},
     )

@@ -24,6 +24,7 @@ cost v costs its length times ``1 + cost_penalty * min(v, 252) / 252``. Costs ar
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from dataclasses import dataclass
@@ -76,6 +77,8 @@ class HybridAStarParams:
     in place to the next heading, times the cell's cost pricing. ``cost_penalty`` (>= 0):
     how strongly the costmap prices cells (see the module docstring). ``max_iterations``: expansions
     before giving up (-1: none). ``allow_unknown``: unknown cells are passable.
+    ``count_expansions`` (not a scenario key): fill ``PlanResult.expansions`` with the
+    expansions per cell (all headings together).
 
     Raises ParameterError naming the key of a value out of range.
     """
@@ -91,6 +94,7 @@ class HybridAStarParams:
     cost_penalty: float = 2.0
     max_iterations: int = 1_000_000
     allow_unknown: bool = False
+    count_expansions: bool = dataclasses.field(default=False, repr=False)
 
     KEYS: ClassVar[dict[str, str]] = {
         name: name
@@ -117,7 +121,7 @@ class HybridAStarParams:
                 f"got {self.angle_quantization_bins!r}",
                 key="angle_quantization_bins",
             )
-        for key in ("allow_reverse_expansion", "allow_unknown"):
+        for key in ("allow_reverse_expansion", "allow_unknown", "count_expansions"):
             if not isinstance(getattr(self, key), bool):
                 raise ParameterError(f"{key} must be true or false, got {getattr(self, key)!r}", key=key)
         for key, least in _LEAST.items():
@@ -261,6 +265,9 @@ class HybridAStarPlanner:
             non_straight_penalty=float(params.non_straight_penalty),
             change_penalty=float(params.change_penalty),
             cost_penalty=float(params.cost_penalty),
+            counts=np.zeros(
+                grid.spec.rows * grid.spec.cols if params.count_expansions else 0, dtype=np.int32
+            ),
         )
         begin = work_clock()
         status, expanded, states, cost = kernels.lattice_search(lattice, field, query)
@@ -276,7 +283,8 @@ class HybridAStarPlanner:
                 f"({self.name} expanded {expanded} states): {why}",
                 nodes_expanded=int(expanded),
             )
-        return _result(grid, lattice, states, int(expanded), float(cost), elapsed_s)
+        counts = query.counts.reshape(grid.spec.shape) if params.count_expansions else None
+        return _result(grid, lattice, states, (int(expanded), counts), float(cost), elapsed_s)
 
     def _field_for(self, grid: InflatedGrid, costmap: Costmap | None) -> kernels.LatticeField:
         params = self.params
@@ -344,9 +352,15 @@ def _describe(grid: InflatedGrid, cell: Cell) -> str:
 
 
 def _result(
-    grid: InflatedGrid, lattice: Lattice, states: np.ndarray, expanded: int, cost: float, elapsed_s: float
+    grid: InflatedGrid,
+    lattice: Lattice,
+    states: np.ndarray,
+    expanded: tuple[int, np.ndarray | None],
+    cost: float,
+    elapsed_s: float,
 ) -> PlanResult:
-    """The PlanResult of a lattice path (states start first)."""
+    """The PlanResult of a lattice path (states start first), ``expanded`` the states
+    expanded and the per-cell counts (or None)."""
     bins, cols = lattice.bins, grid.spec.cols
     cells_of = states // bins
     rc = np.column_stack([cells_of // cols, cells_of % cols])
@@ -367,8 +381,8 @@ def _result(
         cells=np.array(chain, dtype=np.int64),
         length_cells=length_cells,
         length_m=length_cells * grid.spec.resolution_m,
-        nodes_expanded=expanded,
-        expansions=None,
+        nodes_expanded=expanded[0],
+        expansions=expanded[1],
         search_wall_time_s=elapsed_s,
         cost_cells=cost,
         poses=poses,

@@ -51,8 +51,9 @@ class LatticeField(NamedTuple):
 class LatticeQuery(NamedTuple):
     """One search: the candidate ``start_states`` (cost 0 each), the goal cell and heading
     (``goal_heading`` -1: any), the ``heuristic`` distance field (cells, ``inf`` where the
-    goal cannot be reached), the penalties (see :func:`_move_cost`) and ``max_iterations``
-    (-1: no limit)."""
+    goal cannot be reached), the penalties (see :func:`_move_cost`), ``max_iterations``
+    (-1: no limit) and ``counts``: the per-cell expansion counts to add to (rows * cols
+    int32), or an empty array for none."""
 
     start_states: np.ndarray
     goal_row: int
@@ -65,6 +66,7 @@ class LatticeQuery(NamedTuple):
     non_straight_penalty: float
     change_penalty: float
     cost_penalty: float
+    counts: np.ndarray
 
 
 @numba.njit(cache=True)
@@ -222,6 +224,8 @@ def lattice_search(
             return STATUS_ITERATION_LIMIT, expanded, np.zeros(0, dtype=np.int64), np.inf
         closed[state] = True
         expanded += 1
+        if len(query.counts) > 0:
+            query.counts[cell] += 1
         for j in range(per):
             k = heading * per + j
             if not _centre_passes(lattice, field, k, row, col):

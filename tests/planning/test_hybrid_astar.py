@@ -252,6 +252,15 @@ def test_the_costmap_adds_its_lethal_cells_and_prices_cells() -> None:
         _planner().plan(other, (10, 30), (50, 30), costmap)
 
 
+def test_expansions_are_counted_per_cell_when_asked() -> None:
+    grid = inflate(_clutter(), INSCRIBED_M)
+    counted = _planner(count_expansions=True).plan(grid, (8, 10), (50, 72))
+    assert counted.expansions.shape == grid.spec.shape
+    assert int(counted.expansions.sum()) == counted.nodes_expanded
+    assert int(counted.expansions.max()) <= 16  # a state is expanded once, 16 headings a cell
+    assert _planner().plan(grid, (8, 10), (50, 72)).expansions is None
+
+
 def test_max_iterations_stops_the_search() -> None:
     grid = inflate(_clutter(), INSCRIBED_M)
     with pytest.raises(NoPathFound, match="max_iterations") as raised:
