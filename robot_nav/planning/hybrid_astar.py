@@ -207,8 +207,10 @@ def lattice_field(
 
 class HybridAStarPlanner:
     """The ``hybrid_astar`` planner (see the module docstring). Keeps the map view of
-    the grid and costmap last planned on (recognised by identity) and the heuristic of
-    the goal last planned to; not safe to share between threads."""
+    the grid and costmap last planned on, recognised by identity (both are values: a
+    live costmap's :meth:`~robot_nav.costmap.layers.LiveCostmap.snapshot` is a new one),
+    and the heuristic of the goal last planned to; after writing into their arrays in
+    place, call :meth:`bind`. Not safe to share between threads."""
 
     name: ClassVar[str] = "hybrid_astar"
 
@@ -218,6 +220,13 @@ class HybridAStarPlanner:
         self._field: kernels.LatticeField | None = None
         self._heuristic_of: tuple[object, ...] = ()
         self._heuristic = np.zeros((0, 0))
+
+    def bind(self, grid: InflatedGrid) -> None:
+        """Forget the map view and the heuristic kept (the next plan derives them from
+        its grid and costmap again), as after writing into a grid's or costmap's arrays
+        in place. ``grid`` is not read: the 2-D planners' ``bind`` takes it."""
+        del grid
+        self._field, self._field_of, self._heuristic_of = None, (), ()
 
     def lattice(self, resolution_m: float) -> Lattice:
         """The lattice of the params' footprint on a grid of ``resolution_m`` cells."""

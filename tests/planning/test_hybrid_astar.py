@@ -18,7 +18,7 @@ from hypothesis.extra.numpy import arrays
 
 from robot_nav.costmap import LETHAL, InflationParams, inflation_costmap
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied
-from robot_nav.grid import GridSpec, InflatedGrid, OccupancyGrid, inflate
+from robot_nav.grid import CellClass, GridSpec, InflatedGrid, OccupancyGrid, inflate
 from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
 from robot_nav.planning.lattice import crossed_cells
@@ -259,6 +259,17 @@ def test_expansions_are_counted_per_cell_when_asked() -> None:
     assert int(counted.expansions.sum()) == counted.nodes_expanded
     assert int(counted.expansions.max()) <= 16  # a state is expanded once, 16 headings a cell
     assert _planner().plan(grid, (8, 10), (50, 72)).expansions is None
+
+
+def test_bind_forgets_a_map_written_in_place() -> None:
+    occupancy = _walled(60, 60, range(26, 34))
+    grid = inflate(occupancy, INSCRIBED_M)
+    planner = _planner()
+    planner.plan(grid, (10, 30), (50, 30))
+    grid.classes[30:32, 26:34] = CellClass.OCCUPIED  # the gap closed in place
+    planner.bind(grid)
+    with pytest.raises(NoPathFound):
+        planner.plan(grid, (10, 30), (50, 30))
 
 
 def test_max_iterations_stops_the_search() -> None:
