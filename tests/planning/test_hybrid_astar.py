@@ -261,6 +261,12 @@ def test_expansions_are_counted_per_cell_when_asked() -> None:
     assert _planner().plan(grid, (8, 10), (50, 72)).expansions is None
 
 
+def test_start_equal_to_goal_is_a_zero_length_path() -> None:
+    grid = inflate(_clutter(), INSCRIBED_M)
+    result = _planner().plan(grid, (8, 10), (8, 10), start_yaw_rad=0.0)
+    assert result.cells.tolist() == [[8, 10]] and result.length_m == 0.0 and len(result.poses) == 1
+
+
 def test_bind_forgets_a_map_written_in_place() -> None:
     occupancy = _walled(60, 60, range(26, 34))
     grid = inflate(occupancy, INSCRIBED_M)
