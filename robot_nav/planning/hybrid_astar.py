@@ -44,6 +44,8 @@ from robot_nav.planning.result import PlanResult
 
 Cell = tuple[int, int]
 Footprint = tuple[tuple[float, float], ...]
+_MapKey = tuple[InflatedGrid, Costmap | None, bool, bool]
+"""What a map view is made of: the grid, the costmap, allow_unknown and whether costs price."""
 
 DEFAULT_FOOTPRINT: Footprint = ((0.15, 0.15), (-0.15, 0.15), (-0.15, -0.15), (0.15, -0.15))
 """A 0.3 m square about the base's origin; the run set-up passes the robot's own."""
@@ -216,7 +218,7 @@ class HybridAStarPlanner:
 
     def __init__(self, params: HybridAStarParams | None = None) -> None:
         self.params = params or HybridAStarParams()
-        self._field_of: tuple[object, ...] = ()
+        self._field_of: _MapKey | None = None
         self._field: kernels.LatticeField | None = None
         self._heuristic_of: tuple[object, ...] = ()
         self._heuristic = np.zeros((0, 0))
@@ -226,7 +228,7 @@ class HybridAStarPlanner:
         its grid and costmap again), as after writing into a grid's or costmap's arrays
         in place. ``grid`` is not read: the 2-D planners' ``bind`` takes it."""
         del grid
-        self._field, self._field_of, self._heuristic_of = None, (), ()
+        self._field, self._field_of, self._heuristic_of = None, None, ()
 
     def lattice(self, resolution_m: float) -> Lattice:
         """The lattice of the params' footprint on a grid of ``resolution_m`` cells."""
@@ -296,12 +298,17 @@ class HybridAStarPlanner:
         return _result(grid, lattice, states, (int(expanded), counts), float(cost), elapsed_s)
 
     def _field_for(self, grid: InflatedGrid, costmap: Costmap | None) -> kernels.LatticeField:
+        """The map view of ``grid`` and ``costmap``: the one kept when they are the objects
+        it was made of, or equal to them (a replan on a new snapshot of an unchanged
+        live costmap keeps the view and the goal's heuristic too)."""
         params = self.params
-        key = (grid, costmap, params.allow_unknown, params.cost_penalty > 0.0)
-        if self._field is None or not _same(key, self._field_of):
+        key: _MapKey = (grid, costmap, params.allow_unknown, params.cost_penalty > 0.0)
+        if self._field is not None and _same(key, self._field_of):
+            return self._field
+        if self._field is None or not _equal_maps(key, self._field_of):
             self._field = lattice_field(grid, costmap, params.allow_unknown, params.cost_penalty > 0.0)
-            self._field_of = key
             self._heuristic_of = ()
+        self._field_of = key
         return self._field
 
     def _heuristic_for(self, lattice: Lattice, field: kernels.LatticeField, goal_cell: Cell) -> np.ndarray:
@@ -398,6 +405,19 @@ def _result(
     )
 
 
-def _same(key: tuple[object, ...], other: tuple[object, ...]) -> bool:
-    """Whether two keys hold the same objects (identity, not equality)."""
-    return len(key) == len(other) and all(a is b for a, b in zip(key, other, strict=True))
+def _equal_maps(key: _MapKey, other: _MapKey | None) -> bool:
+    """Whether two map keys hold equal maps: the same flags, grid spec, grid classes and
+    costmap costs (costmaps both absent or both present)."""
+    if other is None or key[2:] != other[2:]:
+        return False
+    (grid, costmap), (old_grid, old_costmap) = key[:2], other[:2]
+    if grid.spec != old_grid.spec or not np.array_equal(grid.classes, old_grid.classes):
+        return False
+    if costmap is None or old_costmap is None:
+        return costmap is None and old_costmap is None
+    return np.array_equal(costmap.cost, old_costmap.cost)
+
+
+def _same(key: _MapKey, other: _MapKey | None) -> bool:
+    """Whether two map keys hold the same objects (identity, not equality)."""
+    return other is not None and key[0] is other[0] and key[1] is other[1] and key[2:] == other[2:]

@@ -278,6 +278,29 @@ def test_bind_forgets_a_map_written_in_place() -> None:
         planner.plan(grid, (10, 30), (50, 30))
 
 
+def test_a_new_grid_is_read_again_unless_equal() -> None:
+    occupancy = _walled(60, 60, range(26, 34))
+    grid = inflate(occupancy, INSCRIBED_M)
+    costmap = inflation_costmap(grid, InflationParams(inscribed_radius_m=INSCRIBED_M))
+    planner = _planner()
+    first = planner.plan(grid, (10, 30), (50, 30), costmap)
+    copy = InflatedGrid(grid.spec, grid.classes.copy(), grid.clearance_m.copy(), grid.radius_m)
+    again = planner.plan(
+        copy, (10, 30), (50, 30), type(costmap)(costmap.spec, costmap.cost.copy(), costmap.params)
+    )
+    np.testing.assert_array_equal(first.poses, again.poses)
+    closed = copy.classes.copy()
+    closed[30:32, 26:34] = CellClass.OCCUPIED
+    with pytest.raises(NoPathFound):
+        planner.plan(
+            InflatedGrid(grid.spec, closed, grid.clearance_m, grid.radius_m), (10, 30), (50, 30), costmap
+        )
+    marked = costmap.cost.copy()
+    marked[30:32, 29:31] = LETHAL
+    with pytest.raises(NoPathFound):
+        planner.plan(copy, (10, 30), (50, 30), type(costmap)(costmap.spec, marked, costmap.params))
+
+
 def test_max_iterations_stops_the_search() -> None:
     grid = inflate(_clutter(), INSCRIBED_M)
     with pytest.raises(NoPathFound, match="max_iterations") as raised:
