@@ -22,6 +22,7 @@ from robot_nav.grid import CellClass, GridSpec, InflatedGrid, OccupancyGrid, inf
 from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
 from robot_nav.planning.lattice import crossed_cells
+from robot_nav.planning.pipeline import plan_route
 from robot_nav.planning.planners import AStarPlanner
 
 RESOLUTION_M = 0.05
@@ -301,6 +302,17 @@ def test_a_new_grid_is_read_again_unless_equal() -> None:
         planner.plan(copy, (10, 30), (50, 30), type(costmap)(costmap.spec, marked, costmap.params))
 
 
+def test_allow_unknown_lets_the_robot_through_unknown_cells() -> None:
+    unknown = np.zeros((60, 60), dtype=bool)
+    unknown[25:35, :] = True  # a band of unknown space across the map
+    spec = GridSpec(60, 60, RESOLUTION_M)
+    grid = inflate(OccupancyGrid.from_masks(spec, np.zeros((60, 60), dtype=bool), unknown), INSCRIBED_M)
+    with pytest.raises(NoPathFound):
+        _planner().plan(grid, (10, 30), (50, 30))
+    result = _planner(allow_unknown=True).plan(grid, (10, 30), (50, 30))
+    assert np.any(unknown[result.cells[:, 0], result.cells[:, 1]])
+
+
 def test_max_iterations_stops_the_search() -> None:
     grid = inflate(_clutter(), INSCRIBED_M)
     with pytest.raises(NoPathFound, match="max_iterations") as raised:
@@ -381,6 +393,15 @@ def test_registered_as_hybrid_astar_with_a_footprint_from_yaml_lists() -> None:
     planner = make_planner(config)
     assert isinstance(planner, HybridAStarPlanner) and planner.name == "hybrid_astar"
     assert HybridAStarParams(footprint=np.array(BOX)) == config.params
+
+
+def test_the_route_pipeline_takes_hybrid_astar_plans() -> None:
+    occupancy = _walled(60, 60, range(26, 34))
+    grid = inflate(occupancy, INSCRIBED_M)
+    config = PlannerConfig.of("hybrid_astar", footprint=BOX)
+    route = plan_route(grid, (10, 30), (50, 30), config, smooth=False)
+    assert route.plan.method == "hybrid_astar" and route.plan.poses is not None
+    np.testing.assert_allclose(route.path.points_m, grid.spec.cells_to_world(route.plan.cells))
 
 
 def test_the_2d_planners_give_no_poses() -> None:
