@@ -172,14 +172,14 @@ def stamp_cells(hull: np.ndarray, pad: float) -> tuple[np.ndarray, np.ndarray]:
 
 def _turn_step(yaw_from: float, yaw_to: float, radius_cells: float) -> tuple[int, int]:
     """The (row, col) step nearest the end of a circular arc of ``radius_cells`` from
-    heading ``yaw_from`` to ``yaw_to`` (at least one cell along ``yaw_from`` when the arc
-    is shorter than that)."""
+    heading ``yaw_from`` to ``yaw_to`` (the neighbour nearest the arc's chord direction
+    when the arc ends in the start cell)."""
     turn = math.remainder(yaw_to - yaw_from, 2 * math.pi)
     chord = 2.0 * radius_cells * abs(math.sin(turn / 2))
     direction = yaw_from + turn / 2
     step = (math.floor(chord * math.sin(direction) + 0.5), math.floor(chord * math.cos(direction) + 0.5))
     if step == (0, 0):
-        return (round(math.sin(yaw_from) * 1.5), round(math.cos(yaw_from) * 1.5))
+        return (round(math.sin(direction)), round(math.cos(direction)))
     return step
 
 
