@@ -12,15 +12,17 @@ Jackal-sized 0.508 x 0.430 m box, with the inflation costmap of that grid. Besid
 ``astar`` (octile, the bundled default costs) plans on the world's own grid (the
 circumscribed inflation) for scale. Every plan is timed ``--repeats`` times after one
 untimed warm-up; the table gives the median search time (kernel loading left out, as in
-every ``PlanResult``), the median wall time of the whole ``plan()`` call, the states
-expanded and the path length, or the error when there is none.
+every ``PlanResult``), the median wall time of a new planner's first ``plan()`` (for
+``hybrid_astar`` that includes reading the map and the goal's distance heuristic, as
+after a changed map) and of a kept planner's ``plan()`` again (map view and heuristic
+kept), the states expanded and the path length, or the error when there is none.
 
 Then ``--barn-like`` seeded worlds in BARN's manner (cylinders of 0.075 m radius on a
 0.15 m lattice, each lattice point filled with probability ``--fill`` on its own (BARN's
 generator smooths the fill into passages; this one does not, so fills above 0.05 seldom
 leave one), a cell occupied when its centre lies within 0.1 m of a cylinder's axis, over
-a 4.5 x 4.5 m field between two side walls, start 1.5 m before the field and goal 1.5 m past it, on a
-0.05 m grid): how many of them ``astar`` solves on the circumscribed inflation of the
+a 4.5 x 4.5 m field between two side walls, start 1.5 m before the field and goal 1.5 m
+past it, on a 0.05 m grid): how many of them ``astar`` solves on the circumscribed inflation of the
 Jackal-sized box (0.333 m) and ``hybrid_astar`` with the box on its inscribed inflation
 (0.215 m), with the median search time of the solved ones.
 """
@@ -40,7 +42,7 @@ from _results import REPO_ROOT, first_sentence, machine_line
 from robot_nav.costmap import InflationParams, inflation_costmap
 from robot_nav.errors import PlanningError
 from robot_nav.grid import CellClass, GridSpec, InflatedGrid, OccupancyGrid, inflate
-from robot_nav.planning import Planner, PlannerConfig, make_planner
+from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.world import build_world
 
@@ -64,22 +66,29 @@ def inscribed_radius_m(footprint: tuple[tuple[float, float], ...]) -> float:
     return radius
 
 
-def time_plans(planner: Planner, grid: InflatedGrid, start, goal, costmap, repeats: int) -> str:
-    """The table cells of one planner on one problem: median search ms, median plan() ms,
-    expansions and length, or the planning error."""
+def time_plans(config: PlannerConfig, grid: InflatedGrid, start, goal, costmap, repeats: int) -> str:
+    """The table cells of one planner on one problem: median search ms, median ms of a
+    new planner's first plan() (hybrid_astar's map view and heuristic made, as after a
+    new map), median ms of a kept planner's plan() again, expansions and length, or the
+    planning error."""
+    kept = make_planner(config)
     try:
-        planner.plan(grid, start, goal, costmap)
+        kept.plan(grid, start, goal, costmap)
     except PlanningError as error:
-        return f"{type(error).__name__} | | | |"
-    search, call = [], []
+        return f"{type(error).__name__} | | | | |"
+    search, first, again = [], [], []
     for _ in range(repeats):
+        fresh = make_planner(config)
         begin = time.perf_counter()
-        result = planner.plan(grid, start, goal, costmap)
-        call.append(time.perf_counter() - begin)
+        fresh.plan(grid, start, goal, costmap)
+        first.append(time.perf_counter() - begin)
+        begin = time.perf_counter()
+        result = kept.plan(grid, start, goal, costmap)
+        again.append(time.perf_counter() - begin)
         search.append(result.search_wall_time_s)
-    return (
-        f"{1e3 * statistics.median(search):.1f} | {1e3 * statistics.median(call):.1f} | "
-        f"{result.nodes_expanded} | {result.length_m:.2f}"
+    return " | ".join(
+        [f"{1e3 * statistics.median(times):.1f}" for times in (search, first, again)]
+        + [str(result.nodes_expanded), f"{result.length_m:.2f}"]
     )
 
 
@@ -94,13 +103,13 @@ def bench_scenario(path: Path, repeats: int) -> list[str]:
         world.grid.spec, classes == CellClass.OCCUPIED, classes == CellClass.UNKNOWN
     )
     cells = f"{world.grid.spec.rows} x {world.grid.spec.cols}"
-    astar = make_planner(PlannerConfig.of("astar", heuristic="octile"))
+    astar = PlannerConfig.of("astar", heuristic="octile")
     rows = [f"| {path.stem} | {cells} | astar, circumscribed grid | {time_plans(astar, world.grid, start, goal, world.costmap, repeats)} |"]  # fmt: skip
     for label, footprint in FOOTPRINTS.items():
         radius_m = inscribed_radius_m(footprint)
         grid = inflate(occupancy, radius_m)
         costmap = inflation_costmap(grid, InflationParams(inscribed_radius_m=radius_m))
-        planner = make_planner(PlannerConfig.of("hybrid_astar", footprint=footprint))
+        planner = PlannerConfig.of("hybrid_astar", footprint=footprint)
         rows.append(f"| {path.stem} | {cells} | hybrid_astar, {label} | {time_plans(planner, grid, start, goal, costmap, repeats)} |")  # fmt: skip
     return rows
 
@@ -152,8 +161,10 @@ def main() -> None:
     )
     print(f"`python scripts/bench_hybrid_astar.py --repeats {args.repeats}`; {machine_line()}; medians.")
     print()
-    print("| scenario | grid | planner | search ms | plan() ms | expanded | length m |")
-    print("|---|---|---|---:|---:|---:|---:|")
+    print(
+        "| scenario | grid | planner | search ms | first plan() ms | plan() again ms | expanded | length m |"
+    )
+    print("|---|---|---|---:|---:|---:|---:|---:|")
     for path in paths:
         for row in bench_scenario(path, args.repeats):
             print(row, flush=True)
