@@ -9,7 +9,9 @@ and, a differential drive, turns in place by one heading; backwards too with
 Every motion's footprint sweep is tested against the lethal cells (never a false "free",
 see :mod:`~robot_nav.planning.lattice`); the heuristic is the obstacle-aware distance
 field from the goal (:func:`~robot_nav.planning.lattice_kernels.distance_heuristic`),
-admissible and consistent, so the path is the cheapest on the lattice.
+admissible and consistent, so the path is the cheapest on the lattice (with
+``change_penalty`` 0: that penalty makes a move's cost depend on the move before, and a
+state keeps the first way it was reached at its cheapest, as in Nav2).
 
 The grid it expects: the occupancy grid inflated by the footprint's *inscribed* radius
 (or less). Its FREE cells are where the centre may be (UNKNOWN ones too with

@@ -354,6 +354,43 @@ def test_any_path_on_a_random_grid_is_collision_free(occupied, bins, reverse, ra
     _assert_footprint_free(result.poses, occupancy.occupied, spec, footprint)
 
 
+@settings(max_examples=40, deadline=None)
+@given(
+    occupied=arrays(bool, st.tuples(st.integers(6, 14), st.integers(6, 14)), elements=st.booleans()),
+    cost_penalty=st.sampled_from([0.0, 2.0]),
+    radius_m=st.sampled_from([0.0, 0.4]),
+    data=st.data(),
+)
+def test_the_heuristic_is_admissible_the_cost_is_uniform_cost_search_s(
+    occupied, cost_penalty, radius_m, data
+) -> None:
+    spec = GridSpec(occupied.shape[0], occupied.shape[1], 0.1)
+    sparse = np.arange(occupied.size).reshape(occupied.shape) % 4 == 0
+    grid = inflate(OccupancyGrid.from_masks(spec, occupied & sparse), 0.0)
+    costmap = inflation_costmap(grid, InflationParams(inscribed_radius_m=0.05, inflation_radius_m=0.4))
+    free = np.argwhere(grid.traversable)
+    if len(free) < 2:
+        return
+    start = tuple(int(v) for v in free[data.draw(st.integers(0, len(free) - 1))])
+    goal = tuple(int(v) for v in free[data.draw(st.integers(0, len(free) - 1))])
+    params = HybridAStarParams(
+        footprint=((0.12, 0.06), (-0.08, 0.06), (-0.08, -0.06), (0.12, -0.06)),
+        minimum_turning_radius=radius_m,
+        cost_penalty=cost_penalty,
+    )
+    informed, uniform = HybridAStarPlanner(params), HybridAStarPlanner(params)
+    uniform._heuristic_for = lambda lattice, field, goal_cell: np.zeros(field.centre_ok.shape)  # type: ignore[method-assign]
+    try:
+        expected = uniform.plan(grid, start, goal, costmap)
+    except (StartOccupied, GoalOccupied, NoPathFound):
+        with pytest.raises((StartOccupied, GoalOccupied, NoPathFound)):
+            informed.plan(grid, start, goal, costmap)
+        return
+    got = informed.plan(grid, start, goal, costmap)
+    assert got.cost_cells == pytest.approx(expected.cost_cells, rel=1e-9)
+    assert got.nodes_expanded <= expected.nodes_expanded
+
+
 @given(step=st.tuples(st.integers(-9, 9), st.integers(-9, 9)))
 def test_the_cells_a_move_crosses_form_a_chain_along_its_line(step) -> None:
     chain = [(0, 0), *crossed_cells(step), step]
