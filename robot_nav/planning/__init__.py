@@ -2,6 +2,7 @@
 by name, bundled or plugged in (:class:`PlannerEntry`)."""
 
 from robot_nav.planning.heuristics import HEURISTIC_KINDS, HeuristicParams
+from robot_nav.planning.hybrid_astar import HybridAStarParams
 from robot_nav.planning.planners import (
     DEFAULT_COST_WEIGHT,
     AStarParams,
@@ -31,6 +32,7 @@ __all__ = [
     "BidirectionalAStarParams",
     "DijkstraParams",
     "HeuristicParams",
+    "HybridAStarParams",
     "ImprovedAStarParams",
     "PlanResult",
     "Planner",
