@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from robot_nav.control import RegulatedPurePursuitController, RegulatedPurePursuitParams, VelocityCommand
+from robot_nav.control.footprint_check import arc_collision
 from robot_nav.control.regulated_pure_pursuit import COLLISION_AHEAD
 from robot_nav.costmap import Costmap, InflationParams, inflation_costmap
 from robot_nav.geometry import Pose2D
@@ -61,3 +62,27 @@ def test_turning_in_place_is_checked_for_a_footprint(post: tuple[float, float], 
         expected = turns or footprint is None
         assert (command.angular_radps < 0.0) is expected
         assert (follower.stop_reason == COLLISION_AHEAD) is not expected
+
+
+@pytest.mark.parametrize(("yaw_rad", "turning_radps"), [(-0.3, 1.0), (-0.15, 0.8)])
+def test_footprint_check_replaces_the_escape_rule(yaw_rad: float, turning_radps: float) -> None:
+    """The issue's case: a round robot inside a wall's inscribed band, heading towards
+    the wall and turning away. The escape rule (centre cells, none lethal, the last out of
+    the band) lets it drive an arc on which its outline meets the wall; checking the
+    footprint, it turns in place instead (a circle's turn sweeps nothing)."""
+    wall = np.zeros((20, 80), dtype=bool)
+    wall[0, :] = True  # a wall along y in [0, 0.05] m
+    costmap = inflation_costmap(grid_from_mask(wall, 0.05), InflationParams(0.24, 0.6, 5.0))
+    robot = Footprint.circle(0.19)
+    pose, measured = Pose2D(1.0, 0.24, yaw_rad), VelocityCommand(0.5, turning_radps)
+    commands = {}
+    for footprint in (None, robot):
+        follower = RegulatedPurePursuitController(RegulatedPurePursuitParams(), costmap)
+        if footprint is not None:
+            follower.use_footprint(footprint)
+        follower.set_path(np.array([[1.0, 0.5], [3.5, 0.5]]))
+        commands[footprint] = follower.command(pose, measured, 0.05)
+    escape, checked = commands[None], commands[robot]
+    assert escape.linear_mps > 0.0 and arc_collision(costmap, pose, escape, robot, horizon_s=1.0).collides
+    assert checked.linear_mps == 0.0 and checked.angular_radps > 0.0
+    assert not arc_collision(costmap, pose, checked, robot, horizon_s=1.0).collides
