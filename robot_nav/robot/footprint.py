@@ -62,6 +62,13 @@ class Footprint:
     points_m: tuple[tuple[float, float], ...] = ()
     radius_m: float = 0.0
 
+    def __post_init__(self) -> None:
+        """Raises FootprintError for neither a polygon nor a positive radius, or both."""
+        if bool(self.points_m) == (self.radius_m > 0.0):
+            raise FootprintError(
+                "robot.footprint", "a footprint is a polygon or a circle of positive radius, one of them"
+            )
+
     @classmethod
     def polygon(cls, points_m: Sequence[Sequence[float]], key: str = "robot.footprint") -> Footprint:
         """The polygon of ``points_m`` ([x, y] pairs).

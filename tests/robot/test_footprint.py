@@ -192,3 +192,12 @@ def test_outline_that_leaves_the_origin_outside_asks_for_the_footprint() -> None
     ahead = GeomOutline(np.array([[0.1, -0.1], [0.5, -0.1], [0.5, 0.1], [0.1, 0.1]]), round_on_axis=False)
     with pytest.raises(FootprintError, match=r"^robot\.footprint: the outline .* give the footprint$"):
         outline_footprint([ahead])
+
+
+def test_footprint_is_a_polygon_or_a_circle() -> None:
+    with pytest.raises(FootprintError, match="one of them"):
+        Footprint()
+    with pytest.raises(FootprintError, match="one of them"):
+        Footprint(points_m=((0.1, 0.1), (-0.1, 0.1), (0.0, -0.1)), radius_m=0.2)
+    with pytest.raises(FootprintError, match="positive radius"):
+        Footprint.circle(0.0)
