@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -94,12 +95,12 @@ class Footprint:
         """Whether the footprint is a circle (no polygon)."""
         return not self.points_m
 
-    @property
+    @cached_property
     def inscribed_radius_m(self) -> float:
         """The least distance from the origin to the outline (Nav2's inscribed radius)."""
         return self.radius_m if self.is_circle else _min_max_distances(self.points_m)[0]
 
-    @property
+    @cached_property
     def circumscribed_radius_m(self) -> float:
         """The largest distance from the origin to the outline (Nav2's circumscribed
         radius)."""
