@@ -94,9 +94,34 @@ class RenderError(RobotNavError):
 
 
 class ParameterError(RobotNavError, ValueError):
-    """A parameter has a value outside its allowed range. ``key``, when given, is the
-    scenario key (within its section) of the parameter, for the reader's message."""
+    """A parameter has a value outside its allowed range.
 
-    def __init__(self, message: str, key: str | None = None) -> None:
+    ``owner`` and ``field``, when given, name the settings class and its field (``index``:
+    the item of a list of them), and ``problem`` says what is wrong and how to fix it: the
+    configuration boundary (:mod:`robot_nav.config`) turns them into the line of the file
+    and key the value came from. ``key``, the older way for a plugin's params to say it,
+    is the key within its section."""
+
+    def __init__(
+        self,
+        message: str,
+        key: str | None = None,
+        *,
+        owner: type | None = None,
+        field: str | None = None,
+        index: int | None = None,
+        problem: str | None = None,
+    ) -> None:
         super().__init__(message)
         self.key = key
+        self.owner = owner
+        self.field = field
+        self.index = index
+        self.problem = message if problem is None else problem
+
+
+def field_error(owner: type, field: str, problem: str, index: int | None = None) -> ParameterError:
+    """The ParameterError of ``owner``'s ``field`` (item ``index`` of a list of them):
+    ``Owner.field: problem``, the boundary naming the file and key instead."""
+    where = f"{owner.__name__}[{index}]" if index is not None else owner.__name__
+    return ParameterError(f"{where}.{field}: {problem}", owner=owner, field=field, index=index, problem=problem)

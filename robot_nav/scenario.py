@@ -51,29 +51,23 @@ before it is validated, as editing the file would.
 
 from __future__ import annotations
 
-import difflib
-import math
-import types
-import typing
-from collections.abc import Mapping, Sequence
-from enum import Enum
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from robot_nav.assets import BUILTIN_PREFIX, builtin_path
+from robot_nav.config.params import declarations, hints, yaml_keys
+from robot_nav.config.reader import DID_YOU_MEAN_CUTOFF, DocumentReader
 from robot_nav.control.registry import ControllerConfig, controller_entry
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
-from robot_nav.errors import ParameterError, PluginError, ScenarioError, SceneError, UnknownName
+from robot_nav.errors import PluginError, ScenarioError, UnknownName
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import NavigationParams
-from robot_nav.outcomes import EXPECTABLE, Outcome
 from robot_nav.people.settings import people_from_dict
 from robot_nav.planning.registry import DEFAULT_PLANNER, PlannerConfig, planner_entry
 from robot_nav.planning.smoothing import SmootherParams
-from robot_nav.plugins import params_keys
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.sensors.lidar import LidarParams
 from robot_nav.settings import (
@@ -84,6 +78,19 @@ from robot_nav.settings import (
     UnmappedSettings,
     WorldSettings,
 )
+
+__all__ = [
+    "DID_YOU_MEAN_CUTOFF",
+    "SHARED_KEYS",
+    "DocumentReader",
+    "apply_overrides",
+    "find_scenarios",
+    "load_document",
+    "load_scenario",
+    "read_name",
+    "read_settings",
+    "scenario_from_dict",
+]
 
 _TOP_KEYS = (
     "name",
@@ -105,157 +112,38 @@ _TOP_KEYS = (
     "crowd_seed",
     "expect",
 )
-_PLANNER_KEYS = {"method", "smooth", "shortcut_max_cost"}
-"""The ``planner`` keys of the node optimisation, whatever the method."""
-_LIMIT_KEYS = {"time", "control_rate"}
-_ROBOT_KEYS = {"file", "motor_kv", *RobotSpec.NAME_KEYS}
 SHARED_KEYS = set(_TOP_KEYS) - {"name", "start", "goal", "crowd_seed", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
-DID_YOU_MEAN_CUTOFF = 0.6
-"""How close (difflib's ratio) an unknown key must be to a known one to be suggested."""
+_SETTINGS = (WorldSettings, EpisodeSettings)
+"""The top-level settings whose fields declare dotted keys (``limits.time``)."""
 
 
-class DocumentReader:
-    """Typed access to a scenario document that names the file and key in every error."""
-
-    def __init__(self, path: Path | None) -> None:
-        self.label = str(path) if path is not None else "<scenario>"
-        self.folder = path.parent if path is not None else Path.cwd()
-
-    def fail(self, key: str, problem: str) -> ScenarioError:
-        """The error for ``key``."""
-        return ScenarioError(f"{self.label}: key '{key}': {problem}")
-
-    def mapping(
-        self, value: Any, key: str, allowed: Sequence[str] | Mapping[str, str] | set[str]
-    ) -> dict[str, Any]:
-        """``value`` as a mapping whose keys are all ``allowed`` (None: empty)."""
-        if value is None:
-            return {}
-        if not isinstance(value, dict):
-            raise self.fail(key, f"expected a mapping with keys {sorted(allowed)}, got {value!r}")
-        for name in value:
-            if name not in allowed:
-                close = difflib.get_close_matches(str(name), list(allowed), n=1, cutoff=DID_YOU_MEAN_CUTOFF)
-                hint = f"did you mean {close[0]!r}? " if close else ""
-                raise self.fail(
-                    f"{key}.{name}" if key else str(name),
-                    f"unknown key; {hint}allowed keys are {', '.join(sorted(allowed))}",
-                )
-        return value
-
-    def number(self, value: Any, key: str, positive: bool = False) -> float:
-        """A finite number (positive, when asked)."""
-        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-            raise self.fail(key, f"expected a number, got {value!r}")
-        if positive and value <= 0:
-            raise self.fail(key, f"must be positive, got {value}")
-        return float(value)
-
-    def vector(self, value: Any, key: str, length: int, meaning: str) -> list[float]:
-        """A list of ``length`` numbers."""
-        if not isinstance(value, list) or len(value) != length:
-            raise self.fail(key, f"expected [{meaning}], got {value!r}")
-        return [self.number(v, key) for v in value]
-
-    def whole(self, value: Any, key: str, minimum: int | None = None) -> int:
-        """A whole number (at least ``minimum``, when given)."""
-        if isinstance(value, bool) or not isinstance(value, int) or (minimum is not None and value < minimum):
-            at_least = f" >= {minimum}" if minimum is not None else ""
-            raise self.fail(key, f"expected a whole number{at_least}, got {value!r}")
-        return value
-
-    def boolean(self, value: Any, key: str) -> bool:
-        """true or false."""
-        if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
-        return value
-
-    def string(self, value: Any, key: str) -> str:
-        """A non-empty string."""
-        if not isinstance(value, str) or not value:
-            raise self.fail(key, f"expected a non-empty string, got {value!r}")
-        return value
-
-    def file(self, value: Any, key: str) -> Path:
-        """An existing file, relative to the document's folder, or a ``builtin:`` asset."""
-        if not isinstance(value, str) or not value:
-            raise self.fail(key, f"expected a file path, got {value!r}")
-        if value.startswith(BUILTIN_PREFIX):  # a file robot_nav ships: builtin:scenes/office.xml
-            try:
-                return builtin_path(value)
-            except SceneError as exc:
-                raise self.fail(key, str(exc)) from None
-        path = (self.folder / value).resolve()
-        if not path.is_file():
-            raise self.fail(key, f"file {path} not found (relative paths are relative to the scenario file)")
-        return path
-
-    def typed(self, value: Any, hint: Any, key: str) -> Any:
-        """``value`` read as a field of type ``hint`` (a number, a whole number, a flag, a
-        string, an enum, a path, a list or tuple of those, or any of them or None); a value
-        of a type this cannot check is passed on for the field's own check."""
-        origin, args = typing.get_origin(hint), typing.get_args(hint)
-        if origin in (typing.Union, types.UnionType) and type(None) in args:
-            others = [arg for arg in args if arg is not type(None)]
-            return None if value is None else self.typed(value, others[0] if len(others) == 1 else Any, key)
-        if hint is bool:
-            return self.boolean(value, key)
-        if hint is int:
-            return self.whole(value, key)
-        if hint is float:
-            return self.number(value, key)
-        if hint is str:
-            return self.string(value, key)
-        if hint is Path:
-            return self.file(value, key)
-        if isinstance(hint, type) and issubclass(hint, Enum):
-            try:
-                return hint(value)
-            except ValueError:
-                choices = ", ".join(str(member.value) for member in hint)
-                raise self.fail(key, f"expected one of {choices}, got {value!r}") from None
-        if origin in (tuple, list):
-            if not isinstance(value, list):
-                raise self.fail(key, f"expected a list, got {value!r}")
-            item = args[0] if args else Any
-            items = [self.typed(v, item, key) for v in value]
-            return tuple(items) if origin is tuple else items
-        return value
-
-    def build(self, cls: type, prefix: str, **values: Any) -> Any:
-        """``cls(**values)``, a ParameterError from its checks turned into the error of
-        its key (``prefix`` and the error's key, or ``prefix`` alone)."""
-        try:
-            return cls(**values)
-        except ParameterError as exc:
-            key = exc.key if exc.key and "." in exc.key else ".".join(filter(None, (prefix, exc.key)))
-            raise self.fail(key or prefix or cls.__name__, str(exc)) from None
-
-    def params(
-        self,
-        doc: Mapping[str, Any],
-        section: str,
-        params_type: type,
-        skip: set[str] = frozenset(),
-        extra_keys: Mapping[str, str] | None = None,
-    ) -> Any:
-        """A params dataclass from a section's keys (its ``KEYS`` mapping, or its field
-        names, plus ``extra_keys``), each value read as its field's type, the
-        dataclass's defaults elsewhere; keys in ``skip`` belong to the section but not to
-        the params."""
-        keys = {**params_keys(params_type), **(extra_keys or {})}
-        hints = typing.get_type_hints(params_type)
-        self.mapping(dict(doc), section, [*keys, *skip])
-        values = {
-            keys[key]: self.typed(value, hints[keys[key]], f"{section}.{key}")
-            for key, value in doc.items()
-            if key not in skip
-        }
-        return self.build(params_type, section, **values)
+def _keys_within(section: str) -> set[str]:
+    """The keys under ``section`` that fields of the top-level settings declare."""
+    prefix = f"{section}."
+    return {
+        (spec.yaml or name)[len(prefix) :]
+        for cls in _SETTINGS
+        for name, spec in declarations(cls)
+        if (spec.yaml or name).startswith(prefix)
+    }
 
 
-def _entry_for(reader: DocumentReader, key: str, find: Any, name: Any) -> Any:
+def _declared_values(reader: DocumentReader, doc: Mapping[str, Any], cls: type) -> dict[str, Any]:
+    """The fields of ``cls`` whose (dotted) keys ``doc`` sets, each read as its type."""
+    values = {}
+    for name, spec in declarations(cls):
+        key = spec.yaml or name
+        *path, last = key.split(".")
+        holder: Any = doc
+        for part in path:
+            holder = holder.get(part) if isinstance(holder, dict) else None
+        if isinstance(holder, dict) and last in holder:
+            values[name] = reader.typed(holder[last], hints(cls)[name], key, spec)
+    return values
+
+
+def _entry_for(reader: DocumentReader, key: str, find: Callable[[str], Any], name: Any) -> Any:
     """The plugin entry ``find(name)``, its errors as the error of ``key``."""
     if not isinstance(name, str) or not name:
         raise reader.fail(key, f"expected a name, got {name!r}")
@@ -265,57 +153,38 @@ def _entry_for(reader: DocumentReader, key: str, find: Any, name: Any) -> Any:
         raise reader.fail(key, str(exc)) from None
 
 
-def _planner(reader: DocumentReader, raw: Any) -> dict[str, Any]:
-    """The EpisodeSettings fields the ``planner`` section sets."""
-    if raw is not None and not isinstance(raw, dict):
-        raise reader.fail("planner", f"expected a mapping, got {raw!r}")
-    doc = dict(raw or {})
-    method = doc.get("method", DEFAULT_PLANNER)
+def _planner(reader: DocumentReader, doc: Mapping[str, Any]) -> PlannerConfig:
+    """``planner``: a method (a plugin's name) and its params type's keys."""
+    section = reader.section(doc, "planner")
+    method = section.get("method", DEFAULT_PLANNER)
     entry = _entry_for(reader, "planner.method", planner_entry, method)
-    values: dict[str, Any] = {
-        "planner": PlannerConfig(method, reader.params(doc, "planner", entry.params_type, _PLANNER_KEYS))
-    }
-    if "smooth" in doc:
-        values["smooth"] = reader.boolean(doc["smooth"], "planner.smooth")
-    if "shortcut_max_cost" in doc:
-        cost = doc["shortcut_max_cost"]
-        values["shortcut_max_cost"] = (
-            None if cost is None else reader.whole(cost, "planner.shortcut_max_cost")
-        )
-    return values
+    skip = {"method", *_keys_within("planner")}
+    return PlannerConfig(method, reader.params(section, "planner", entry.params_type, skip))
 
 
-def _controller(reader: DocumentReader, raw: Any) -> dict[str, Any]:
-    """The EpisodeSettings fields the ``controller`` section sets."""
-    if raw is not None and not isinstance(raw, dict):
-        raise reader.fail("controller", f"expected a mapping, got {raw!r}")
-    doc = dict(raw or {})
-    kind = doc.get("type", ControllerConfig().type)
+def _controller(reader: DocumentReader, doc: Mapping[str, Any]) -> ControllerConfig:
+    """``controller``: a type (a plugin's name) and its params type's keys."""
+    section = reader.section(doc, "controller")
+    kind = section.get("type", ControllerConfig().type)
     entry = _entry_for(reader, "controller.type", controller_entry, kind)
-    params = reader.params(doc, "controller", entry.params_type, {"type", "goal_tolerance"})
-    values: dict[str, Any] = {"controller": ControllerConfig(kind, params)}
-    if "goal_tolerance" in doc:
-        values["goal_tolerance_m"] = reader.number(doc["goal_tolerance"], "controller.goal_tolerance")
-    return values
+    skip = {"type", *_keys_within("controller")}
+    return ControllerConfig(kind, reader.params(section, "controller", entry.params_type, skip))
 
 
 def _costmap(reader: DocumentReader, raw: Any) -> CostmapSettings:
-    keys = [*CostmapSettings.KEYS, *ObstacleLayerParams.KEYS, *PeopleLayerParams.KEYS]
-    doc = reader.mapping(raw, "costmap", keys)
-    layer = {key: value for key, value in doc.items() if key in ObstacleLayerParams.KEYS}
-    people = {key: value for key, value in doc.items() if key in PeopleLayerParams.KEYS}
-    values: dict[str, Any] = {
-        CostmapSettings.KEYS[key]: reader.number(value, f"costmap.{key}")
-        for key, value in doc.items()
-        if key in CostmapSettings.KEYS
-    }
-    values["obstacle_layer"] = reader.params(layer, "costmap", ObstacleLayerParams)
-    values["people_layer"] = reader.params(people, "costmap", PeopleLayerParams)
-    return reader.build(CostmapSettings, "", **values)
+    """``costmap``: the inflation, obstacle layer and people layer keys, side by side."""
+    layers = (CostmapSettings, ObstacleLayerParams, PeopleLayerParams)
+    doc = reader.mapping(raw, "costmap", [key for cls in layers for key in yaml_keys(cls)])
+    inflation, obstacle, people = (
+        reader.params({k: v for k, v in doc.items() if k in yaml_keys(cls)}, "costmap", cls) for cls in layers
+    )
+    values = {"obstacle_layer": obstacle, "people_layer": people}
+    values |= {name: getattr(inflation, name) for name in yaml_keys(CostmapSettings).values()}
+    return reader.build(CostmapSettings, "costmap", **values)
 
 
 def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
-    doc = reader.mapping(raw, "smoother", [*SmootherParams.KEYS, "enabled"])
+    doc = reader.mapping(raw, "smoother", [*yaml_keys(SmootherParams), "enabled"])
     if "enabled" in doc and not reader.boolean(doc["enabled"], "smoother.enabled"):
         return None
     return reader.params(doc, "smoother", SmootherParams, {"enabled"})
@@ -323,29 +192,16 @@ def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
 
 def _lidar(reader: DocumentReader, raw: Any) -> LidarParams:
     sensors = reader.mapping(raw, "sensors", {"lidar"})
-    doc = reader.mapping(sensors.get("lidar"), "sensors.lidar", LidarParams.KEYS)
-    return reader.params(doc, "sensors.lidar", LidarParams)
-
-
-def _navigation(reader: DocumentReader, raw: Any) -> NavigationParams:
-    doc = reader.mapping(raw, "navigation", [*NavigationParams.KEYS, "mode"])
-    return reader.params(doc, "navigation", NavigationParams, extra_keys={"mode": "mode"})
+    return reader.params(reader.mapping(sensors.get("lidar"), "sensors.lidar", yaml_keys(LidarParams)), "sensors.lidar", LidarParams)
 
 
 def _unmapped(reader: DocumentReader, raw: Any) -> UnmappedSettings | None:
     if raw is None:
         return None
-    doc = reader.mapping(raw, "unmapped", {"count", "size", "seed"})
+    doc = reader.mapping(raw, "unmapped", yaml_keys(UnmappedSettings))
     if "count" not in doc:
         raise reader.fail("unmapped.count", "missing; say how many boxes to scatter")
-    values: dict[str, Any] = {"count": reader.whole(doc["count"], "unmapped.count")}
-    if "size" in doc:
-        values["size_m"] = tuple(
-            reader.vector(doc["size"], "unmapped.size", 2, "smallest, largest side in metres")
-        )
-    if "seed" in doc:
-        values["seed"] = reader.whole(doc["seed"], "unmapped.seed")
-    return reader.build(UnmappedSettings, "", **values)
+    return reader.params(doc, "unmapped", UnmappedSettings)
 
 
 def _robot(reader: DocumentReader, raw: Any) -> RobotSpec:
@@ -354,20 +210,7 @@ def _robot(reader: DocumentReader, raw: Any) -> RobotSpec:
         return RobotSpec()
     if isinstance(raw, str):
         return RobotSpec(file=reader.file(raw, "robot"))
-    doc = reader.mapping(raw, "robot", _ROBOT_KEYS)
-    names = {}
-    for key in RobotSpec.NAME_KEYS:
-        if key in doc:
-            if not isinstance(doc[key], str) or not doc[key]:
-                raise reader.fail(f"robot.{key}", f"expected a name in the robot file, got {doc[key]!r}")
-            names[key] = doc[key]
-    return RobotSpec(
-        file=reader.file(doc["file"], "robot.file") if "file" in doc else None,
-        motor_kv=reader.number(doc["motor_kv"], "robot.motor_kv", positive=True)
-        if "motor_kv" in doc
-        else None,
-        **names,
-    )
+    return reader.params(reader.mapping(raw, "robot", yaml_keys(RobotSpec)), "robot", RobotSpec)
 
 
 def read_settings(
@@ -378,40 +221,35 @@ def read_settings(
     key."""
     if scene is None and "scene" not in doc:
         raise reader.fail("scene", "missing; it is required")
-    grid_doc = reader.mapping(doc.get("grid"), "grid", GridSettings.KEYS)
-    limits = reader.mapping(doc.get("limits"), "limits", _LIMIT_KEYS)
-    world_values: dict[str, Any] = {
+    reader.mapping(doc.get("limits"), "limits", _keys_within("limits"))
+    world = {
         "scene": reader.file(doc["scene"], "scene") if scene is None else scene,
         "robot": _robot(reader, doc.get("robot")),
-        "grid": reader.params(grid_doc, "grid", GridSettings),
+        "grid": reader.params(reader.mapping(doc.get("grid"), "grid", yaml_keys(GridSettings)), "grid", GridSettings),
         "costmap": _costmap(reader, doc.get("costmap")),
         "lidar": _lidar(reader, doc.get("sensors")),
         "unmapped": _unmapped(reader, doc.get("unmapped")),
         "people": people_from_dict(doc["people"], reader.fail) if doc.get("people") is not None else None,
+        **_declared_values(reader, doc, WorldSettings),
     }
-    if "control_rate" in limits:
-        world_values["control_rate_hz"] = reader.number(limits["control_rate"], "limits.control_rate")
-    episode_values: dict[str, Any] = {
-        **_planner(reader, doc.get("planner")),
-        **_controller(reader, doc.get("controller")),
+    episode = {
+        "planner": _planner(reader, doc),
+        "controller": _controller(reader, doc),
         "smoother": _smoother(reader, doc.get("smoother")),
-        "navigation": _navigation(reader, doc.get("navigation")),
+        "navigation": reader.params(
+            reader.mapping(doc.get("navigation"), "navigation", yaml_keys(NavigationParams)),
+            "navigation",
+            NavigationParams,
+        ),
+        **_declared_values(reader, doc, EpisodeSettings),
     }
-    if "time" in limits:
-        episode_values["time_limit_s"] = reader.number(limits["time"], "limits.time")
-    if "stop_on_collision" in doc:
-        episode_values["stop_on_collision"] = reader.boolean(doc["stop_on_collision"], "stop_on_collision")
-    return reader.build(WorldSettings, "", **world_values), reader.build(
-        EpisodeSettings, "", **episode_values
-    )
+    return reader.build(WorldSettings, "", **world), reader.build(EpisodeSettings, "", **episode)
 
 
-def read_name(reader: DocumentReader, doc: dict[str, Any], source: Path | None, fallback: str) -> str:
-    """The document's ``name``, else the file name without suffix, else ``fallback``."""
-    name = doc.get("name", source.stem if source is not None else fallback)
-    if not isinstance(name, str) or not name:
-        raise reader.fail("name", f"expected a non-empty string, got {name!r}")
-    return name
+def read_name(reader: DocumentReader, doc: dict[str, Any], source: Path | None, fallback: str) -> Any:
+    """The document's ``name``, else the file name without suffix, else ``fallback`` (the
+    settings it names check it)."""
+    return doc.get("name", source.stem if source is not None else fallback)
 
 
 def scenario_from_dict(doc: Any, source: Path | None = None, overrides: Sequence[str] = ()) -> Scenario:
@@ -426,27 +264,23 @@ def scenario_from_dict(doc: Any, source: Path | None = None, overrides: Sequence
     for required in ("scene", "start", "goal"):
         if required not in doc:
             raise reader.fail(required, "missing; it is required")
-    name = read_name(reader, doc, source, "scenario")
     start = reader.vector(doc["start"], "start", 3, "x, y, yaw in metres and radians")
-    goal = reader.vector(doc["goal"], "goal", 2, "x, y in metres")
+    task = _declared_values(reader, {k: v for k, v in doc.items() if k != "start"}, Scenario)
     world, episode = read_settings(reader, doc)
     crowd_seed = _crowd_seed(reader, doc.get("crowd_seed"))
     if crowd_seed is not None and (world.people is None or world.people.crowd is None):
         raise reader.fail("crowd_seed", "the scenario has no crowd (people.crowd) to seed; remove the key")
-    expect = doc.get("expect", Outcome.REACHED.value)
-    if expect not in EXPECTABLE:
-        raise reader.fail("expect", f"expected one of {', '.join(EXPECTABLE)}, got {expect!r}")
-    return Scenario(
-        name=name,
-        source=source,
-        world=world,
-        start=Pose2D(*start),
-        goal_xy_m=(goal[0], goal[1]),
-        episode=episode,
-        expect=Outcome(expect),
-        overrides=tuple(overrides),
-        crowd_seed=crowd_seed,
-    )
+    values = {
+        "name": read_name(reader, doc, source, "scenario"),
+        **task,
+        "source": source,
+        "world": world,
+        "start": Pose2D(*start),
+        "episode": episode,
+        "overrides": tuple(overrides),
+        "crowd_seed": crowd_seed,
+    }
+    return reader.build(Scenario, "", **values)
 
 
 def _crowd_seed(reader: DocumentReader, raw: Any) -> int | tuple[int, ...] | None:

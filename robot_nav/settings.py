@@ -18,10 +18,11 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from robot_nav.control.registry import ControllerConfig, top_speed
-from robot_nav.costmap import InflationParams
+from robot_nav.costmap.inflation import InflationParams
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.outcomes import EXPECTABLE, Outcome
@@ -35,41 +36,21 @@ DEFAULT_SHORTCUT_MAX_COST = 100
 """Default of ``planner.shortcut_max_cost``."""
 
 
-def _finite(value: object) -> bool:
-    return not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
-
-
-def _require(condition: bool, key: str, problem: str) -> None:
-    if not condition:
-        raise ParameterError(problem, key=key)
-
-
 @dataclass(frozen=True)
 class GridSettings:
     """Rasterisation resolution (m per cell), the safety margin added to the footprint
     radius, and the free border around the scene (m)."""
 
-    resolution_m: float = 0.05
-    margin_m: float = 0.1
-    border_m: float = 0.5
+    SECTION: ClassVar[str] = "grid"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "resolution": "resolution_m",
-        "margin": "margin_m",
-        "border": "border_m",
-    }
+    resolution_m: float = param(0.05, yaml="resolution", unit="m", gt=0, doc="grid cell side")
+    margin_m: float = param(
+        0.1, yaml="margin", unit="m", min=0, doc="added to the robot's footprint radius when inflating"
+    )
+    border_m: float = param(0.5, yaml="border", unit="m", min=0, doc="free border around the scene")
 
     def __post_init__(self) -> None:
-        _require(
-            _finite(self.resolution_m) and self.resolution_m > 0,
-            "grid.resolution",
-            f"grid resolution must be a positive number of metres, got {self.resolution_m!r}",
-        )
-        for key in ("margin", "border"):
-            value = getattr(self, self.KEYS[key])
-            _require(
-                _finite(value) and value >= 0, f"grid.{key}", f"grid {key} must be >= 0 metres, got {value!r}"
-            )
+        check(self)
 
 
 @dataclass(frozen=True)
@@ -79,23 +60,20 @@ class UnmappedSettings:
     generator seeded with ``seed``. A box lower than the lidar's plane (0.175 m on the
     bundled robot) is invisible to it: keep the smallest size above that."""
 
-    count: int
-    size_m: tuple[float, float] = (0.3, 0.6)
-    seed: int = 0
+    SECTION: ClassVar[str] = "unmapped"
+
+    count: int = param(min=0, doc="boxes to scatter (required)")
+    size_m: tuple[float, float] = param(
+        (0.3, 0.6), yaml="size", unit="m", gt=0, meaning="smallest, largest side in metres",
+        doc="range of the boxes' sides and height",
+    )  # fmt: skip
+    seed: int = param(0, min=0, doc="seed of the boxes' placement")
 
     def __post_init__(self) -> None:
-        for key, value in (("count", self.count), ("seed", self.seed)):
-            _require(
-                isinstance(value, int) and not isinstance(value, bool) and value >= 0,
-                f"unmapped.{key}",
-                f"unmapped {key} must be a whole number >= 0, got {value!r}",
-            )
+        check(self)
         low, high = self.size_m
-        _require(
-            _finite(low) and _finite(high) and 0 < low <= high,
-            "unmapped.size",
-            f"expected 0 < smallest <= largest, got [{low}, {high}]",
-        )
+        if low > high:
+            raise field_error(type(self), "size_m", f"expected 0 < smallest <= largest, got [{low}, {high}]")
 
 
 @dataclass(frozen=True)
@@ -105,34 +83,33 @@ class CostmapSettings:
     the robot), the live costmap's obstacle layer, and the people layer (in a world with
     people)."""
 
-    inflation_radius_m: float | None = None
-    cost_scaling_factor: float | None = None
+    SECTION: ClassVar[str] = "costmap"
+
+    inflation_radius_m: float | None = param(
+        None, yaml="inflation_radius", unit="m", min=0,
+        doc="how far cost spreads from an obstacle (default 0.6; at least the robot's inscribed radius)",
+    )  # fmt: skip
+    cost_scaling_factor: float | None = param(
+        None, min=0, unit="1/m", doc="how fast the cost decays beyond the inscribed radius (default 5.0)"
+    )
     obstacle_layer: ObstacleLayerParams = field(default_factory=ObstacleLayerParams)
     people_layer: PeopleLayerParams = field(default_factory=PeopleLayerParams)
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "inflation_radius": "inflation_radius_m",
-        "cost_scaling_factor": "cost_scaling_factor",
-    }
-
     def __post_init__(self) -> None:
-        for key, name in self.KEYS.items():
-            value = getattr(self, name)
-            _require(
-                value is None or (_finite(value) and value >= 0),
-                f"costmap.{key}",
-                f"costmap {key} must be >= 0, got {value!r}",
-            )
-        try:
-            self.params(inscribed_radius_m=0.0)
-        except ParameterError as exc:
-            raise ParameterError(str(exc), key="costmap") from None
+        check(self)
 
     def params(self, inscribed_radius_m: float) -> InflationParams:
         """The inflation parameters for a robot of this inscribed radius. Raises
-        ParameterError for an inflation radius below it."""
-        given = {name: getattr(self, name) for name in self.KEYS.values() if getattr(self, name) is not None}
-        return InflationParams(inscribed_radius_m=inscribed_radius_m, **given)
+        ParameterError (of ``inflation_radius_m``) for an inflation radius below it."""
+        given = {
+            name: getattr(self, name)
+            for name in ("inflation_radius_m", "cost_scaling_factor")
+            if getattr(self, name) is not None
+        }
+        try:
+            return InflationParams(inscribed_radius_m=inscribed_radius_m, **given)
+        except ParameterError as exc:
+            raise field_error(type(self), "inflation_radius_m", exc.problem) from None
 
 
 @dataclass(frozen=True)
@@ -141,11 +118,15 @@ class WorldSettings:
     grid, the costmap, the control rate (the proximity guard's tick), the lidar, the
     unmapped boxes and the people. Paths are absolute."""
 
+    SECTION: ClassVar[str] = ""
+
     scene: Path
     robot: RobotSpec = field(default_factory=RobotSpec)
     grid: GridSettings = field(default_factory=GridSettings)
     costmap: CostmapSettings = field(default_factory=CostmapSettings)
-    control_rate_hz: float = 20.0
+    control_rate_hz: float = param(
+        20.0, yaml="limits.control_rate", unit="Hz", gt=0, doc="control ticks per sim second"
+    )
     lidar: LidarParams = field(default_factory=LidarParams)
     unmapped: UnmappedSettings | None = None
     people: PeopleParams | None = None
@@ -153,11 +134,7 @@ class WorldSettings:
     episode from the scenario's crowd seed)."""
 
     def __post_init__(self) -> None:
-        _require(
-            _finite(self.control_rate_hz) and self.control_rate_hz > 0,
-            "limits.control_rate",
-            f"the control rate must be a positive number of Hz, got {self.control_rate_hz!r}",
-        )
+        check(self)
 
 
 @dataclass(frozen=True)
@@ -170,41 +147,25 @@ class EpisodeSettings:
     corners (None: off).
     """
 
+    SECTION: ClassVar[str] = ""
+
     planner: PlannerConfig = field(default_factory=PlannerConfig)
-    smooth: bool = True
-    shortcut_max_cost: int | None = DEFAULT_SHORTCUT_MAX_COST
+    smooth: bool = param(True, yaml="planner.smooth", doc="run the node optimisation (shortcuts)")
+    shortcut_max_cost: int | None = param(
+        DEFAULT_SHORTCUT_MAX_COST, yaml="planner.shortcut_max_cost", min=0, max=252,
+        doc="the dearest cell a shortcut may cross (null: only lethal and inflated cells stop it)",
+    )  # fmt: skip
     smoother: SmootherParams | None = field(default_factory=SmootherParams)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
-    goal_tolerance_m: float = 0.15
-    time_limit_s: float = 120.0
-    stop_on_collision: bool = True
+    goal_tolerance_m: float = param(
+        0.15, yaml="controller.goal_tolerance", unit="m", gt=0, doc="distance at which the goal is reached"
+    )
+    time_limit_s: float = param(120.0, yaml="limits.time", unit="s", gt=0, doc="sim time before a timeout")
+    stop_on_collision: bool = param(True, doc="end the episode at the first collision")
     navigation: NavigationParams = field(default_factory=NavigationParams)
 
     def __post_init__(self) -> None:
-        _require(
-            isinstance(self.smooth, bool), "planner.smooth", f"expected true or false, got {self.smooth!r}"
-        )
-        cost = self.shortcut_max_cost
-        _require(
-            cost is None or (isinstance(cost, int) and not isinstance(cost, bool) and 0 <= cost <= 252),
-            "planner.shortcut_max_cost",
-            f"expected a cost from 0 to 252 (or null for no limit), got {cost!r}",
-        )
-        _require(
-            _finite(self.goal_tolerance_m) and self.goal_tolerance_m > 0,
-            "controller.goal_tolerance",
-            f"the goal tolerance must be a positive number of metres, got {self.goal_tolerance_m!r}",
-        )
-        _require(
-            _finite(self.time_limit_s) and self.time_limit_s > 0,
-            "limits.time",
-            f"the time limit must be a positive number of seconds, got {self.time_limit_s!r}",
-        )
-        _require(
-            isinstance(self.stop_on_collision, bool),
-            "stop_on_collision",
-            f"expected true or false, got {self.stop_on_collision!r}",
-        )
+        check(self)
 
 
 @dataclass(frozen=True)
@@ -213,13 +174,15 @@ class Scenario:
     outcome it expects, the ``--set`` overrides it was read with (KEY=VALUE), and the
     crowd's seed for the task."""
 
-    name: str
+    SECTION: ClassVar[str] = ""
+
+    name: str = param(doc="the scenario's name (default: the file name without suffix)")
     source: Path | None
     world: WorldSettings
-    start: Pose2D
-    goal_xy_m: tuple[float, float]
+    start: Pose2D = param(unit="m, rad", meaning="x, y, yaw in metres and radians", doc="the robot's start pose")
+    goal_xy_m: tuple[float, float] = param(yaml="goal", unit="m", meaning="x, y in metres", doc="the goal")
     episode: EpisodeSettings = field(default_factory=EpisodeSettings)
-    expect: Outcome = Outcome.REACHED
+    expect: Outcome = param(Outcome.REACHED, choices=EXPECTABLE, doc="the outcome the scenario expects")
     overrides: tuple[str, ...] = ()
     crowd_seed: int | tuple[int, ...] | None = None
     """The crowd's seed for this task (None: ``people.crowd.seed``); a sweep gives each
@@ -227,21 +190,21 @@ class Scenario:
     spawn key."""
 
     def __post_init__(self) -> None:
-        _require(
-            isinstance(self.name, str) and bool(self.name), "name", f"expected a name, got {self.name!r}"
-        )
+        if not isinstance(self.name, str) or not self.name:
+            raise field_error(type(self), "name", f"expected a non-empty string, got {self.name!r}")
         start = (self.start.x_m, self.start.y_m, self.start.yaw_rad)
-        _require(all(map(_finite, start)), "start", f"expected finite x, y, yaw, got {list(start)}")
-        _require(
-            len(self.goal_xy_m) == 2 and all(map(_finite, self.goal_xy_m)),
-            "goal",
-            f"expected finite x, y, got {list(self.goal_xy_m)}",
-        )
-        _require(
-            self.expect in EXPECTABLE,
-            "expect",
-            f"expected one of {', '.join(EXPECTABLE)}, got {self.expect!r}",
-        )
+        if not all(map(_finite, start)):
+            raise field_error(type(self), "start", f"expected finite x, y, yaw, got {list(start)}")
+        if len(self.goal_xy_m) != 2 or not all(map(_finite, self.goal_xy_m)):
+            raise field_error(type(self), "goal_xy_m", f"expected finite x, y, got {list(self.goal_xy_m)}")
+        if self.expect not in EXPECTABLE:
+            raise field_error(
+                type(self), "expect", f"expected one of {', '.join(EXPECTABLE)}, got {self.expect!r}"
+            )
+
+
+def _finite(value: object) -> bool:
+    return not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
 
 
 def _json_ready(value: Any) -> Any:

@@ -17,7 +17,8 @@ import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.control.base import VelocityCommand
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D, wrap_angle
 
 PROJECTION_WINDOW_SEGMENTS = 8
@@ -43,64 +44,29 @@ class PurePursuitParams:
     ``min_corner_lookahead_m``), so the robot drives to the corner instead of cutting it.
     """
 
-    lookahead_m: float = 0.5
-    lookahead_time_s: float | None = None
-    min_lookahead_m: float = 0.3
-    max_lookahead_m: float = 0.9
-    max_speed_mps: float = 0.5
-    max_angular_speed_radps: float = 1.5
-    max_linear_accel_mps2: float = 0.8
-    max_angular_accel_radps2: float = 4.0
-    min_turn_radius_m: float = 0.8
-    approach_distance_m: float = 0.6
-    min_approach_speed_mps: float = 0.05
-    rotate_threshold_rad: float = 0.9
-    rotate_gain: float = 2.0
-    corner_angle_rad: float = 0.35
-    min_corner_lookahead_m: float = 0.12
+    lookahead_m: float = param(0.5, yaml="lookahead", unit="m", gt=0)
+    lookahead_time_s: float | None = param(None, yaml="lookahead_time", unit="s", gt=0)
+    min_lookahead_m: float = param(0.3, yaml="min_lookahead", unit="m", gt=0)
+    max_lookahead_m: float = param(0.9, yaml="max_lookahead", unit="m", gt=0)
+    max_speed_mps: float = param(0.5, yaml="max_speed", unit="m/s", gt=0)
+    max_angular_speed_radps: float = param(1.5, yaml="max_angular_speed", unit="rad/s", gt=0)
+    max_linear_accel_mps2: float = param(0.8, yaml="max_linear_accel", unit="m/s^2", gt=0)
+    max_angular_accel_radps2: float = param(4.0, yaml="max_angular_accel", unit="rad/s^2", gt=0)
+    min_turn_radius_m: float = param(0.8, yaml="min_turn_radius", unit="m")
+    approach_distance_m: float = param(0.6, yaml="approach_distance", unit="m", gt=0)
+    min_approach_speed_mps: float = param(0.05, yaml="min_approach_speed", unit="m/s")
+    rotate_threshold_rad: float = param(0.9, yaml="rotate_threshold", unit="rad")
+    rotate_gain: float = param(2.0, gt=0)
+    corner_angle_rad: float = param(0.35, yaml="corner_angle", unit="rad")
+    min_corner_lookahead_m: float = param(0.12, yaml="min_corner_lookahead", unit="m", gt=0)
 
     TOP_SPEED_KEY: ClassVar[str] = "max_speed"
     """The scenario key of the fastest forward speed this controller commands."""
-    KEYS: ClassVar[dict[str, str]] = {
-        "lookahead": "lookahead_m",
-        "lookahead_time": "lookahead_time_s",
-        "min_lookahead": "min_lookahead_m",
-        "max_lookahead": "max_lookahead_m",
-        "max_speed": "max_speed_mps",
-        "max_angular_speed": "max_angular_speed_radps",
-        "max_linear_accel": "max_linear_accel_mps2",
-        "max_angular_accel": "max_angular_accel_radps2",
-        "min_turn_radius": "min_turn_radius_m",
-        "approach_distance": "approach_distance_m",
-        "rotate_threshold": "rotate_threshold_rad",
-        "corner_angle": "corner_angle_rad",
-        "min_approach_speed": "min_approach_speed_mps",
-        "rotate_gain": "rotate_gain",
-        "min_corner_lookahead": "min_corner_lookahead_m",
-    }
-    """Scenario key -> field."""
 
     def __post_init__(self) -> None:
-        positive = (
-            "lookahead_m",
-            "min_lookahead_m",
-            "max_lookahead_m",
-            "max_speed_mps",
-            "min_corner_lookahead_m",
-            "max_angular_speed_radps",
-            "max_linear_accel_mps2",
-            "max_angular_accel_radps2",
-            "approach_distance_m",
-            "rotate_gain",
-        )
-        for name in positive:
-            value = getattr(self, name)
-            if not (value > 0.0 and math.isfinite(value)):
-                raise ParameterError(f"controller {name} must be a positive number, got {value}")
+        check(self)
         if self.min_lookahead_m > self.max_lookahead_m:
-            raise ParameterError("controller min_lookahead_m must not exceed max_lookahead_m")
-        if self.lookahead_time_s is not None and not self.lookahead_time_s > 0.0:
-            raise ParameterError(f"controller lookahead_time_s must be positive, got {self.lookahead_time_s}")
+            raise field_error(type(self), "min_lookahead_m", "must not exceed max_lookahead_m")
 
 
 def project_onto_path(

@@ -38,9 +38,9 @@ from robot_nav.control.pure_pursuit import (
     turn_angles,
 )
 from robot_nav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
-from robot_nav.validation import require_non_negative
 
 COLLISION_AHEAD = "collision ahead"
 """The stop reason when the projected motion meets a lethal or inscribed cell."""
@@ -61,83 +61,69 @@ radius, 0.19 m: how far a point on its rim moves per radian)."""
 class RegulatedPurePursuitParams:
     """Parameters, with Nav2's names (and units in the field names).
 
-    Defaults suit the bundled robot (footprint radius 0.19 m) at 0.5 m/s. ``KEYS`` maps each scenario key
-    (Nav2's parameter name) to its field.
+    Defaults suit the bundled robot (footprint radius 0.19 m) at 0.5 m/s. Each field
+    declares its scenario key (Nav2's parameter name) and bound.
     """
 
-    desired_linear_vel_mps: float = 0.5
-    lookahead_dist_m: float = 0.6
-    min_lookahead_dist_m: float = 0.3
-    max_lookahead_dist_m: float = 0.9
-    lookahead_time_s: float = 1.5
-    use_velocity_scaled_lookahead_dist: bool = False
-    rotate_to_heading_angular_vel_radps: float = 1.8
-    rotate_to_heading_min_angle_rad: float = 0.785
-    rotate_to_heading_done_angle_rad: float = 0.1
-    rotate_to_heading_gain_per_s: float = 3.0
-    use_rotate_to_heading: bool = True
-    max_angular_vel_radps: float = 1.8
-    max_angular_accel_radps2: float = 3.2
-    max_linear_accel_mps2: float = 1.0
-    max_linear_decel_mps2: float = 1.5
-    use_regulated_linear_velocity_scaling: bool = True
-    regulated_linear_scaling_min_radius_m: float = 0.9
-    regulated_linear_scaling_min_speed_mps: float = 0.25
-    use_cost_regulated_linear_velocity_scaling: bool = True
-    cost_scaling_dist_m: float = 0.6
-    cost_scaling_gain: float = 1.0
-    approach_velocity_scaling_dist_m: float = 0.6
-    min_approach_linear_velocity_mps: float = 0.05
-    sharp_corner_angle_rad: float = 0.6
-    use_collision_detection: bool = True
-    max_allowed_time_to_collision_up_to_carrot_s: float = 1.0
-    min_collision_check_dist_m: float = 0.6
-    max_robot_pose_search_dist_m: float = 2.0
+    desired_linear_vel_mps: float = param(0.5, yaml="desired_linear_vel", unit="m/s", gt=0)
+    lookahead_dist_m: float = param(0.6, yaml="lookahead_dist", unit="m", gt=0)
+    min_lookahead_dist_m: float = param(0.3, yaml="min_lookahead_dist", unit="m", gt=0)
+    max_lookahead_dist_m: float = param(0.9, yaml="max_lookahead_dist", unit="m", min=0)
+    lookahead_time_s: float = param(1.5, yaml="lookahead_time", unit="s", min=0)
+    use_velocity_scaled_lookahead_dist: bool = param(False)
+    rotate_to_heading_angular_vel_radps: float = param(
+        1.8, yaml="rotate_to_heading_angular_vel", unit="rad/s", min=0
+    )
+    rotate_to_heading_min_angle_rad: float = param(
+        0.785, yaml="rotate_to_heading_min_angle", unit="rad", min=0
+    )
+    rotate_to_heading_done_angle_rad: float = param(
+        0.1, yaml="rotate_to_heading_done_angle", unit="rad", min=0
+    )
+    rotate_to_heading_gain_per_s: float = param(3.0, yaml="rotate_to_heading_gain", unit="1/s", min=0)
+    use_rotate_to_heading: bool = param(True)
+    max_angular_vel_radps: float = param(1.8, yaml="max_angular_vel", unit="rad/s", gt=0)
+    max_angular_accel_radps2: float = param(3.2, yaml="max_angular_accel", unit="rad/s^2", min=0)
+    max_linear_accel_mps2: float = param(1.0, yaml="max_linear_accel", unit="m/s^2", min=0)
+    max_linear_decel_mps2: float = param(1.5, yaml="max_linear_decel", unit="m/s^2", min=0)
+    use_regulated_linear_velocity_scaling: bool = param(True)
+    regulated_linear_scaling_min_radius_m: float = param(
+        0.9, yaml="regulated_linear_scaling_min_radius", unit="m", min=0
+    )
+    regulated_linear_scaling_min_speed_mps: float = param(
+        0.25, yaml="regulated_linear_scaling_min_speed", unit="m/s", min=0
+    )
+    use_cost_regulated_linear_velocity_scaling: bool = param(True)
+    cost_scaling_dist_m: float = param(0.6, yaml="cost_scaling_dist", unit="m", min=0)
+    cost_scaling_gain: float = param(1.0, min=0)
+    approach_velocity_scaling_dist_m: float = param(
+        0.6, yaml="approach_velocity_scaling_dist", unit="m", min=0
+    )
+    min_approach_linear_velocity_mps: float = param(
+        0.05, yaml="min_approach_linear_velocity", unit="m/s", min=0
+    )
+    sharp_corner_angle_rad: float = param(0.6, yaml="sharp_corner_angle", unit="rad", min=0)
+    use_collision_detection: bool = param(True)
+    max_allowed_time_to_collision_up_to_carrot_s: float = param(
+        1.0, yaml="max_allowed_time_to_collision_up_to_carrot", unit="s", min=0
+    )
+    min_collision_check_dist_m: float = param(0.6, yaml="min_collision_check_dist", unit="m", min=0)
+    max_robot_pose_search_dist_m: float = param(2.0, yaml="max_robot_pose_search_dist", unit="m", min=0)
 
     TOP_SPEED_KEY: ClassVar[str] = "desired_linear_vel"
     """The scenario key of the fastest forward speed this controller commands."""
-    KEYS: ClassVar[dict[str, str]] = {
-        "desired_linear_vel": "desired_linear_vel_mps",
-        "lookahead_dist": "lookahead_dist_m",
-        "min_lookahead_dist": "min_lookahead_dist_m",
-        "max_lookahead_dist": "max_lookahead_dist_m",
-        "lookahead_time": "lookahead_time_s",
-        "use_velocity_scaled_lookahead_dist": "use_velocity_scaled_lookahead_dist",
-        "rotate_to_heading_angular_vel": "rotate_to_heading_angular_vel_radps",
-        "rotate_to_heading_min_angle": "rotate_to_heading_min_angle_rad",
-        "rotate_to_heading_done_angle": "rotate_to_heading_done_angle_rad",
-        "rotate_to_heading_gain": "rotate_to_heading_gain_per_s",
-        "use_rotate_to_heading": "use_rotate_to_heading",
-        "max_angular_vel": "max_angular_vel_radps",
-        "max_angular_accel": "max_angular_accel_radps2",
-        "max_linear_accel": "max_linear_accel_mps2",
-        "max_linear_decel": "max_linear_decel_mps2",
-        "use_regulated_linear_velocity_scaling": "use_regulated_linear_velocity_scaling",
-        "regulated_linear_scaling_min_radius": "regulated_linear_scaling_min_radius_m",
-        "regulated_linear_scaling_min_speed": "regulated_linear_scaling_min_speed_mps",
-        "use_cost_regulated_linear_velocity_scaling": "use_cost_regulated_linear_velocity_scaling",
-        "cost_scaling_dist": "cost_scaling_dist_m",
-        "cost_scaling_gain": "cost_scaling_gain",
-        "approach_velocity_scaling_dist": "approach_velocity_scaling_dist_m",
-        "min_approach_linear_velocity": "min_approach_linear_velocity_mps",
-        "sharp_corner_angle": "sharp_corner_angle_rad",
-        "use_collision_detection": "use_collision_detection",
-        "max_allowed_time_to_collision_up_to_carrot": "max_allowed_time_to_collision_up_to_carrot_s",
-        "min_collision_check_dist": "min_collision_check_dist_m",
-        "max_robot_pose_search_dist": "max_robot_pose_search_dist_m",
-    }
 
     def __post_init__(self) -> None:
-        numbers = {key: name for key, name in self.KEYS.items() if not isinstance(getattr(self, name), bool)}
-        require_non_negative("controller", self, numbers)
-        for key in ("desired_linear_vel", "lookahead_dist", "min_lookahead_dist", "max_angular_vel"):
-            if getattr(self, self.KEYS[key]) <= 0.0:
-                raise ParameterError(f"controller {key} must be positive")
+        check(self)
         if self.min_lookahead_dist_m > self.max_lookahead_dist_m:
-            raise ParameterError("controller min_lookahead_dist must not exceed max_lookahead_dist")
+            raise field_error(
+                type(self), "min_lookahead_dist_m", "must not exceed max_lookahead_dist_m"
+            )
         if self.rotate_to_heading_done_angle_rad > self.rotate_to_heading_min_angle_rad:
-            raise ParameterError(
-                "controller rotate_to_heading_done_angle must not exceed rotate_to_heading_min_angle"
+            raise field_error(
+                type(self),
+                "rotate_to_heading_done_angle_rad",
+                "must not exceed rotate_to_heading_min_angle_rad",
             )
 
 

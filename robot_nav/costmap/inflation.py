@@ -27,10 +27,10 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.errors import MapFormatError, ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import MapFormatError, ParameterError, field_error
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec
-from robot_nav.validation import require_non_negative
 
 FREE = 0
 """Cost of a cell farther than the inflation radius from every obstacle."""
@@ -69,17 +69,17 @@ class InflationParams:
     radius is smaller than the inscribed radius.
     """
 
-    inscribed_radius_m: float
-    inflation_radius_m: float = 0.6
-    cost_scaling_factor: float = 5.0
+    inscribed_radius_m: float = param(unit="m", min=0, doc="the robot's inscribed radius")
+    inflation_radius_m: float = param(0.6, unit="m", min=0, doc="how far cost spreads from an obstacle")
+    cost_scaling_factor: float = param(5.0, unit="1/m", min=0, doc="how fast the cost decays")
 
     def __post_init__(self) -> None:
-        names = ("inscribed_radius_m", "inflation_radius_m", "cost_scaling_factor")
-        require_non_negative("costmap", self, {name: name for name in names})
+        check(self)
         if self.inflation_radius_m < self.inscribed_radius_m:
-            raise ParameterError(
-                f"costmap inflation_radius_m ({self.inflation_radius_m} m) must be at least "
-                f"inscribed_radius_m ({self.inscribed_radius_m} m)"
+            raise field_error(
+                type(self),
+                "inflation_radius_m",
+                f"{self.inflation_radius_m} m must be at least the inscribed radius ({self.inscribed_radius_m} m)",
             )
 
 

@@ -31,9 +31,9 @@ import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.costmap.inflation import LETHAL, Costmap, any_marked_within, inflation_cost
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.grid.inflate import InflatedGrid
-from robot_nav.validation import require_non_negative
 
 _FAR = np.iinfo(np.int32).max
 """Squared distance (cells) stored for a cell with no mark within the update radius."""
@@ -67,30 +67,35 @@ class ObstacleLayerParams:
     Raises ParameterError for a negative or non-finite value or a minimum above its maximum.
     """
 
-    obstacle_min_range_m: float = 0.0
-    obstacle_max_range_m: float = 2.5
-    raytrace_min_range_m: float = 0.0
-    raytrace_max_range_m: float = 2.5
-    mark_depth_cells: float = 0.5
-    static_match_cells: float = 2.0
+    SECTION: ClassVar[str] = "costmap"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "obstacle_min_range": "obstacle_min_range_m",
-        "obstacle_max_range": "obstacle_max_range_m",
-        "raytrace_min_range": "raytrace_min_range_m",
-        "raytrace_max_range": "raytrace_max_range_m",
-        "mark_depth_cells": "mark_depth_cells",
-        "static_match_cells": "static_match_cells",
-    }
+    obstacle_min_range_m: float = param(
+        0.0, yaml="obstacle_min_range", unit="m", min=0, doc="returns nearer than this mark nothing"
+    )
+    obstacle_max_range_m: float = param(
+        2.5, yaml="obstacle_max_range", unit="m", min=0, doc="returns farther than this mark nothing"
+    )
+    raytrace_min_range_m: float = param(
+        0.0, yaml="raytrace_min_range", unit="m", min=0, doc="a ray clears cells from this range"
+    )
+    raytrace_max_range_m: float = param(
+        2.5, yaml="raytrace_max_range", unit="m", min=0, doc="a ray clears cells up to this range"
+    )
+    mark_depth_cells: float = param(
+        0.5, unit="cells", min=0, doc="a return is marked this far beyond it along the ray"
+    )
+    static_match_cells: float = param(
+        2.0, unit="cells", min=0, doc="a return this near a mapped obstacle is taken for it"
+    )
 
     def __post_init__(self) -> None:
-        require_non_negative("costmap", self, self.KEYS)
+        check(self)
         for low, high in (
-            ("obstacle_min_range", "obstacle_max_range"),
-            ("raytrace_min_range", "raytrace_max_range"),
+            ("obstacle_min_range_m", "obstacle_max_range_m"),
+            ("raytrace_min_range_m", "raytrace_max_range_m"),
         ):
-            if getattr(self, self.KEYS[low]) > getattr(self, self.KEYS[high]):
-                raise ParameterError(f"costmap {low} must not exceed {high}")
+            if getattr(self, low) > getattr(self, high):
+                raise field_error(type(self), low, f"must not exceed {high}")
 
 
 @numba.njit(cache=True)

@@ -31,6 +31,7 @@ import numpy as np
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.costmap.inflation import FREE, INSCRIBED, LETHAL, MAX_NON_OBSTACLE, Costmap
 from robot_nav.costmap.layers import LiveCostmap
+from robot_nav.config.params import check, param
 from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 
@@ -41,26 +42,20 @@ class PeopleLayerParams:
     velocity; ``margin_m``: how much wider than a person's disc the marks are;
     ``enabled``: whether the layer runs at all (off: people are marked as any obstacle)."""
 
-    enabled: bool = True
-    prediction_time_s: float = 1.0
-    margin_m: float = 0.05
+    SECTION: ClassVar[str] = "costmap"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "people_layer": "enabled",
-        "people_prediction_time": "prediction_time_s",
-        "people_margin": "margin_m",
-    }
-    """Scenario keys (under ``costmap``) -> fields."""
+    enabled: bool = param(
+        True, yaml="people_layer", doc="mark people ahead of where they walk (false: as any obstacle)"
+    )
+    prediction_time_s: float = param(
+        1.0, yaml="people_prediction_time", unit="s", min=0, doc="how far ahead a person's path is marked"
+    )
+    margin_m: float = param(
+        0.05, yaml="people_margin", unit="m", min=0, doc="how much wider than a person's disc the marks are"
+    )
 
     def __post_init__(self) -> None:
-        if not isinstance(self.enabled, bool):
-            raise ParameterError(
-                f"people_layer must be true or false, got {self.enabled!r}", key="people_layer"
-            )
-        for key, name in (("people_prediction_time", "prediction_time_s"), ("people_margin", "margin_m")):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not (math.isfinite(value) and value >= 0.0):
-                raise ParameterError(f"{key} must be a finite number >= 0, got {value!r}", key=key)
+        check(self)
 
 
 @dataclass(frozen=True, eq=False)

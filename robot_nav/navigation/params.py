@@ -6,8 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from robot_nav.errors import ParameterError
-from robot_nav.validation import require_non_negative
+from robot_nav.config.params import check, param
 
 MODES = ("replanning", "static")
 """``replanning``: sense, update the live costmap, replan and recover; ``static``: plan
@@ -44,55 +43,62 @@ class NavigationParams:
     Raises ParameterError for an unknown mode or an out-of-range value.
     """
 
-    mode: str = "replanning"
-    replan_rate_hz: float = 1.0
-    max_recoveries: int = 6
-    reset_distance_m: float = 3.0
-    wait_duration_s: float = 5.0
-    spin_dist_rad: float = 1.57
-    spin_speed_radps: float = 1.0
-    backup_dist_m: float = 0.3
-    backup_speed_mps: float = 0.05
-    required_movement_radius_m: float = 0.5
-    movement_time_allowance_s: float = 10.0
-    max_robot_pose_search_dist_m: float = 2.0
-    yield_distance_m: float = 0.35
-    yield_wait_s: float = 2.0
-    yield_backup_dist_m: float = 0.5
-    yield_speed_mps: float = 0.15
+    mode: str = param("replanning", choices=MODES, doc="replanning: sense, replan, recover; static: follow one plan blind")
+    replan_rate_hz: float = param(
+        1.0, yaml="replan_rate", unit="Hz", gt=0,
+        doc="periodic replanning on the live costmap (Nav2's rate controller)",
+    )
+    max_recoveries: int = param(6, min=0, doc="recoveries an episode may run (Nav2's number_of_retries)")
+    reset_distance_m: float = param(
+        3.0, yaml="reset_distance", unit="m", min=0,
+        doc="side of the square of the obstacle layer a recovery clears",
+    )
+    wait_duration_s: float = param(
+        5.0, yaml="wait_duration", unit="s", min=0, doc="how long the wait recovery waits"
+    )
+    spin_dist_rad: float = param(
+        1.57, yaml="spin_dist", unit="rad", min=0, doc="how far the spin recovery turns"
+    )
+    spin_speed_radps: float = param(
+        1.0, yaml="spin_speed", unit="rad/s", gt=0, doc="how fast the spin recovery turns"
+    )
+    backup_dist_m: float = param(
+        0.3, yaml="backup_dist", unit="m", min=0, doc="how far the backup recovery drives back"
+    )
+    backup_speed_mps: float = param(
+        0.05, yaml="backup_speed", unit="m/s", gt=0, doc="how fast the backup recovery drives back"
+    )
+    required_movement_radius_m: float = param(
+        0.5, yaml="required_movement_radius", unit="m", min=0,
+        doc="progress checker: the robot must move this far ...",
+    )
+    movement_time_allowance_s: float = param(
+        10.0, yaml="movement_time_allowance", unit="s", gt=0,
+        doc="... within this time, else a recovery starts",
+    )
+    max_robot_pose_search_dist_m: float = param(
+        2.0, yaml="max_robot_pose_search_dist", unit="m", min=0,
+        doc="how far ahead along its path the robot's progress is searched",
+    )
+    yield_distance_m: float = param(
+        0.35, yaml="yield_distance", unit="m", min=0,
+        doc="a person this close to the footprint (surface to surface) can make the robot yield",
+    )
+    yield_wait_s: float = param(
+        2.0, yaml="yield_wait", unit="s", min=0, doc="how long the robot stands still before it yields"
+    )
+    yield_backup_dist_m: float = param(
+        0.5, yaml="yield_backup_dist", unit="m", min=0, doc="how far a yield backs off"
+    )
+    yield_speed_mps: float = param(
+        0.15, yaml="yield_speed", unit="m/s", gt=0, doc="how fast a yield backs off"
+    )
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "replan_rate": "replan_rate_hz",
-        "max_recoveries": "max_recoveries",
-        "reset_distance": "reset_distance_m",
-        "wait_duration": "wait_duration_s",
-        "spin_dist": "spin_dist_rad",
-        "spin_speed": "spin_speed_radps",
-        "backup_dist": "backup_dist_m",
-        "backup_speed": "backup_speed_mps",
-        "required_movement_radius": "required_movement_radius_m",
-        "movement_time_allowance": "movement_time_allowance_s",
-        "max_robot_pose_search_dist": "max_robot_pose_search_dist_m",
-        "yield_distance": "yield_distance_m",
-        "yield_wait": "yield_wait_s",
-        "yield_backup_dist": "yield_backup_dist_m",
-        "yield_speed": "yield_speed_mps",
-    }
-    """Scenario keys (``navigation.<key>``) of the numeric fields; ``mode`` is read apart."""
+
+    SECTION: ClassVar[str] = "navigation"
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
-            raise ParameterError(
-                f"navigation mode must be one of {', '.join(MODES)}, got {self.mode!r}", key="mode"
-            )
-        require_non_negative("navigation", self, self.KEYS)
-        if self.max_recoveries != int(self.max_recoveries):
-            raise ParameterError(
-                f"navigation max_recoveries must be a whole number, got {self.max_recoveries}"
-            )
-        for key in ("replan_rate", "spin_speed", "backup_speed", "movement_time_allowance", "yield_speed"):
-            if getattr(self, self.KEYS[key]) <= 0:
-                raise ParameterError(f"navigation {key} must be positive")
+        check(self)
 
     @property
     def replanning(self) -> bool:

@@ -20,14 +20,18 @@ constants). Each dataclass checks itself in ``__post_init__`` and raises
 
 from __future__ import annotations
 
+import dataclasses
 import enum
+import functools
 import itertools
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param, yaml_keys
+from robot_nav.config.reader import DocumentReader
+from robot_nav.errors import field_error
 from robot_nav.people.social_force import SocialForceParams
 
 Fail = Callable[[str, str], Exception]
@@ -51,25 +55,6 @@ class BodyKind(enum.StrEnum):
     BOX = "box"
 
 
-def _finite(value: object) -> bool:
-    return not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
-
-
-def _require_positive(section: str, key: str, value: object) -> None:
-    if not (_finite(value) and value > 0):  # type: ignore[operator]
-        raise ParameterError(f"{section}.{key} must be a finite number > 0, got {value!r}")
-
-
-def _require_non_negative(section: str, key: str, value: object) -> None:
-    if not (_finite(value) and value >= 0):  # type: ignore[operator]
-        raise ParameterError(f"{section}.{key} must be a finite number >= 0, got {value!r}")
-
-
-def _require_whole(section: str, key: str, value: object, minimum: int) -> None:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise ParameterError(f"{section}.{key} must be a whole number >= {minimum}, got {value!r}")
-
-
 @dataclass(frozen=True)
 class CrowdParams:
     """A crowd: ``count`` people walking goal to goal in the building's free space.
@@ -85,55 +70,34 @@ class CrowdParams:
     where they stand and have arrived within ``goal_tolerance_m`` of one.
     """
 
-    count: int = 6
-    seed: int = 0
-    speed_mps: tuple[float, float] = (0.8, 1.4)
-    reacts_to_robot: bool = True
-    radius_m: float = 0.25
-    min_start_distance_m: float = 1.5
-    min_goal_distance_m: float = 3.0
-    goal_tolerance_m: float = 0.3
-    social_force: SocialForceParams = field(default_factory=SocialForceParams)
+    SECTION: ClassVar[str] = "people.crowd"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "count": "count",
-        "seed": "seed",
-        "speed": "speed_mps",
-        "reacts_to_robot": "reacts_to_robot",
-        "radius": "radius_m",
-        "min_start_distance": "min_start_distance_m",
-        "min_goal_distance": "min_goal_distance_m",
-        "goal_tolerance": "goal_tolerance_m",
-        "social_force": "social_force",
-    }
-    """YAML keys of ``people.crowd`` -> fields."""
+    count: int = param(6, min=0, doc="people in the crowd (required)")
+    seed: int = param(0, min=0, doc="seed of their starts, goals and speeds (a sweep seeds each task's own)")
+    speed_mps: tuple[float, float] = param(
+        (0.8, 1.4), yaml="speed", unit="m/s", gt=0, meaning="lowest, highest speed in m/s",
+        doc="range of the preferred speeds",
+    )  # fmt: skip
+    reacts_to_robot: bool = param(True, doc="people treat the robot as another person")
+    radius_m: float = param(0.25, yaml="radius", unit="m", gt=0, doc="a person's disc")
+    min_start_distance_m: float = param(
+        1.5, yaml="min_start_distance", unit="m", min=0, doc="from the robot's start, centre to centre"
+    )
+    min_goal_distance_m: float = param(
+        3.0, yaml="min_goal_distance", unit="m", min=0, doc="a goal's distance from where a person stands"
+    )
+    goal_tolerance_m: float = param(
+        0.3, yaml="goal_tolerance", unit="m", gt=0, doc="a person this near a goal has arrived"
+    )
+    social_force: SocialForceParams = param(
+        default_factory=SocialForceParams, doc="the crowd model's constants (people.crowd.social_force)"
+    )
 
     def __post_init__(self) -> None:
-        section = "people.crowd"
-        _require_whole(section, "count", self.count, 0)
-        _require_whole(section, "seed", self.seed, 0)
-        speeds = self.speed_mps
-        if (
-            not isinstance(speeds, tuple)
-            or len(speeds) != 2
-            or not all(_finite(v) for v in speeds)
-            or not 0.0 < speeds[0] <= speeds[1]
-        ):
-            raise ParameterError(
-                f"{section}.speed must be [lowest, highest] m/s with 0 < lowest <= highest, got {speeds!r}"
-            )
-        if not isinstance(self.reacts_to_robot, bool):
-            raise ParameterError(
-                f"{section}.reacts_to_robot must be true or false, got {self.reacts_to_robot!r}"
-            )
-        _require_positive(section, "radius", self.radius_m)
-        _require_non_negative(section, "min_start_distance", self.min_start_distance_m)
-        _require_non_negative(section, "min_goal_distance", self.min_goal_distance_m)
-        _require_positive(section, "goal_tolerance", self.goal_tolerance_m)
-        if not isinstance(self.social_force, SocialForceParams):
-            raise ParameterError(
-                f"{section}.social_force must be SocialForceParams, got {self.social_force!r}"
-            )
+        check(self)
+        low, high = self.speed_mps
+        if low > high:
+            raise field_error(type(self), "speed_mps", f"expected lowest <= highest, got {self.speed_mps!r}")
 
 
 @dataclass(frozen=True)
@@ -146,46 +110,36 @@ class PatrolParams:
     (:class:`~robot_nav.people.patrols.Patrol`).
     """
 
-    waypoints: tuple[tuple[float, float], ...]
-    speed_mps: float = 1.0
-    mode: PatrolMode = PatrolMode.BACK_AND_FORTH
-    pause_s: float = 0.0
-    delay_s: float = 0.0
-    kind: BodyKind = BodyKind.PERSON
-    radius_m: float = 0.25
-    box_size_m: tuple[float, float, float] = (0.8, 0.5, 0.9)
+    SECTION: ClassVar[str] = "people.patrols"
+
+    waypoints: tuple[tuple[float, float], ...] = param(
+        unit="m", meaning="x, y in metres", doc="at least two [x, y] points (required)"
+    )
+    speed_mps: float = param(1.0, yaml="speed", unit="m/s", gt=0, doc="walking speed")
+    mode: PatrolMode = param(PatrolMode.BACK_AND_FORTH, doc="back_and_forth or loop")
+    pause_s: float = param(0.0, yaml="pause", unit="s", min=0, doc="standing time at every waypoint reached")
+    delay_s: float = param(0.0, yaml="delay", unit="s", min=0, doc="standing time at the first before setting off")
+    kind: BodyKind = param(BodyKind.PERSON, doc="person or box")
+    radius_m: float = param(0.25, yaml="radius", unit="m", gt=0, doc="a person's radius (kind: person)")
+    box_size_m: tuple[float, float, float] = param(
+        (0.8, 0.5, 0.9), yaml="size", unit="m", gt=0, meaning="length, width, height in metres",
+        doc="a box's length along its travel, width and height (kind: box)",
+    )  # fmt: skip
 
     def __post_init__(self) -> None:
-        section = "people.patrols"
+        check(self)
         points = self.waypoints
-        if (
-            not isinstance(points, tuple)
-            or len(points) < 2
-            or not all(
-                isinstance(p, tuple) and len(p) == 2 and _finite(p[0]) and _finite(p[1]) for p in points
-            )
-        ):
-            raise ParameterError(
-                f"{section}.waypoints must be at least two [x, y] points in metres, got {points!r}"
-            )
+        if len(points) < 2:
+            raise field_error(type(self), "waypoints", f"expected at least two [x, y] points in metres, got {points!r}")
         closing = [(points[-1], points[0])] if self.mode is PatrolMode.LOOP else []
         for first, second in [*itertools.pairwise(points), *closing]:
             if math.hypot(second[0] - first[0], second[1] - first[1]) < 1e-6:
-                raise ParameterError(
-                    f"{section}.waypoints: two successive waypoints are both at ({first[0]}, {first[1]}); "
-                    "drop the repeat (a loop closes itself)"
+                raise field_error(
+                    type(self),
+                    "waypoints",
+                    f"two successive waypoints are both at ({first[0]}, {first[1]}); "
+                    "drop the repeat (a loop closes itself)",
                 )
-        _require_positive(section, "speed", self.speed_mps)
-        if not isinstance(self.mode, PatrolMode):
-            raise ParameterError(f"{section}.mode must be one of {', '.join(PatrolMode)}, got {self.mode!r}")
-        _require_non_negative(section, "pause", self.pause_s)
-        _require_non_negative(section, "delay", self.delay_s)
-        if not isinstance(self.kind, BodyKind):
-            raise ParameterError(f"{section}.kind must be one of {', '.join(BodyKind)}, got {self.kind!r}")
-        _require_positive(section, "radius", self.radius_m)
-        size = self.box_size_m
-        if not (isinstance(size, tuple) and len(size) == 3 and all(_finite(v) and v > 0 for v in size)):
-            raise ParameterError(f"{section}.size must be [length, width, height] > 0 metres, got {size!r}")
 
     @property
     def footprint_radius_m(self) -> float:
@@ -201,14 +155,13 @@ class PeopleParams:
     """Everything that moves besides the robot: an optional crowd and any number of
     patrols. ``PeopleParams()`` is a world without people."""
 
-    crowd: CrowdParams | None = None
-    patrols: tuple[PatrolParams, ...] = ()
+    SECTION: ClassVar[str] = "people"
+
+    crowd: CrowdParams | None = param(None, doc="people walking goal to goal (people.crowd)")
+    patrols: tuple[PatrolParams, ...] = param((), doc="scripted patrols (people.patrols: a list)")
 
     def __post_init__(self) -> None:
-        if self.crowd is not None and not isinstance(self.crowd, CrowdParams):
-            raise ParameterError(f"people.crowd must be CrowdParams or None, got {self.crowd!r}")
-        if not isinstance(self.patrols, tuple) or not all(isinstance(p, PatrolParams) for p in self.patrols):
-            raise ParameterError(f"people.patrols must be a tuple of PatrolParams, got {self.patrols!r}")
+        check(self)
 
     @property
     def crowd_count(self) -> int:
@@ -226,97 +179,22 @@ class PeopleParams:
         return self.count == 0
 
 
-_PATROL_KEYS = {"waypoints", "speed", "mode", "pause", "delay", "kind", "radius", "size"}
-_PEOPLE_KEYS = {"crowd", "patrols"}
-
-
-class _Reader:
-    """Typed access to the ``people`` section; every error goes through ``fail``."""
-
-    def __init__(self, fail: Fail) -> None:
-        self.fail = fail
-
-    def mapping(self, value: Any, key: str, allowed: set[str]) -> dict[str, Any]:
-        if value is None:
-            return {}
-        if not isinstance(value, dict):
-            raise self.fail(key, f"expected a mapping with keys {sorted(allowed)}, got {value!r}")
-        unknown = sorted(str(k) for k in set(value) - allowed)
-        if unknown:
-            raise self.fail(
-                f"{key}.{unknown[0]}", f"unknown key; allowed keys are {', '.join(sorted(allowed))}"
-            )
-        return value
-
-    def number(self, value: Any, key: str) -> float:
-        if not _finite(value):
-            raise self.fail(key, f"expected a number, got {value!r}")
-        return float(value)
-
-    def whole(self, value: Any, key: str, minimum: int) -> int:
-        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-            raise self.fail(key, f"expected a whole number >= {minimum}, got {value!r}")
-        return value
-
-    def boolean(self, value: Any, key: str) -> bool:
-        if not isinstance(value, bool):
-            raise self.fail(key, f"expected true or false, got {value!r}")
-        return value
-
-    def vector(self, value: Any, key: str, length: int, meaning: str) -> tuple[float, ...]:
-        if not isinstance(value, list | tuple) or len(value) != length:
-            raise self.fail(key, f"expected [{meaning}], got {value!r}")
-        return tuple(self.number(v, key) for v in value)
-
-    def choice(self, value: Any, key: str, kind: type[enum.StrEnum]) -> Any:
-        names = [member.value for member in kind]
-        if not isinstance(value, str) or value not in names:
-            raise self.fail(key, f"expected one of {', '.join(names)}, got {value!r}")
-        return kind(value)
-
-
-def _social_force(reader: _Reader, raw: Any) -> SocialForceParams:
-    doc = reader.mapping(raw, "people.crowd.social_force", set(SocialForceParams.KEYS))
-    values = {
-        SocialForceParams.KEYS[key]: reader.number(value, f"people.crowd.social_force.{key}")
-        for key, value in doc.items()
-    }
-    try:
-        return SocialForceParams(**values)
-    except ParameterError as exc:
-        raise reader.fail("people.crowd.social_force", str(exc)) from None
-
-
-def _crowd(reader: _Reader, raw: Any) -> CrowdParams | None:
+def _crowd(reader: DocumentReader, raw: Any) -> CrowdParams | None:
     if raw is None:
         return None
-    key = "people.crowd"
-    keys = CrowdParams.KEYS
-    doc = reader.mapping(raw, key, set(keys))
+    section = CrowdParams.SECTION
+    doc = reader.mapping(raw, section, yaml_keys(CrowdParams))
     if "count" not in doc:
-        raise reader.fail(f"{key}.count", "missing; say how many people walk")
-    values: dict[str, Any] = {}
-    for name, value in doc.items():
-        label = f"{key}.{name}"
-        if name in ("count", "seed"):
-            values[keys[name]] = reader.whole(value, label, 0)
-        elif name == "speed":
-            values[keys[name]] = reader.vector(value, label, 2, "lowest, highest speed in m/s")
-        elif name == "reacts_to_robot":
-            values[keys[name]] = reader.boolean(value, label)
-        elif name == "social_force":
-            values[keys[name]] = _social_force(reader, value)
-        else:
-            values[keys[name]] = reader.number(value, label)
-    try:
-        return CrowdParams(**values)
-    except ParameterError as exc:
-        raise reader.fail(key, str(exc)) from None
+        raise reader.fail(f"{section}.count", "missing; say how many people walk")
+    model = SocialForceParams.SECTION
+    social_force = reader.params(reader.mapping(doc.get("social_force"), model, yaml_keys(SocialForceParams)), model, SocialForceParams)
+    crowd = reader.params(doc, section, CrowdParams, skip={"social_force"})
+    return dataclasses.replace(crowd, social_force=social_force) if "social_force" in doc else crowd
 
 
-def _patrol(reader: _Reader, raw: Any, index: int) -> PatrolParams:
-    key = f"people.patrols[{index}]"
-    doc = reader.mapping(raw, key, _PATROL_KEYS)
+def _patrol(reader: DocumentReader, raw: Any, index: int) -> PatrolParams:
+    key = f"{PatrolParams.SECTION}[{index}]"
+    doc = reader.mapping(raw, key, yaml_keys(PatrolParams))
     if not isinstance(raw, dict) or "waypoints" not in doc:
         raise reader.fail(f"{key}.waypoints", "missing; give at least two [x, y] points")
     points = doc["waypoints"]
@@ -324,29 +202,16 @@ def _patrol(reader: _Reader, raw: Any, index: int) -> PatrolParams:
         raise reader.fail(
             f"{key}.waypoints", f"expected at least two [x, y] points in metres, got {points!r}"
         )
+    kind = reader.typed(doc.get("kind", BodyKind.PERSON.value), BodyKind, f"{key}.kind")
+    if "size" in doc and kind is not BodyKind.BOX:
+        raise reader.fail(f"{key}.size", "applies to kind: box only")
+    if "radius" in doc and kind is not BodyKind.PERSON:
+        raise reader.fail(f"{key}.radius", "applies to kind: person only; a box has a size")
     waypoints = tuple(
         tuple(reader.vector(point, f"{key}.waypoints", 2, "x, y in metres")) for point in points
     )
-    values: dict[str, Any] = {"waypoints": waypoints}
-    numbers = {"speed": "speed_mps", "pause": "pause_s", "delay": "delay_s", "radius": "radius_m"}
-    for name, value in doc.items():
-        label = f"{key}.{name}"
-        if name in numbers:
-            values[numbers[name]] = reader.number(value, label)
-        elif name == "mode":
-            values["mode"] = reader.choice(value, label, PatrolMode)
-        elif name == "kind":
-            values["kind"] = reader.choice(value, label, BodyKind)
-        elif name == "size":
-            values["box_size_m"] = reader.vector(value, label, 3, "length, width, height in metres")
-    if "size" in doc and values.get("kind", BodyKind.PERSON) is not BodyKind.BOX:
-        raise reader.fail(f"{key}.size", "applies to kind: box only")
-    if "radius" in doc and values.get("kind", BodyKind.PERSON) is not BodyKind.PERSON:
-        raise reader.fail(f"{key}.radius", "applies to kind: person only; a box has a size")
-    try:
-        return PatrolParams(**values)
-    except ParameterError as exc:
-        raise reader.fail(key, str(exc)) from None
+    patrol = reader.params({**doc, "waypoints": [[0.0, 0.0], [1.0, 0.0]]}, key, PatrolParams)
+    return reader.made(functools.partial(dataclasses.replace, patrol), key, PatrolParams, {"waypoints": waypoints})
 
 
 def people_from_dict(doc: Any, fail: Fail) -> PeopleParams:
@@ -356,8 +221,8 @@ def people_from_dict(doc: Any, fail: Fail) -> PeopleParams:
     value (``people.crowd.speed``, ``people.patrols[1].waypoints``), for an unknown key, a
     value of the wrong type or one a params class refuses.
     """
-    reader = _Reader(fail)
-    section = reader.mapping(doc, "people", _PEOPLE_KEYS)
+    reader = DocumentReader(None, fail)
+    section = reader.mapping(doc, PeopleParams.SECTION, yaml_keys(PeopleParams))
     crowd = _crowd(reader, section.get("crowd"))
     raw_patrols = section.get("patrols")
     if raw_patrols is None:

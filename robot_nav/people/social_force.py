@@ -62,6 +62,7 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
+from robot_nav.config.params import check, param
 from robot_nav.errors import ParameterError
 
 NO_EVENT = 0
@@ -101,75 +102,39 @@ class SocialForceParams:
     else holds, for instance). Raises ParameterError for a value out of range.
     """
 
-    relaxation_time_s: float = 0.5
-    agent_strength_mps2: float = 4.0
-    agent_range_m: float = 0.4
-    wall_strength_mps2: float = 6.0
-    wall_range_m: float = 0.15
-    field_of_view_rad: float = math.radians(200.0)
-    behind_weight: float = 0.5
-    max_speed_factor: float = 1.3
-    lookahead_m: float = 0.8
-    replan_distance_m: float = 1.0
-    stall_time_s: float = 4.0
-    anticipation_s: float = 0.5
-    evade_right_weight: float = 0.3
+    SECTION: ClassVar[str] = "people.crowd.social_force"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "relaxation_time": "relaxation_time_s",
-        "agent_strength": "agent_strength_mps2",
-        "agent_range": "agent_range_m",
-        "wall_strength": "wall_strength_mps2",
-        "wall_range": "wall_range_m",
-        "field_of_view": "field_of_view_rad",
-        "behind_weight": "behind_weight",
-        "max_speed_factor": "max_speed_factor",
-        "lookahead": "lookahead_m",
-        "replan_distance": "replan_distance_m",
-        "stall_time": "stall_time_s",
-        "anticipation": "anticipation_s",
-        "evade_right_weight": "evade_right_weight",
-    }
-    """YAML keys of ``people.crowd.social_force`` -> fields."""
+    relaxation_time_s: float = param(
+        0.5, yaml="relaxation_time", unit="s", gt=0, doc="time to relax to the preferred velocity"
+    )
+    agent_strength_mps2: float = param(
+        4.0, yaml="agent_strength", unit="m/s^2", min=0, doc="strength of another person's push"
+    )
+    agent_range_m: float = param(0.4, yaml="agent_range", unit="m", gt=0, doc="range of a person's push")
+    wall_strength_mps2: float = param(
+        6.0, yaml="wall_strength", unit="m/s^2", min=0, doc="strength of a wall's push"
+    )
+    wall_range_m: float = param(0.15, yaml="wall_range", unit="m", gt=0, doc="range of a wall's push")
+    field_of_view_rad: float = param(
+        math.radians(200.0), yaml="field_of_view", unit="rad", gt=0, max=2.0 * math.pi,
+        doc="pushes from outside it count behind_weight",
+    )  # fmt: skip
+    behind_weight: float = param(0.5, min=0, max=1, doc="weight of a push from behind")
+    max_speed_factor: float = param(1.3, min=1, doc="speed cap, times the preferred speed")
+    lookahead_m: float = param(0.8, yaml="lookahead", unit="m", gt=0, doc="carrot distance along the route")
+    replan_distance_m: float = param(
+        1.0, yaml="replan_distance", unit="m", gt=0, doc="pushed this far off the carrot, plan again"
+    )
+    stall_time_s: float = param(
+        4.0, yaml="stall_time", unit="s", gt=0, doc="give up on a goal after this long without progress"
+    )
+    anticipation_s: float = param(
+        0.5, yaml="anticipation", unit="s", doc="how far ahead relative motion is anticipated"
+    )
+    evade_right_weight: float = param(0.3, doc="weight of the push to the right when meeting head-on")
 
     def __post_init__(self) -> None:
-        for key, name in self.KEYS.items():
-            value = getattr(self, name)
-            if isinstance(value, bool) or not (isinstance(value, int | float) and math.isfinite(value)):
-                raise ParameterError(
-                    f"people.crowd.social_force.{key} must be a finite number, got {value!r}"
-                )
-        positive = (
-            "relaxation_time",
-            "agent_range",
-            "wall_range",
-            "lookahead",
-            "replan_distance",
-            "stall_time",
-        )
-        for key in positive:
-            if not getattr(self, self.KEYS[key]) > 0.0:
-                raise ParameterError(
-                    f"people.crowd.social_force.{key} must be > 0, got {getattr(self, self.KEYS[key])}"
-                )
-        for key in ("agent_strength", "wall_strength"):
-            if not getattr(self, self.KEYS[key]) >= 0.0:
-                raise ParameterError(
-                    f"people.crowd.social_force.{key} must be >= 0, got {getattr(self, self.KEYS[key])}"
-                )
-        if not 0.0 < self.field_of_view_rad <= 2.0 * math.pi:
-            raise ParameterError(
-                "people.crowd.social_force.field_of_view must be in (0, 2 pi] radians, "
-                f"got {self.field_of_view_rad}"
-            )
-        if not 0.0 <= self.behind_weight <= 1.0:
-            raise ParameterError(
-                f"people.crowd.social_force.behind_weight must be in [0, 1], got {self.behind_weight}"
-            )
-        if not self.max_speed_factor >= 1.0:
-            raise ParameterError(
-                f"people.crowd.social_force.max_speed_factor must be >= 1, got {self.max_speed_factor}"
-            )
+        check(self)
 
     def packed(self) -> np.ndarray:
         """The constants as the kernel reads them (a float64 array; see :func:`crowd_step`)."""

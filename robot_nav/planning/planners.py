@@ -35,7 +35,8 @@ from typing import ClassVar, Protocol
 import numpy as np
 
 from robot_nav.costmap.inflation import MAX_NON_OBSTACLE, Costmap
-from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied
+from robot_nav.config.params import check, param
+from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied, field_error
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
@@ -70,16 +71,12 @@ times its length, enough to pull the improved A*'s paths (whose line heuristic i
 admissible) into the middle of doorways. Without a costmap it prices nothing."""
 
 
-def _check_search_params(neighbours: int, cost_weight: float, count_expansions: bool) -> None:
-    """The checks every planner's params share."""
-    if neighbours not in (4, 8):
-        raise ParameterError(f"neighbours must be 4 or 8, got {neighbours!r}", key="neighbours")
-    if isinstance(cost_weight, bool) or not (cost_weight >= 0.0 and math.isfinite(cost_weight)):
-        raise ParameterError(
-            f"cost_weight must be a finite number >= 0, got {cost_weight!r}", key="cost_weight"
-        )
-    if not isinstance(count_expansions, bool):
-        raise ParameterError(f"count_expansions must be True or False, got {count_expansions!r}")
+def _check_search_params(params: object) -> None:
+    """The checks every planner's params share: the declared fields, and
+    ``count_expansions`` (no scenario key) a flag."""
+    check(params)
+    if not isinstance(params.count_expansions, bool):  # type: ignore[attr-defined]
+        raise field_error(type(params), "count_expansions", "must be True or False")
 
 
 def _penalty_of_costs(costs: np.ndarray, cost_weight: float) -> np.ndarray:
@@ -110,16 +107,18 @@ def _search_costs(grid: InflatedGrid, costmap: Costmap | None, cost_weight: floa
 class DijkstraParams:
     """Dijkstra: uniform-cost search, no heuristic. ``cost_weight``: see the module
     docstring; ``count_expansions``: see the module docstring (not a scenario key).
-    ``KEYS`` maps each scenario key under ``planner`` to its field."""
+    Each declared field is a scenario key under ``planner``."""
 
-    neighbours: int = 8
-    cost_weight: float = DEFAULT_COST_WEIGHT
+    neighbours: int = param(8, doc="4- or 8-connected grid (4 or 8)")
+    cost_weight: float = param(
+        DEFAULT_COST_WEIGHT, min=0, doc="w: a step costs its length times 1 + w * cost / 252"
+    )
     count_expansions: bool = field(default=False, repr=False)
 
-    KEYS: ClassVar[dict[str, str]] = {"neighbours": "neighbours", "cost_weight": "cost_weight"}
-
     def __post_init__(self) -> None:
-        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
+        _check_search_params(self)
+        if self.neighbours not in (4, 8):
+            raise field_error(type(self), "neighbours", f"must be 4 or 8, got {self.neighbours!r}")
 
 
 @dataclass(frozen=True)
@@ -128,37 +127,23 @@ class AStarParams:
     weight ``weight`` (> 1: weighted A*); ``line_weight`` and ``goal_weight`` are the
     combined heuristic's d1 and d2 (see
     :class:`~robot_nav.planning.heuristics.HeuristicParams`). ``cost_weight`` and
-    ``count_expansions``: see the module docstring. ``KEYS`` maps each scenario key
-    under ``planner`` to its field."""
+    ``count_expansions``: see the module docstring. Each declared field is a scenario
+    key under ``planner``."""
 
-    heuristic: str = "octile"
-    weight: float = 1.0
-    line_weight: float = 0.25
-    goal_weight: float = 1.0
-    neighbours: int = 8
-    cost_weight: float = DEFAULT_COST_WEIGHT
+    heuristic: str = param("octile", choices=tuple(sorted(HEURISTIC_KINDS)), doc="the search's heuristic")
+    weight: float = param(1.0, min=0, doc="the heuristic's weight (> 1: weighted A*)")
+    line_weight: float = param(0.25, min=0, doc="the combined heuristic's d1 (distance to the start-goal line)")
+    goal_weight: float = param(1.0, min=0, doc="the combined heuristic's d2 (distance to the goal)")
+    neighbours: int = param(8, doc="4- or 8-connected grid (4 or 8)")
+    cost_weight: float = param(
+        DEFAULT_COST_WEIGHT, min=0, doc="w: a step costs its length times 1 + w * cost / 252"
+    )
     count_expansions: bool = field(default=False, repr=False)
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "heuristic": "heuristic",
-        "weight": "weight",
-        "line_weight": "line_weight",
-        "goal_weight": "goal_weight",
-        "neighbours": "neighbours",
-        "cost_weight": "cost_weight",
-    }
-
     def __post_init__(self) -> None:
-        _check_search_params(self.neighbours, self.cost_weight, self.count_expansions)
-        if self.heuristic not in HEURISTIC_KINDS:
-            raise ParameterError(
-                f"unknown heuristic {self.heuristic!r}; choose one of {', '.join(sorted(HEURISTIC_KINDS))}",
-                key="heuristic",
-            )
-        for key in ("weight", "line_weight", "goal_weight"):
-            value = getattr(self, key)
-            if isinstance(value, bool) or not (value >= 0.0 and math.isfinite(value)):
-                raise ParameterError(f"heuristic {key} must be a finite number >= 0, got {value!r}", key=key)
+        _check_search_params(self)
+        if self.neighbours not in (4, 8):
+            raise field_error(type(self), "neighbours", f"must be 4 or 8, got {self.neighbours!r}")
 
     @property
     def heuristic_params(self) -> HeuristicParams:
@@ -185,18 +170,12 @@ class ImprovedAStarParams(AStarParams):
     :class:`AStarParams`.
     """
 
-    heuristic: str = "line_euclidean"
-    increment_limit: float = 0.5
-
-    KEYS: ClassVar[dict[str, str]] = {**AStarParams.KEYS, "increment_limit": "increment_limit"}
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        if isinstance(self.increment_limit, bool) or not self.increment_limit >= 0.0:
-            raise ParameterError(
-                f"increment_limit must be >= 0 (or inf), got {self.increment_limit!r}", key="increment_limit"
-            )
-
+    heuristic: str = param(
+        "line_euclidean", choices=tuple(sorted(HEURISTIC_KINDS)), doc="the search's heuristic"
+    )
+    increment_limit: float = param(
+        0.5, unit="cells", min=0, finite=False, doc="f increment beyond which a neighbour is deferred (inf: off)"
+    )
 
 def _cell_description(grid: InflatedGrid, cell: Cell) -> str:
     x_m, y_m = grid.spec.cell_to_world(*cell)

@@ -18,7 +18,8 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.metrics import clearance_along, sample_polyline
 
@@ -46,26 +47,23 @@ class SmootherParams:
     ``max_turn_radius_m`` < ``min_turn_radius_m``.
     """
 
-    min_turn_radius_m: float = 0.4
-    max_turn_radius_m: float = 1.5
-    sample_spacing_m: float = 0.05
+    SECTION: ClassVar[str] = "smoother"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "min_turn_radius": "min_turn_radius_m",
-        "max_turn_radius": "max_turn_radius_m",
-        "sample_spacing": "sample_spacing_m",
-    }
-    """Scenario key (in ``smoother:``) -> field."""
+    min_turn_radius_m: float = param(
+        0.4, yaml="min_turn_radius", unit="m", gt=0, doc="an arc this wide is always tried at a corner"
+    )
+    max_turn_radius_m: float = param(1.5, yaml="max_turn_radius", unit="m", gt=0, doc="the widest arc")
+    sample_spacing_m: float = param(
+        0.05, yaml="sample_spacing", unit="m", gt=0, doc="largest distance between points on an arc"
+    )
 
     def __post_init__(self) -> None:
-        for name in ("min_turn_radius_m", "max_turn_radius_m", "sample_spacing_m"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, Real) or not 0.0 < value < math.inf:
-                raise ParameterError(f"{name} must be a positive finite number of metres, got {value!r}")
+        check(self)
         if self.max_turn_radius_m < self.min_turn_radius_m:
-            raise ParameterError(
-                f"max_turn_radius_m ({self.max_turn_radius_m}) must be >= "
-                f"min_turn_radius_m ({self.min_turn_radius_m})"
+            raise field_error(
+                type(self),
+                "max_turn_radius_m",
+                f"{self.max_turn_radius_m} must be >= min_turn_radius_m ({self.min_turn_radius_m})",
             )
 
 

@@ -7,7 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
 
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import field_error
 
 
 @dataclass(frozen=True)
@@ -23,13 +24,21 @@ class RobotSpec:
     those, and an error for velocity actuators.
     """
 
-    file: Path | None = None
-    base: str = "base"
-    left_wheel: str = "left_wheel"
-    right_wheel: str = "right_wheel"
-    left_actuator: str = "left_motor"
-    right_actuator: str = "right_motor"
-    motor_kv: float | None = None
+    SECTION: ClassVar[str] = "robot"
+
+    file: Path | None = param(None, doc="the MJCF robot file (default: builtin:robots/diffbot.xml)")
+    base: str = param("base", meaning="a name in the robot file", doc="the root body (with a free joint, +x forward)")
+    left_wheel: str = param("left_wheel", meaning="a name in the robot file", doc="the left wheel's hinge joint")
+    right_wheel: str = param("right_wheel", meaning="a name in the robot file", doc="the right wheel's hinge joint")
+    left_actuator: str = param(
+        "left_motor", meaning="a name in the robot file", doc="the actuator driving the left wheel"
+    )
+    right_actuator: str = param(
+        "right_motor", meaning="a name in the robot file", doc="the actuator driving the right wheel"
+    )
+    motor_kv: float | None = param(
+        None, unit="N m s/rad", gt=0, doc="gain of the wheel-speed servo on motor (torque) actuators only"
+    )
 
     NAME_KEYS: ClassVar[tuple[str, ...]] = (
         "base",
@@ -38,12 +47,11 @@ class RobotSpec:
         "left_actuator",
         "right_actuator",
     )
-    """The scenario keys under ``robot`` that name a part (besides ``file``)."""
+    """The fields that name a part (besides ``file``)."""
 
     def __post_init__(self) -> None:
         """Raises ParameterError for an empty name or a motor gain that is not positive."""
-        for key in self.NAME_KEYS:
-            if not getattr(self, key):
-                raise ParameterError(f"robot.{key}: expected the name of a part of the robot file")
-        if self.motor_kv is not None and not self.motor_kv > 0.0:
-            raise ParameterError(f"robot.motor_kv: must be positive, got {self.motor_kv}")
+        for name in self.NAME_KEYS:
+            if not isinstance(getattr(self, name), str) or not getattr(self, name):
+                raise field_error(type(self), name, "expected the name of a part of the robot file")
+        check(self)

@@ -23,7 +23,8 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import field_error
 
 
 @dataclass(frozen=True)
@@ -35,47 +36,23 @@ class LidarParams:
     time. Raises ParameterError for out-of-range values.
     """
 
-    enabled: bool = True
-    site: str = "lidar"
-    rays: int = 360
-    fov_rad: float = 2.0 * math.pi
-    range_min_m: float = 0.12
-    range_max_m: float = 12.0
-    rate_hz: float = 10.0
-    noise_std_m: float = 0.01
-    seed: int = 0
+    SECTION: ClassVar[str] = "sensors.lidar"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "enabled": "enabled",
-        "site": "site",
-        "rays": "rays",
-        "fov": "fov_rad",
-        "range_min": "range_min_m",
-        "range_max": "range_max_m",
-        "rate": "rate_hz",
-        "noise_std": "noise_std_m",
-        "seed": "seed",
-    }
+    enabled: bool = param(True, doc="whether the robot scans (false: no lidar, no live costmap updates)")
+    site: str = param("lidar", doc="the site on the robot the scanner sits at")
+    rays: int = param(360, min=1, doc="readings a scan")
+    fov_rad: float = param(2.0 * math.pi, yaml="fov", unit="rad", gt=0, max=2.0 * math.pi, doc="field of view")
+    range_min_m: float = param(0.12, yaml="range_min", unit="m", min=0, doc="nearer returns read nan")
+    range_max_m: float = param(12.0, yaml="range_max", unit="m", gt=0, doc="farther returns read inf")
+    rate_hz: float = param(10.0, yaml="rate", unit="Hz", gt=0, doc="scans per sim second")
+    noise_std_m: float = param(0.01, yaml="noise_std", unit="m", min=0, doc="Gaussian range noise")
+    seed: int = param(0, min=0, doc="seed of the noise")
 
     def __post_init__(self) -> None:
-        if isinstance(self.rays, bool) or not isinstance(self.rays, int) or self.rays < 1:
-            raise ParameterError(f"lidar rays must be a whole number >= 1, got {self.rays!r}", key="rays")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ParameterError(f"lidar seed must be a whole number >= 0, got {self.seed!r}", key="seed")
-        if not (0.0 < self.fov_rad <= 2.0 * math.pi):
-            raise ParameterError(f"lidar fov must be in (0, 2 pi] radians, got {self.fov_rad}", key="fov")
-        if not (0.0 <= self.range_min_m < self.range_max_m and math.isfinite(self.range_max_m)):
-            raise ParameterError(
-                f"lidar range_min ({self.range_min_m}) must be >= 0 and below a finite "
-                f"range_max ({self.range_max_m})"
-            )
-        if not (self.rate_hz > 0.0 and math.isfinite(self.rate_hz)):
-            raise ParameterError(
-                f"lidar rate must be a positive number of Hz, got {self.rate_hz}", key="rate"
-            )
-        if not (self.noise_std_m >= 0.0 and math.isfinite(self.noise_std_m)):
-            raise ParameterError(
-                f"lidar noise_std must be >= 0 metres, got {self.noise_std_m}", key="noise_std"
+        check(self)
+        if self.range_min_m >= self.range_max_m:
+            raise field_error(
+                type(self), "range_min_m", f"{self.range_min_m} must be below range_max_m ({self.range_max_m})"
             )
 
     @property

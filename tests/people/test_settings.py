@@ -97,24 +97,25 @@ def test_no_people() -> None:
         ("people: {crowd: {count: -1}}", "people.crowd.count"),
         ("people: {crowd: {count: 2.5}}", "people.crowd.count"),
         ("people: {crowd: {count: 2, speed: 1.0}}", "people.crowd.speed"),
-        ("people: {crowd: {count: 2, speed: [1.4, 0.8]}}", "people.crowd"),
+        ("people: {crowd: {count: 2, speed: [1.4, 0.8]}}", "people.crowd.speed"),
         ("people: {crowd: {count: 2, reacts_to_robot: 1}}", "people.crowd.reacts_to_robot"),
-        ("people: {crowd: {count: 2, radius: 0}}", "people.crowd"),
+        ("people: {crowd: {count: 2, radius: 0}}", "people.crowd.radius"),
         ("people: {crowd: {count: 2, walk: 1}}", "people.crowd.walk"),
         ("people: {crowd: {count: 2, social_force: {push: 1}}}", "people.crowd.social_force.push"),
-        ("people: {crowd: {count: 2, social_force: {relaxation_time: 0}}}", "people.crowd.social_force"),
+        ("people: {crowd: {count: 2, social_force: {relaxation_time: 0}}}",
+         "people.crowd.social_force.relaxation_time"),
         ("people: {patrols: {waypoints: [[0, 0], [1, 0]]}}", "people.patrols"),
         ("people: {patrols: [{speed: 1}]}", "people.patrols[0].waypoints"),
         ("people: {patrols: [{waypoints: [[0, 0]]}]}", "people.patrols[0].waypoints"),
         ("people: {patrols: [{waypoints: [[0, 0], [1]]}]}", "people.patrols[0].waypoints"),
-        ("people: {patrols: [{waypoints: [[0, 0], [0, 0]]}]}", "people.patrols[0]"),
+        ("people: {patrols: [{waypoints: [[0, 0], [0, 0]]}]}", "people.patrols[0].waypoints"),
         ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], mode: circle}]}", "people.patrols[0].mode"),
         ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], kind: cart}]}", "people.patrols[0].kind"),
         ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], size: [1, 1, 1]}]}", "people.patrols[0].size"),
         ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], kind: box, radius: 1}]}",
          "people.patrols[0].radius"),
-        ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], speed: 0}]}", "people.patrols[0]"),
-        ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], pause: -1}]}", "people.patrols[0]"),
+        ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], speed: 0}]}", "people.patrols[0].speed"),
+        ("people: {patrols: [{waypoints: [[0, 0], [1, 0]], pause: -1}]}", "people.patrols[0].pause"),
         ("people: {patrols: [{waypoints: [[0, 0], [1, 0]]}, {waypoints: [[0, 0], [1, 0]], delay: x}]}",
          "people.patrols[1].delay"),
     ],
@@ -152,5 +153,8 @@ def test_params_check_themselves() -> None:
 def test_social_force_keys_name_every_field() -> None:
     from dataclasses import fields
 
-    assert set(SocialForceParams.KEYS.values()) == {f.name for f in fields(SocialForceParams)}
-    assert set(CrowdParams.KEYS.values()) == {f.name for f in fields(CrowdParams)}
+    from robot_nav.config import yaml_keys
+
+    assert set(yaml_keys(SocialForceParams).values()) == {f.name for f in fields(SocialForceParams)}
+    assert set(yaml_keys(CrowdParams).values()) == {f.name for f in fields(CrowdParams)}
+    assert yaml_keys(CrowdParams)["speed"] == "speed_mps"
