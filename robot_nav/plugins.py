@@ -14,18 +14,19 @@ The entry object is the kind's entry type (:class:`~robot_nav.planning.PlannerEn
 :class:`~robot_nav.control.ControllerEntry`). A name that resolves nowhere is an
 UnknownName listing the names known; a plugin that raises while loading, or loads
 something that is no entry, is a PluginError naming the plugin and its error. This
-module imports nothing of robot_nav's but its errors.
+module imports nothing of robot_nav's but its errors and the configuration layer's
+declarations.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import importlib
 import importlib.metadata
 from collections.abc import Mapping
 from typing import Any, Generic, TypeVar
 
+from robot_nav.config.params import yaml_keys
 from robot_nav.errors import PluginError, UnknownName, first_line
 
 Entry = TypeVar("Entry")
@@ -38,12 +39,10 @@ def _entry_points(group: str) -> dict[str, importlib.metadata.EntryPoint]:
 
 
 def params_keys(params_type: type) -> dict[str, str]:
-    """Scenario key -> field of a plugin's params type (a dataclass): its ``KEYS``
-    mapping where it has one, else every field under its own name."""
-    keys = getattr(params_type, "KEYS", None)
-    if keys is not None:
-        return dict(keys)
-    return {item.name: item.name for item in dataclasses.fields(params_type)}
+    """Scenario key -> field of a plugin's params type (a dataclass): its declared keys
+    (:func:`robot_nav.config.param`), else its ``KEYS`` mapping where it has one, else
+    every field under its own name."""
+    return yaml_keys(params_type)
 
 
 def is_import_string(name: str) -> bool:

@@ -19,7 +19,7 @@ OPTIONS = (
     ("loop_probability", float, "chance of an extra door between neighbouring spaces (0: a tree, no loops)"),
     ("furniture_density", float, "share of each room's floor furnished (0-0.5)"),
 )
-"""The generator options the command offers (``BuildingParams.KEYS`` names, with units)."""
+"""The generator options the command offers (``BuildingParams``' declared names, with units)."""
 
 
 def add_generate_command(subparsers: argparse._SubParsersAction) -> None:
@@ -54,10 +54,11 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from robot_nav.errors import ParameterError
     from robot_nav.robot.spec import RobotSpec
     from robot_nav.settings import WorldSettings
+    from robot_nav.config import yaml_keys
     from robot_nav.worlds import BuildingParams, building_preset, generate_world
 
     changes = {
-        BuildingParams.KEYS[name]: getattr(args, name)
+        yaml_keys(BuildingParams)[name]: getattr(args, name)
         for name, _, _ in OPTIONS
         if getattr(args, name) is not None
     }

@@ -22,7 +22,7 @@ OPTIONS = (
     ("crop_margin", float, "crop to the free space plus this margin, metres (default 1)"),
     ("wall_height", float, "wall boxes' height, metres (default 1.2)"),
 )
-"""The import options the command offers (``MapImportParams.KEYS`` names, with units)."""
+"""The import options the command offers (``MapImportParams``' declared names, with units)."""
 
 
 def add_import_map_command(subparsers: argparse._SubParsersAction) -> None:
@@ -43,10 +43,11 @@ def add_import_map_command(subparsers: argparse._SubParsersAction) -> None:
 
 def cmd_import_map(args: argparse.Namespace) -> int:
     """Import, write and describe the world."""
+    from robot_nav.config import yaml_keys
     from robot_nav.worlds import MapImportParams, import_ros_map
 
     changes = {
-        MapImportParams.KEYS[name]: getattr(args, name)
+        yaml_keys(MapImportParams)[name]: getattr(args, name)
         for name, _, _ in OPTIONS
         if getattr(args, name) is not None
     }

@@ -234,12 +234,13 @@ class DocumentReader:
         params_type: type,
         skip: set[str] | frozenset[str] = frozenset(),
         base: Callable[..., Any] | None = None,
+        given: Mapping[str, Any] | None = None,
     ) -> Any:
         """A params dataclass from a section's keys (its declared YAML keys, see
         :func:`~robot_nav.config.params.yaml_keys`), each value read as its field's type,
         the dataclass's defaults elsewhere (``base(**changes)`` instead of the type, where
-        given: a preset with changes); keys in ``skip`` belong to the section but not to
-        the params."""
+        given: a preset with changes), ``given`` the fields read apart; keys in ``skip``
+        belong to the section but not to the params."""
         keys = yaml_keys(params_type)
         types_of = hints(params_type)
         self.mapping(dict(doc), section, [*keys, *skip])
@@ -250,4 +251,4 @@ class DocumentReader:
             for key, value in doc.items()
             if key not in skip
         }
-        return self.made(base or params_type, section, params_type, values)
+        return self.made(base or params_type, section, params_type, {**values, **(given or {})})

@@ -5,21 +5,18 @@ checks its own values when made; the reader is :mod:`robot_nav.sweep.spec`."""
 from __future__ import annotations
 
 import hashlib
-import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.outcomes import Outcome
 from robot_nav.settings import EpisodeSettings, Scenario, WorldSettings
 from robot_nav.worlds.params import BuildingParams
-
-
-def _whole(value: object, minimum: int) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool) and value >= minimum
 
 
 @dataclass(frozen=True)
@@ -30,31 +27,24 @@ class TaskParams:
     that many times the straight line (Habitat's filter against trivial tasks); with
     ``path_length_m`` (low, high), the shortest path that long."""
 
-    count: int = 100
-    seed: int = 0
-    min_distance_m: float = 3.0
-    clearance_m: float = 0.3
-    min_path_ratio: float = 1.0
-    path_length_m: tuple[float, float] | None = None
+    SECTION: ClassVar[str] = "tasks"
+
+    count: int = param(100, min=1, doc="tasks to draw (per world, in a sweep over many worlds)")
+    seed: int = param(0, min=0, doc="seed of the draw")
+    min_distance_m: float = param(3.0, yaml="min_distance", unit="m", min=0, doc="start and goal at least this far apart")
+    clearance_m: float = param(0.3, yaml="clearance", unit="m", min=0, doc="start and goal at least this far from mapped obstacles")
+    min_path_ratio: float = param(1.0, min=1, doc="the shortest path at least this many times the straight line")
+    path_length_m: tuple[float, float] | None = param(
+        None, yaml="path_length", unit="m", min=0, meaning="shortest, longest in metres",
+        doc="the shortest path's length within this range",
+    )  # fmt: skip
 
     def __post_init__(self) -> None:
-        if not _whole(self.count, 1):
-            raise ParameterError(f"expected a whole number >= 1, got {self.count!r}", key="tasks.count")
-        if not _whole(self.seed, 0):
-            raise ParameterError(f"expected a whole number >= 0, got {self.seed!r}", key="tasks.seed")
-        for key, value in (("min_distance", self.min_distance_m), ("clearance", self.clearance_m)):
-            if isinstance(value, bool) or not (math.isfinite(value) and value >= 0):
-                raise ParameterError(f"must be >= 0 metres, got {value!r}", key=f"tasks.{key}")
-        ratio = self.min_path_ratio
-        if isinstance(ratio, bool) or not (math.isfinite(ratio) and ratio >= 1.0):
-            raise ParameterError(f"must be a number >= 1, got {ratio!r}", key="tasks.min_path_ratio")
-        if self.path_length_m is not None:
-            low, high = self.path_length_m
-            if not (math.isfinite(low) and math.isfinite(high) and 0.0 <= low <= high):
-                raise ParameterError(
-                    f"expected [shortest, longest] metres with 0 <= shortest <= longest, got [{low}, {high}]",
-                    key="tasks.path_length",
-                )
+        check(self)
+        if self.path_length_m is not None and self.path_length_m[0] > self.path_length_m[1]:
+            raise field_error(
+                type(self), "path_length_m", f"expected shortest <= longest, got {list(self.path_length_m)}"
+            )
 
     @property
     def filters_paths(self) -> bool:
@@ -68,15 +58,14 @@ class GeneratedWorlds:
     ``w`` from its own seed (:meth:`world_seed`), written into the sweep's output folder
     (:meth:`scene_of`)."""
 
+    SECTION: ClassVar[str] = "worlds"
+
     building: BuildingParams
-    count: int
-    seed: int = 0
+    count: int = param(min=1, doc="worlds to generate (required)")
+    seed: int = param(0, min=0, doc="seed of the worlds' seeds")
 
     def __post_init__(self) -> None:
-        if not _whole(self.count, 1):
-            raise ParameterError(f"expected a whole number >= 1, got {self.count!r}", key="worlds.count")
-        if not _whole(self.seed, 0):
-            raise ParameterError(f"expected a whole number >= 0, got {self.seed!r}", key="worlds.seed")
+        check(self)
 
     def world_seed(self, index: int) -> int:
         """The generator's seed of world ``index``."""
@@ -96,7 +85,7 @@ class SceneWorlds:
 
     def __post_init__(self) -> None:
         if not self.scenes:
-            raise ParameterError("no scene files", key="worlds")
+            raise field_error(type(self), "scenes", "no scene files")
 
 
 Worlds = GeneratedWorlds | SceneWorlds
@@ -107,17 +96,13 @@ class SweepExpect:
     """A sweep's verdict: the success rate at least ``min_success`` and at most
     ``max_collisions`` tasks with a collision (None: not checked)."""
 
-    min_success: float | None = None
-    max_collisions: int | None = None
+    SECTION: ClassVar[str] = "expect"
+
+    min_success: float | None = param(None, min=0, max=1, doc="the least success rate")
+    max_collisions: int | None = param(None, min=0, doc="the most tasks with a collision")
 
     def __post_init__(self) -> None:
-        success = self.min_success
-        if success is not None and (isinstance(success, bool) or not 0.0 <= success <= 1.0):
-            raise ParameterError(f"a fraction in [0, 1], got {success!r}", key="expect.min_success")
-        if self.max_collisions is not None and not _whole(self.max_collisions, 0):
-            raise ParameterError(
-                f"expected a whole number >= 0, got {self.max_collisions!r}", key="expect.max_collisions"
-            )
+        check(self)
 
     def met(self, success_rate: float, collided_tasks: int) -> bool:
         """Whether a sweep with these results meets the expectation."""
@@ -150,7 +135,9 @@ class Sweep:
     own scene (:meth:`world_settings`; ``world.scene`` is then world 0's, or, for
     generated worlds, unused)."""
 
-    name: str
+    SECTION: ClassVar[str] = ""
+
+    name: str = param(doc="the sweep's name (default: the file name without suffix)")
     source: Path | None
     world: WorldSettings
     tasks: TaskParams = field(default_factory=TaskParams)
@@ -158,6 +145,9 @@ class Sweep:
     expect: SweepExpect | None = None
     overrides: tuple[str, ...] = ()
     worlds: Worlds | None = None
+
+    def __post_init__(self) -> None:
+        check(self)
 
     @property
     def world_count(self) -> int:
@@ -190,8 +180,8 @@ class Sweep:
                 seed=self.tasks.seed if seed is None else seed,
             )
         except ParameterError as exc:
-            option = "--tasks" if exc.key == "tasks.count" else "--seed"
-            raise ParameterError(f"{option}: {exc}") from None
+            option = "--tasks" if exc.field == "count" else "--seed"
+            raise ParameterError(f"{option}: {exc.problem}") from None
         return replace(self, tasks=tasks)
 
     def with_worlds(self, count: int | None) -> Sweep:
@@ -201,7 +191,7 @@ class Sweep:
             return self
         if self.worlds is None:
             raise ParameterError(f"--worlds applies to a sweep over many worlds; {self.name} has one scene")
-        if not _whole(count, 1):
+        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
             raise ParameterError(f"--worlds must be at least 1, got {count!r}")
         if isinstance(self.worlds, GeneratedWorlds):
             return replace(self, worlds=replace(self.worlds, count=count))

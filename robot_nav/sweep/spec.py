@@ -25,11 +25,11 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import typing
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from robot_nav.config.params import yaml_keys
 from robot_nav.errors import ScenarioError
 from robot_nav.scenario import (
     SHARED_KEYS,
@@ -43,18 +43,9 @@ from robot_nav.scenario import (
 from robot_nav.sweep.settings import GeneratedWorlds, SceneWorlds, Sweep, SweepExpect, TaskParams, Worlds
 from robot_nav.worlds.params import PRESET_NAMES, BuildingParams, FurnitureMix, building_preset
 
-_TASK_KEYS = {
-    "count": "count",
-    "seed": "seed",
-    "min_distance": "min_distance_m",
-    "clearance": "clearance_m",
-    "min_path_ratio": "min_path_ratio",
-    "path_length": "path_length_m",
-}
-_WORLDS_KEYS = {"generator", "count", "seed", "folder", "scenes"}
+_WORLDS_KEYS = {"generator", "folder", "scenes", *yaml_keys(GeneratedWorlds)}
 GENERATED_SCENE = Path("(generated worlds)")
 """The template scene of a sweep over generated worlds (each world has its own file)."""
-_EXPECT_KEYS = {"min_success", "max_collisions"}
 
 
 def is_sweep_document(doc: Any) -> bool:
@@ -65,50 +56,25 @@ def is_sweep_document(doc: Any) -> bool:
 def _tasks(reader: DocumentReader, raw: Any) -> TaskParams:
     if raw is None:
         raise reader.fail("tasks", "missing; a sweep needs {count, seed, min_distance, clearance}")
-    doc = reader.mapping(raw, "tasks", _TASK_KEYS)
-    values: dict[str, Any] = {}
-    for key in ("count", "seed"):
-        if key in doc:
-            values[key] = reader.whole(doc[key], f"tasks.{key}")
-    for key in ("min_distance", "clearance", "min_path_ratio"):
-        if key in doc:
-            values[_TASK_KEYS[key]] = reader.number(doc[key], f"tasks.{key}")
-    if "path_length" in doc:
-        shortest, longest = reader.vector(
-            doc["path_length"], "tasks.path_length", 2, "shortest, longest in metres"
-        )
-        values["path_length_m"] = (shortest, longest)
-    return reader.build(TaskParams, "", **values)
+    return reader.params(reader.mapping(raw, "tasks", yaml_keys(TaskParams)), "tasks", TaskParams)
 
 
 def _generator(reader: DocumentReader, raw: Any) -> BuildingParams:
     """``worlds.generator``: a preset (``apartment``, the default, or ``office``) and the
     options it changes (:class:`~robot_nav.worlds.params.BuildingParams`' keys, and
     ``furniture`` weights)."""
-    doc = reader.mapping(raw, "worlds.generator", [*BuildingParams.KEYS, "preset", "furniture"])
+    section = BuildingParams.SECTION
+    doc = reader.mapping(raw, section, [*yaml_keys(BuildingParams), "preset", "furniture"])
     preset = doc.get("preset", "apartment")
     if preset not in PRESET_NAMES:
-        raise reader.fail(
-            "worlds.generator.preset", f"expected one of {', '.join(PRESET_NAMES)}, got {preset!r}"
-        )
+        raise reader.fail(f"{section}.preset", f"expected one of {', '.join(PRESET_NAMES)}, got {preset!r}")
     base = building_preset(preset)
-    hints = typing.get_type_hints(BuildingParams)
-    changes = {
-        BuildingParams.KEYS[key]: reader.typed(
-            value, hints[BuildingParams.KEYS[key]], f"worlds.generator.{key}"
-        )
-        for key, value in doc.items()
-        if key in BuildingParams.KEYS
-    }
-    if "furniture" in doc:
-        mix = reader.mapping(doc["furniture"], "worlds.generator.furniture", FurnitureMix.KINDS)
-        weights = {
-            kind: reader.number(value, f"worlds.generator.furniture.{kind}") for kind, value in mix.items()
-        }
-        changes["furniture"] = reader.build(
-            FurnitureMix, "worlds.generator.furniture", **{**dataclasses.asdict(base.furniture), **weights}
-        )
-    return reader.build(functools.partial(dataclasses.replace, base), "worlds.generator", **changes)
+    mix = reader.mapping(doc.get("furniture"), FurnitureMix.SECTION, yaml_keys(FurnitureMix))
+    furniture = reader.params(
+        mix, FurnitureMix.SECTION, FurnitureMix, base=functools.partial(dataclasses.replace, base.furniture)
+    )
+    change = functools.partial(dataclasses.replace, base, furniture=furniture)
+    return reader.params(doc, section, BuildingParams, {"preset", "furniture"}, base=change)
 
 
 def _worlds(reader: DocumentReader, raw: Any) -> Worlds:
@@ -129,25 +95,16 @@ def _worlds(reader: DocumentReader, raw: Any) -> Worlds:
         raise reader.fail(
             "worlds", "expected {generator: {...}, count, seed}, a list of scene files or {folder: PATH}"
         )
-    values: dict[str, Any] = {"building": _generator(reader, doc["generator"])}
-    for key in ("count", "seed"):
-        if key in doc:
-            values[key] = reader.whole(doc[key], f"worlds.{key}")
+    building = _generator(reader, doc["generator"])
     if "count" not in doc:
         raise reader.fail("worlds.count", "missing; say how many worlds to generate")
-    return reader.build(GeneratedWorlds, "", **values)
+    return reader.params(doc, "worlds", GeneratedWorlds, {"generator", "folder", "scenes"}, given={"building": building})
 
 
 def _expect(reader: DocumentReader, raw: Any) -> SweepExpect | None:
     if raw is None:
         return None
-    doc = reader.mapping(raw, "expect", _EXPECT_KEYS)
-    values: dict[str, Any] = {}
-    if "min_success" in doc:
-        values["min_success"] = reader.number(doc["min_success"], "expect.min_success")
-    if "max_collisions" in doc:
-        values["max_collisions"] = reader.whole(doc["max_collisions"], "expect.max_collisions")
-    return reader.build(SweepExpect, "", **values)
+    return reader.params(reader.mapping(raw, "expect", yaml_keys(SweepExpect)), "expect", SweepExpect)
 
 
 def sweep_from_dict(doc: Any, source: Path | None = None, overrides: Sequence[str] = ()) -> Sweep:
@@ -166,7 +123,7 @@ def sweep_from_dict(doc: Any, source: Path | None = None, overrides: Sequence[st
         scene = worlds.scenes[0] if isinstance(worlds, SceneWorlds) else GENERATED_SCENE
     world, episode = read_settings(reader, doc, scene)
     expect = _expect(reader, doc.get("expect"))
-    return Sweep(name, source, world, tasks, episode, expect, tuple(overrides), worlds)
+    return reader.build(Sweep, "", name=name, source=source, world=world, tasks=tasks, episode=episode, expect=expect, overrides=tuple(overrides), worlds=worlds)
 
 
 def load_sweep(path: str | Path, overrides: Sequence[str] = ()) -> Sweep:

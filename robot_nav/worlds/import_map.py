@@ -52,11 +52,11 @@ import textwrap
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar
 
 import numpy as np
 from scipy import ndimage
 
+from robot_nav.config.params import declarations, hints, param, value_problem
 from robot_nav.errors import ParameterError
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
 from robot_nav.grid.ros_map import RosMap, read_ros_map
@@ -82,72 +82,33 @@ class MapImportParams:
     floor.
     Raises ParameterError naming the option."""
 
-    unknown: UnknownAs = UnknownAs.WALL
-    min_speck_cells: int = 2
-    close_gaps_m: float = 0.0
-    spray_width_m: float = 0.3
-    min_free_region_m2: float = 2.0
-    reachable_width_m: float = 0.0
-    crop_margin_m: float | None = 1.0
-    wall_height_m: float = 1.2
-    floor_material: str = "concrete_floor"
-
-    KEYS: ClassVar[dict[str, str]] = {
-        "unknown": "unknown",
-        "min_speck_cells": "min_speck_cells",
-        "close_gaps": "close_gaps_m",
-        "spray_width": "spray_width_m",
-        "min_free_region": "min_free_region_m2",
-        "reachable_width": "reachable_width_m",
-        "crop_margin": "crop_margin_m",
-        "wall_height": "wall_height_m",
-        "floor_material": "floor_material",
-    }
-    """Option name (command line) -> field."""
+    unknown: UnknownAs = param(UnknownAs.WALL, doc="what unknown cells become: wall or free")
+    min_speck_cells: int = param(2, min=0, doc="occupied specks of fewer cells are dropped")
+    close_gaps_m: float = param(0.0, yaml="close_gaps", unit="m", min=0, doc="close gaps in walls narrower than this")
+    spray_width_m: float = param(
+        0.3, yaml="spray_width", unit="m", min=0, doc="close free spray (rays through doorways) narrower than this"
+    )
+    min_free_region_m2: float = param(
+        2.0, yaml="min_free_region", unit="m^2", min=0, doc="fill free regions smaller than this"
+    )
+    reachable_width_m: float = param(
+        0.0, yaml="reachable_width", unit="m", min=0, doc="keep only the free space a disk this wide reaches"
+    )
+    crop_margin_m: float | None = param(
+        1.0, yaml="crop_margin", unit="m", min=0, doc="crop to the free space plus this margin (None: no crop)"
+    )
+    wall_height_m: float = param(1.2, yaml="wall_height", unit="m", gt=0.2, doc="wall boxes' height")
+    floor_material: str = param("concrete_floor", choices=FLOOR_MATERIALS, doc="the floor's material")
 
     def __post_init__(self) -> None:
-        try:
-            UnknownAs(self.unknown)
-        except ValueError:
-            raise ParameterError(
-                f"import option 'unknown': {self.unknown!r} is not one of "
-                f"{', '.join(u.value for u in UnknownAs)}"
-            ) from None
-        if (
-            isinstance(self.min_speck_cells, bool)
-            or not isinstance(self.min_speck_cells, int)
-            or self.min_speck_cells < 0
-        ):
-            raise ParameterError(
-                f"import option 'min_speck_cells': expected a whole number >= 0, got {self.min_speck_cells!r}"
-            )
-        for key in ("close_gaps_m", "spray_width_m", "min_free_region_m2", "reachable_width_m"):
-            value = getattr(self, key)
-            if (
-                isinstance(value, bool)
-                or not isinstance(value, int | float)
-                or not (math.isfinite(value) and value >= 0)
-            ):
-                raise ParameterError(f"import option '{key}': expected a number >= 0, got {value!r}")
-        margin = self.crop_margin_m
-        if margin is not None and (
-            isinstance(margin, bool)
-            or not isinstance(margin, int | float)
-            or not (math.isfinite(margin) and margin >= 0)
-        ):
-            raise ParameterError(
-                f"import option 'crop_margin_m': expected a number >= 0 or None, got {margin!r}"
-            )
-        if not (isinstance(self.wall_height_m, int | float) and self.wall_height_m > 0.2):
-            raise ParameterError(
-                f"import option 'wall_height_m': {self.wall_height_m!r} m is below a scanner's height; "
-                "use at least 0.2"
-            )
-        if self.floor_material not in FLOOR_MATERIALS:
-            raise ParameterError(
-                f"import option 'floor_material': unknown material {self.floor_material!r}; "
-                f"choose one of {FLOOR_MATERIALS}"
-            )
+        for name, spec in declarations(type(self)):
+            problem = value_problem(getattr(self, name), hints(type(self))[name], spec)
+            if name == "wall_height_m" and problem is not None:
+                problem = f"{self.wall_height_m!r} m is below a scanner's height; use at least 0.2"
+            if problem is not None:
+                raise ParameterError(
+                    f"import option '{name}': {problem}", owner=type(self), field=name, problem=problem
+                )
 
 
 @dataclass(frozen=True)

@@ -1,9 +1,9 @@
 """The options of the building generator, validated on construction, and its presets.
 
 :class:`BuildingParams` holds every option with a default (the apartment-like preset);
-:func:`building_preset` gives a preset by name, with overrides. ``BuildingParams.KEYS``
-maps the option names a sweep file or the command line would use (``width``, ``rooms``,
-``door_width_min`` ...) to the fields.
+:func:`building_preset` gives a preset by name, with overrides. Each field declares the
+option name a sweep file or the command line uses (``width``, ``rooms``,
+``door_width_min`` ...), its unit and bound.
 
 What the options cannot check alone (they do not know the robot) is checked when a
 building is built for a robot (:func:`robot_nav.worlds.generate.generate_world`): doors,
@@ -12,32 +12,33 @@ corridor and furniture gaps at least the robot's inflated diameter.
 
 from __future__ import annotations
 
-import math
+import functools
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, ClassVar
 
+from robot_nav.config.params import declaration, hints, param, value_problem, yaml_keys
 from robot_nav.errors import ParameterError, UnknownName
 
 FLOOR_MATERIALS = ("wood_floor", "tile_floor", "carpet_floor", "concrete_floor")
 """The floor materials a generated world defines (those of the bundled scenes)."""
 
 
-def _fail(option: str, problem: str) -> ParameterError:
-    return ParameterError(f"building option '{option}': {problem}")
+def _fail(owner: type, field: str, problem: str) -> ParameterError:
+    """The error of a building option: ``building option 'FIELD': problem``, carrying the
+    class and field for the configuration boundary."""
+    option = f"furniture.{field}" if owner is FurnitureMix else field
+    return ParameterError(f"building option '{option}': {problem}", owner=owner, field=field, problem=problem)
 
 
-def _require_finite(option: str, value: object, minimum: float, inclusive: bool = True) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
-        raise _fail(option, f"expected a number, got {value!r}")
-    if value < minimum or (not inclusive and value == minimum):
-        relation = ">=" if inclusive else ">"
-        raise _fail(option, f"must be {relation} {minimum:g}, got {value:g}")
-    return float(value)
-
-
-def _require_whole(option: str, value: object, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-        raise _fail(option, f"expected a whole number >= {minimum}, got {value!r}")
+def _checked(params: object, name: str, **bounds: float) -> Any:
+    """``params``' field ``name``, checked against its declaration with ``bounds`` (the
+    ones that depend on other options) in place of its own. Raises ParameterError."""
+    owner = type(params)
+    spec = replace(declaration(owner, name), **bounds)  # type: ignore[arg-type]
+    value = getattr(params, name)
+    problem = value_problem(value, hints(owner)[name], spec)
+    if problem is not None:
+        raise _fail(owner, name, problem)
     return value
 
 
@@ -51,17 +52,19 @@ class FurnitureMix:
     ``shelf``: a solid bookcase against a wall; ``sofa``: a solid sofa against a wall.
     """
 
-    table: float = 1.0
-    desk: float = 0.5
-    chair: float = 0.3
-    shelf: float = 1.0
-    sofa: float = 0.8
+    SECTION: ClassVar[str] = "worlds.generator.furniture"
+
+    table: float = param(1.0, min=0, doc="a free-standing table with up to four chairs")
+    desk: float = param(0.5, min=0, doc="a table against a wall with a chair in front")
+    chair: float = param(0.3, min=0, doc="a lone chair")
+    shelf: float = param(1.0, min=0, doc="a solid bookcase against a wall")
+    sofa: float = param(0.8, min=0, doc="a solid sofa against a wall")
 
     KINDS: ClassVar[tuple[str, ...]] = ("table", "desk", "chair", "shelf", "sofa")
 
     def __post_init__(self) -> None:
         for kind in self.KINDS:
-            _require_finite(f"furniture.{kind}", getattr(self, kind), 0.0)
+            _checked(self, kind)
 
     def weights(self) -> tuple[float, ...]:
         """The weights in the order of :attr:`KINDS`."""
@@ -101,108 +104,116 @@ class BuildingParams:
     a room side allows.
     """
 
-    width_m: float = 12.0
-    depth_m: float = 9.0
-    room_count: int = 5
-    corridor_width_m: float = 0.0
-    min_room_side_m: float = 2.5
-    door_width_min_m: float = 0.8
-    door_width_max_m: float = 1.0
-    loop_probability: float = 0.3
-    furniture_density: float = 0.12
-    furniture: FurnitureMix = field(default_factory=FurnitureMix)
-    floor_material: str = "wood_floor"
-    wall_thickness_m: float = 0.1
-    wall_height_m: float = 2.5
-    door_jamb_m: float = 0.3
-    door_clear_depth_m: float = 1.0
-    furniture_gap_m: float = 0.8
-    snap_m: float = 0.05
-    max_attempts: int = 10
+    SECTION: ClassVar[str] = "worlds.generator"
 
-    KEYS: ClassVar[dict[str, str]] = {
-        "width": "width_m",
-        "depth": "depth_m",
-        "rooms": "room_count",
-        "corridor_width": "corridor_width_m",
-        "min_room_side": "min_room_side_m",
-        "door_width_min": "door_width_min_m",
-        "door_width_max": "door_width_max_m",
-        "loop_probability": "loop_probability",
-        "furniture_density": "furniture_density",
-        "floor_material": "floor_material",
-        "wall_thickness": "wall_thickness_m",
-        "wall_height": "wall_height_m",
-        "door_jamb": "door_jamb_m",
-        "door_clear_depth": "door_clear_depth_m",
-        "furniture_gap": "furniture_gap_m",
-        "snap": "snap_m",
-        "max_attempts": "max_attempts",
-    }
-    """Option name (sweep files, command line) -> field."""
+    width_m: float = param(12.0, yaml="width", unit="m", min=1.0, doc="outer walls' extent in x")
+    depth_m: float = param(9.0, yaml="depth", unit="m", min=1.0, doc="outer walls' extent in y")
+    room_count: int = param(5, yaml="rooms", min=1, doc="rooms (a corridor is not one)")
+    corridor_width_m: float = param(
+        0.0, yaml="corridor_width", unit="m", min=0, doc="> 0 adds a corridor spine with rooms both sides"
+    )
+    min_room_side_m: float = param(2.5, yaml="min_room_side", unit="m", min=1.0, doc="a room's shortest side")
+    door_width_min_m: float = param(0.8, yaml="door_width_min", unit="m", gt=0, doc="narrowest door")
+    door_width_max_m: float = param(1.0, yaml="door_width_max", unit="m", gt=0, doc="widest door")
+    loop_probability: float = param(
+        0.3, min=0, max=1, doc="chance of an extra door between neighbouring spaces (0: a tree)"
+    )
+    furniture_density: float = param(
+        0.12, min=0, max=0.5, doc="share of each room's floor furnished"
+    )
+    furniture: FurnitureMix = field(default_factory=FurnitureMix)
+    floor_material: str = param("wood_floor", choices=FLOOR_MATERIALS, doc="the floor's material")
+    wall_thickness_m: float = param(0.1, yaml="wall_thickness", unit="m", gt=0, doc="walls' thickness")
+    wall_height_m: float = param(2.5, yaml="wall_height", unit="m", min=0.5, doc="walls' height")
+    door_jamb_m: float = param(
+        0.3, yaml="door_jamb", unit="m", doc="least wall between a door and a junction (>= half a wall)"
+    )
+    door_clear_depth_m: float = param(
+        1.0, yaml="door_clear_depth", unit="m", min=0, doc="no furniture this near a door"
+    )
+    furniture_gap_m: float = param(
+        0.8, yaml="furniture_gap", unit="m", min=0, doc="gap between pieces and from the walls"
+    )
+    snap_m: float = param(0.05, yaml="snap", unit="m", gt=0, doc="the lattice walls and doors lie on")
+    max_attempts: int = param(10, min=1, doc="draws in all before giving up")
 
     def __post_init__(self) -> None:
-        snap = _require_finite("snap_m", self.snap_m, 0.0, inclusive=False)
-        wall = _require_finite("wall_thickness_m", self.wall_thickness_m, 0.0, inclusive=False)
-        _require_finite("wall_height_m", self.wall_height_m, 0.5)
-        side = _require_finite("min_room_side_m", self.min_room_side_m, 1.0)
-        width = _require_finite("width_m", self.width_m, side)
-        depth = _require_finite("depth_m", self.depth_m, side)
-        _require_whole("room_count", self.room_count, 1)
-        corridor = _require_finite("corridor_width_m", self.corridor_width_m, 0.0)
-        door_min = _require_finite("door_width_min_m", self.door_width_min_m, 0.0, inclusive=False)
-        _require_finite("door_width_max_m", self.door_width_max_m, door_min)
-        jamb = _require_finite("door_jamb_m", self.door_jamb_m, wall / 2.0)
-        _require_finite("door_clear_depth_m", self.door_clear_depth_m, 0.0)
-        _require_finite("furniture_gap_m", self.furniture_gap_m, 0.0)
-        _require_whole("max_attempts", self.max_attempts, 1)
-        probability = _require_finite("loop_probability", self.loop_probability, 0.0)
-        if probability > 1.0:
-            raise _fail("loop_probability", f"must be a probability from 0 to 1, got {probability:g}")
-        density = _require_finite("furniture_density", self.furniture_density, 0.0)
+        snap, wall = _checked(self, "snap_m"), _checked(self, "wall_thickness_m")
+        _checked(self, "wall_height_m")
+        side = _checked(self, "min_room_side_m")
+        width, depth = _checked(self, "width_m", min=side), _checked(self, "depth_m", min=side)
+        _checked(self, "room_count")
+        corridor = _checked(self, "corridor_width_m")
+        door_min = _checked(self, "door_width_min_m")
+        _checked(self, "door_width_max_m", gt=None, min=door_min)  # type: ignore[arg-type]
+        jamb = _checked(self, "door_jamb_m", min=wall / 2.0)
+        for name in ("door_clear_depth_m", "furniture_gap_m", "max_attempts"):
+            _checked(self, name)
+        _checked(self, "loop_probability")
+        density = _checked(self, "furniture_density", max=None)  # type: ignore[arg-type]
         if density > 0.5:
             raise _fail(
+                BuildingParams,
                 "furniture_density",
                 f"{density:g} of the floor cannot be furnished and stay passable; use at most 0.5",
             )
         if not isinstance(self.furniture, FurnitureMix):
-            raise _fail("furniture", f"expected a FurnitureMix, got {self.furniture!r}")
+            raise _fail(BuildingParams, "furniture", f"expected a FurnitureMix, got {self.furniture!r}")
         if density > 0.0 and sum(self.furniture.weights()) <= 0.0:
             raise _fail(
-                "furniture", "every weight is 0; give one kind a weight or set furniture_density to 0"
+                BuildingParams,
+                "furniture",
+                "every weight is 0; give one kind a weight or set furniture_density to 0",
             )
         if self.floor_material not in FLOOR_MATERIALS:
             raise _fail(
-                "floor_material", f"unknown material {self.floor_material!r}; choose one of {FLOOR_MATERIALS}"
+                BuildingParams,
+                "floor_material",
+                f"unknown material {self.floor_material!r}; choose one of {FLOOR_MATERIALS}",
             )
+        self._check_layout(snap, wall, side, width, depth, corridor, door_min, jamb)
+
+    def _check_layout(
+        self,
+        snap: float,
+        wall: float,
+        side: float,
+        width: float,
+        depth: float,
+        corridor: float,
+        door_min: float,
+        jamb: float,
+    ) -> None:
+        """The checks of options together: lattice, doors, corridor and room capacity."""
+        fail = functools.partial(_fail, BuildingParams)
         if snap > min(wall, door_min):
-            raise _fail(
+            raise fail(
                 "snap_m", f"{snap:g} is coarser than the walls or doors; use at most {min(wall, door_min):g}"
             )
         if door_min + 2.0 * jamb > side:
-            raise _fail(
+            raise fail(
                 "door_width_min_m",
                 f"a door of {door_min:g} m with {jamb:g} m of wall each side does not fit a room side of "
                 f"{side:g} m; lower door_width_min_m or door_jamb_m, or raise min_room_side_m",
             )
         if corridor > 0.0:
             if self.room_count < 2:
-                raise _fail("room_count", "a corridor needs rooms on both sides: use at least 2 rooms")
+                raise fail("room_count", "a corridor needs rooms on both sides: use at least 2 rooms")
             across = min(width, depth)
             if across - corridor < 2.0 * side:
-                raise _fail(
+                raise fail(
                     "corridor_width_m",
                     f"a {corridor:g} m corridor leaves {across - corridor:g} m across the building, less "
                     f"than two rooms of {side:g} m; narrow the corridor or enlarge the building",
                 )
             if corridor < door_min:
-                raise _fail(
+                raise fail(
                     "corridor_width_m",
                     f"{corridor:g} m is narrower than the doors; use at least {door_min:g}",
                 )
         capacity = self.room_capacity()
         if self.room_count > capacity:
-            raise _fail(
+            raise fail(
                 "room_count",
                 f"{self.room_count} rooms of at least {side:g} m a side do not fit "
                 f"{width:g} x {depth:g} m{' with the corridor' if corridor > 0 else ''} "
@@ -225,8 +236,8 @@ class BuildingParams:
         return round(length_m / self.snap_m)
 
     def options(self) -> dict[str, Any]:
-        """The options by their names in :attr:`KEYS` (for a world's header and records)."""
-        values = {key: getattr(self, name) for key, name in self.KEYS.items()}
+        """The options by their YAML names (for a world's header and records)."""
+        values = {key: getattr(self, name) for key, name in yaml_keys(type(self)).items()}
         values["furniture"] = {kind: getattr(self.furniture, kind) for kind in FurnitureMix.KINDS}
         return values
 

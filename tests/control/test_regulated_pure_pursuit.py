@@ -17,6 +17,9 @@ import math
 
 import numpy as np
 import pytest
+
+from robot_nav.config.params import yaml_keys
+from robot_nav.config.reader import error_key, problem_of
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -864,40 +867,41 @@ def test_needs_a_costmap_for_collision_detection_or_cost_regulation() -> None:
 # --------------------------------------------------------------------------- parameters
 
 NUMERIC_KEYS = [
-    key for key, name in RegulatedPurePursuitParams.KEYS.items() if not isinstance(getattr(P, name), bool)
+    key for key, name in yaml_keys(RegulatedPurePursuitParams).items() if not isinstance(getattr(P, name), bool)
 ]
 
 
 def test_keys_cover_every_field() -> None:
     fields = {f.name for f in dataclasses.fields(RegulatedPurePursuitParams)}
-    assert set(RegulatedPurePursuitParams.KEYS.values()) == fields
+    assert set(yaml_keys(RegulatedPurePursuitParams).values()) == fields
     assert "desired_linear_vel" in NUMERIC_KEYS
 
 
 @pytest.mark.parametrize("bad", [-1.0, math.nan, math.inf])
 @pytest.mark.parametrize("key", NUMERIC_KEYS)
-def test_invalid_numbers_name_the_nav2_key(key: str, bad: float) -> None:
-    name = RegulatedPurePursuitParams.KEYS[key]
+def test_invalid_numbers_name_the_field_and_the_reader_the_nav2_key(key: str, bad: float) -> None:
+    name = yaml_keys(RegulatedPurePursuitParams)[key]
     with pytest.raises(ParameterError) as info:
         RegulatedPurePursuitParams(**{name: bad})
     message = str(info.value)
-    assert "\n" not in message
-    assert key in message
-    if name != key:
-        assert name not in message  # the scenario key, not the field with its unit
+    assert "\n" not in message and message.startswith(f"RegulatedPurePursuitParams.{name}: ")
+    assert (info.value.owner, info.value.field) == (RegulatedPurePursuitParams, name)
+    assert error_key(info.value, "controller") == f"controller.{key}"
 
 
 @pytest.mark.parametrize(
     "key", ["desired_linear_vel", "lookahead_dist", "min_lookahead_dist", "max_angular_vel"]
 )
 def test_zero_is_refused_where_a_positive_value_is_needed(key: str) -> None:
-    with pytest.raises(ParameterError, match=rf"^controller {key} must be positive$"):
-        RegulatedPurePursuitParams(**{RegulatedPurePursuitParams.KEYS[key]: 0.0})
+    name = yaml_keys(RegulatedPurePursuitParams)[key]
+    with pytest.raises(ParameterError, match=rf"^RegulatedPurePursuitParams\.{name}: must be > 0 "):
+        RegulatedPurePursuitParams(**{name: 0.0})
 
 
 def test_inconsistent_pairs_name_both_keys() -> None:
-    with pytest.raises(ParameterError, match="min_lookahead_dist.*max_lookahead_dist"):
+    with pytest.raises(ParameterError, match="min_lookahead_dist_m.*max_lookahead_dist_m") as info:
         RegulatedPurePursuitParams(min_lookahead_dist_m=1.0, max_lookahead_dist_m=0.5)
+    assert problem_of(info.value) == "must not exceed max_lookahead_dist"
     with pytest.raises(ParameterError, match="rotate_to_heading_done_angle.*rotate_to_heading_min_angle"):
         RegulatedPurePursuitParams(rotate_to_heading_done_angle_rad=1.0, rotate_to_heading_min_angle_rad=0.5)
     # zero is fine where it only switches a regulation off

@@ -40,9 +40,9 @@ def test_a_mapping_without_file_renames_the_builtin_robot(tmp_path: Path) -> Non
 
 
 def test_the_spec_checks_its_own_values() -> None:
-    with pytest.raises(ParameterError, match="robot.motor_kv"):
+    with pytest.raises(ParameterError, match=r"^RobotSpec\.motor_kv: must be > 0"):
         RobotSpec(motor_kv=0.0)
-    with pytest.raises(ParameterError, match="robot.left_wheel"):
+    with pytest.raises(ParameterError, match=r"^RobotSpec\.left_wheel: expected the name of a part"):
         RobotSpec(left_wheel="")
 
 

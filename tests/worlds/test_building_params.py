@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from robot_nav.config import yaml_keys
 from robot_nav.errors import ParameterError, UnknownName
 from robot_nav.worlds import PRESET_NAMES, BuildingParams, FurnitureMix, building_preset
 
@@ -41,7 +42,7 @@ def test_unknown_presets_and_options_are_named() -> None:
 
 def test_keys_name_every_option_field() -> None:
     params = BuildingParams()
-    assert set(BuildingParams.KEYS.values()) <= set(vars(params))
+    assert set(yaml_keys(BuildingParams).values()) <= set(vars(params))
     assert params.options()["rooms"] == 5 and params.options()["furniture"]["table"] == 1.0
 
 
