@@ -124,4 +124,6 @@ def field_error(owner: type, field: str, problem: str, index: int | None = None)
     """The ParameterError of ``owner``'s ``field`` (item ``index`` of a list of them):
     ``Owner.field: problem``, the boundary naming the file and key instead."""
     where = f"{owner.__name__}[{index}]" if index is not None else owner.__name__
-    return ParameterError(f"{where}.{field}: {problem}", owner=owner, field=field, index=index, problem=problem)
+    return ParameterError(
+        f"{where}.{field}: {problem}", owner=owner, field=field, index=index, problem=problem
+    )

@@ -192,7 +192,11 @@ def _smoother(reader: DocumentReader, raw: Any) -> SmootherParams | None:
 
 def _lidar(reader: DocumentReader, raw: Any) -> LidarParams:
     sensors = reader.mapping(raw, "sensors", {"lidar"})
-    return reader.params(reader.mapping(sensors.get("lidar"), "sensors.lidar", yaml_keys(LidarParams)), "sensors.lidar", LidarParams)
+    return reader.params(
+        reader.mapping(sensors.get("lidar"), "sensors.lidar", yaml_keys(LidarParams)),
+        "sensors.lidar",
+        LidarParams,
+    )
 
 
 def _unmapped(reader: DocumentReader, raw: Any) -> UnmappedSettings | None:
@@ -225,7 +229,9 @@ def read_settings(
     world = {
         "scene": reader.file(doc["scene"], "scene") if scene is None else scene,
         "robot": _robot(reader, doc.get("robot")),
-        "grid": reader.params(reader.mapping(doc.get("grid"), "grid", yaml_keys(GridSettings)), "grid", GridSettings),
+        "grid": reader.params(
+            reader.mapping(doc.get("grid"), "grid", yaml_keys(GridSettings)), "grid", GridSettings
+        ),
         "costmap": _costmap(reader, doc.get("costmap")),
         "lidar": _lidar(reader, doc.get("sensors")),
         "unmapped": _unmapped(reader, doc.get("unmapped")),

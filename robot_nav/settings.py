@@ -17,11 +17,11 @@ from enum import Enum
 from pathlib import Path
 from typing import Any, ClassVar
 
+from robot_nav.config.params import check, param
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.costmap.inflation import InflationParams
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
-from robot_nav.config.params import check, param
 from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import NavigationParams
@@ -149,14 +149,14 @@ class EpisodeSettings:
 
     SECTION: ClassVar[str] = ""
 
-    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig().resolved())
     smooth: bool = param(True, yaml="planner.smooth", doc="run the node optimisation (shortcuts)")
     shortcut_max_cost: int | None = param(
         DEFAULT_SHORTCUT_MAX_COST, yaml="planner.shortcut_max_cost", min=0, max=252,
         doc="the dearest cell a shortcut may cross (null: only lethal and inflated cells stop it)",
     )  # fmt: skip
     smoother: SmootherParams | None = field(default_factory=SmootherParams)
-    controller: ControllerConfig = field(default_factory=ControllerConfig)
+    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig().resolved())
     goal_tolerance_m: float = param(
         0.15, yaml="controller.goal_tolerance", unit="m", gt=0, doc="distance at which the goal is reached"
     )
@@ -179,7 +179,9 @@ class Scenario:
     name: str = param(doc="the scenario's name (default: the file name without suffix)")
     source: Path | None
     world: WorldSettings
-    start: Pose2D = param(unit="m, rad", meaning="x, y, yaw in metres and radians", doc="the robot's start pose")
+    start: Pose2D = param(
+        unit="m, rad", meaning="x, y, yaw in metres and radians", doc="the robot's start pose"
+    )
     goal_xy_m: tuple[float, float] = param(yaml="goal", unit="m", meaning="x, y in metres", doc="the goal")
     episode: EpisodeSettings = field(default_factory=EpisodeSettings)
     expect: Outcome = param(Outcome.REACHED, choices=EXPECTABLE, doc="the outcome the scenario expects")
@@ -228,15 +230,16 @@ def stack_description(world: WorldSettings, episode: EpisodeSettings, robot_file
     node optimisation and smoother, the controller's type, top speed and params, the
     navigation mode and the robot file."""
     speed = top_speed(episode.controller)
+    planner, controller = episode.planner.resolved(), episode.controller.resolved()
     return {
-        "planner": {"method": episode.planner.method, **_json_ready(episode.planner.params)},
+        "planner": {"method": planner.method, **_json_ready(planner.params)},
         "smooth": episode.smooth,
         "shortcut_max_cost": episode.shortcut_max_cost,
         "smoother": _json_ready(episode.smoother),
         "controller": {
-            "type": episode.controller.type,
+            "type": controller.type,
             "top_speed_mps": speed.speed_mps if speed is not None else None,
-            **_json_ready(episode.controller.params),
+            **_json_ready(controller.params),
         },
         "navigation": episode.navigation.mode,
         "robot": str(robot_file),

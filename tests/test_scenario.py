@@ -67,7 +67,10 @@ def test_defaults_and_relative_paths(tmp_path: Path) -> None:
             "start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {use_collision_detection: 1}\n",
             "controller.use_collision_detection",
         ),
-        ("start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {desired_linear_vel: 0}\n", "controller.desired_linear_vel"),
+        (
+            "start: [1, 2, 0]\ngoal: [3, 4]\ncontroller: {desired_linear_vel: 0}\n",
+            "controller.desired_linear_vel",
+        ),
         ("start: [1, 2, 0]\ngoal: [3, 4]\ncostmap: {inflation_radius: -1}\n", "costmap.inflation_radius"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\ncostmap: {radius: 1}\n", "costmap.radius"),
         ("start: [1, 2, 0]\ngoal: [3, 4]\nsmoother: {max_turn_radius: 0.1}\n", "smoother.max_turn_radius"),

@@ -51,10 +51,10 @@ def add_generate_command(subparsers: argparse._SubParsersAction) -> None:
 
 def cmd_generate(args: argparse.Namespace) -> int:
     """Generate, write, check and describe the building."""
+    from robot_nav.config import yaml_keys
     from robot_nav.errors import ParameterError
     from robot_nav.robot.spec import RobotSpec
     from robot_nav.settings import WorldSettings
-    from robot_nav.config import yaml_keys
     from robot_nav.worlds import BuildingParams, building_preset, generate_world
 
     changes = {

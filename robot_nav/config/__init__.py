@@ -9,7 +9,7 @@ its reader.
 """
 
 from robot_nav.config.params import Param, check, declaration, declarations, param, yaml_key, yaml_keys
-from robot_nav.config.reader import DocumentReader, error_key, join_key, located
+from robot_nav.config.reader import DocumentReader, error_key, join_key, key_of, located, problem_of
 
 __all__ = [
     "DocumentReader",
@@ -19,8 +19,10 @@ __all__ = [
     "declarations",
     "error_key",
     "join_key",
+    "key_of",
     "located",
     "param",
+    "problem_of",
     "yaml_key",
     "yaml_keys",
 ]

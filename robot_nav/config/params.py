@@ -74,11 +74,11 @@ def param(
     default: Any = dataclasses.MISSING,
     *,
     default_factory: Callable[[], Any] | Any = dataclasses.MISSING,
-    repr: bool = True,  # noqa: A002  (dataclasses.field's own name)
+    repr: bool = True,
     yaml: str | None = None,
     unit: str | None = None,
-    min: float | None = None,  # noqa: A002
-    max: float | None = None,  # noqa: A002
+    min: float | None = None,
+    max: float | None = None,
     gt: float | None = None,
     lt: float | None = None,
     finite: bool = True,

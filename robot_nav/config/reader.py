@@ -23,7 +23,7 @@ from typing import Any
 
 from robot_nav.assets import BUILTIN_PREFIX, builtin_path
 from robot_nav.config.params import Param, declaration, hints, section_of, yaml_key, yaml_keys
-from robot_nav.errors import ParameterError, ScenarioError, SceneError
+from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error
 
 DID_YOU_MEAN_CUTOFF = 0.6
 """How close (difflib's ratio) an unknown key must be to a known one to be suggested."""
@@ -46,6 +46,13 @@ def error_key(exc: ParameterError, section: str | None = None) -> str | None:
     if exc.key:
         return exc.key if "." in exc.key else join_key(section, exc.key)
     return None
+
+
+def key_of(owner: type, field: str, index: int | None = None) -> str:
+    """The document key of ``owner``'s ``field`` (item ``index`` of a list of them), from
+    the class's ``SECTION`` and the field's declaration: ``key_of(LidarParams, "site")``
+    is ``sensors.lidar.site``."""
+    return error_key(field_error(owner, field, "", index)) or field
 
 
 def problem_of(exc: ParameterError) -> str:
@@ -178,7 +185,11 @@ class DocumentReader:
         origin, args = typing.get_origin(hint), typing.get_args(hint)
         if origin in (typing.Union, types.UnionType) and type(None) in args:
             others = [arg for arg in args if arg is not type(None)]
-            return None if value is None else self.typed(value, others[0] if len(others) == 1 else Any, key, spec)
+            return (
+                None
+                if value is None
+                else self.typed(value, others[0] if len(others) == 1 else Any, key, spec)
+            )
         if hint is bool:
             return self.boolean(value, key)
         if hint is int:
@@ -194,7 +205,10 @@ class DocumentReader:
         if hint is Path:
             return self.file(value, key)
         if isinstance(hint, type) and issubclass(hint, Enum):
-            allowed = [str(getattr(choice, "value", choice)) for choice in (spec.choices if spec and spec.choices else hint)]
+            allowed = [
+                str(getattr(choice, "value", choice))
+                for choice in (spec.choices if spec and spec.choices else hint)
+            ]
             if not isinstance(value, str | int) or str(value) not in allowed:
                 raise self.fail(key, f"expected one of {', '.join(allowed)}, got {value!r}")
             return hint(value)
@@ -206,7 +220,9 @@ class DocumentReader:
         fixed = len(args) if args and not (len(args) == 2 and args[1] is Ellipsis) else None
         meaning = spec.meaning if spec is not None else None
         if not isinstance(value, list) or (fixed is not None and meaning and len(value) != fixed):
-            raise self.fail(key, f"expected [{meaning}], got {value!r}" if meaning else f"expected a list, got {value!r}")
+            raise self.fail(
+                key, f"expected [{meaning}], got {value!r}" if meaning else f"expected a list, got {value!r}"
+            )
         item = args[0] if args else Any
         items = [self.typed(v, item, key, spec if fixed is None else None) for v in value]
         return tuple(items) if origin is tuple else items

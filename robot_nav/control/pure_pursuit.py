@@ -16,8 +16,8 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.control.base import VelocityCommand
 from robot_nav.config.params import check, param
+from robot_nav.control.base import VelocityCommand
 from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D, wrap_angle
 
@@ -44,21 +44,57 @@ class PurePursuitParams:
     ``min_corner_lookahead_m``), so the robot drives to the corner instead of cutting it.
     """
 
-    lookahead_m: float = param(0.5, yaml="lookahead", unit="m", gt=0)
-    lookahead_time_s: float | None = param(None, yaml="lookahead_time", unit="s", gt=0)
-    min_lookahead_m: float = param(0.3, yaml="min_lookahead", unit="m", gt=0)
-    max_lookahead_m: float = param(0.9, yaml="max_lookahead", unit="m", gt=0)
-    max_speed_mps: float = param(0.5, yaml="max_speed", unit="m/s", gt=0)
-    max_angular_speed_radps: float = param(1.5, yaml="max_angular_speed", unit="rad/s", gt=0)
-    max_linear_accel_mps2: float = param(0.8, yaml="max_linear_accel", unit="m/s^2", gt=0)
-    max_angular_accel_radps2: float = param(4.0, yaml="max_angular_accel", unit="rad/s^2", gt=0)
-    min_turn_radius_m: float = param(0.8, yaml="min_turn_radius", unit="m")
-    approach_distance_m: float = param(0.6, yaml="approach_distance", unit="m", gt=0)
-    min_approach_speed_mps: float = param(0.05, yaml="min_approach_speed", unit="m/s")
-    rotate_threshold_rad: float = param(0.9, yaml="rotate_threshold", unit="rad")
-    rotate_gain: float = param(2.0, gt=0)
-    corner_angle_rad: float = param(0.35, yaml="corner_angle", unit="rad")
-    min_corner_lookahead_m: float = param(0.12, yaml="min_corner_lookahead", unit="m", gt=0)
+    lookahead_m: float = param(
+        0.5, yaml="lookahead", unit="m", gt=0, doc="the carrot's distance along the path (fixed lookahead)"
+    )
+    lookahead_time_s: float | None = param(
+        None,
+        yaml="lookahead_time",
+        unit="s",
+        gt=0,
+        doc="speed-scaled lookahead: speed times this time (null: fixed)",
+    )
+    min_lookahead_m: float = param(
+        0.3, yaml="min_lookahead", unit="m", gt=0, doc="the shortest speed-scaled lookahead"
+    )
+    max_lookahead_m: float = param(
+        0.9, yaml="max_lookahead", unit="m", gt=0, doc="the longest speed-scaled lookahead"
+    )
+    max_speed_mps: float = param(0.5, yaml="max_speed", unit="m/s", gt=0, doc="the top speed")
+    max_angular_speed_radps: float = param(
+        1.5, yaml="max_angular_speed", unit="rad/s", gt=0, doc="the fastest turn rate"
+    )
+    max_linear_accel_mps2: float = param(
+        0.8, yaml="max_linear_accel", unit="m/s^2", gt=0, doc="linear acceleration limit"
+    )
+    max_angular_accel_radps2: float = param(
+        4.0, yaml="max_angular_accel", unit="rad/s^2", gt=0, doc="angular acceleration limit"
+    )
+    min_turn_radius_m: float = param(
+        0.8, yaml="min_turn_radius", unit="m", doc="curves tighter than this slow the robot"
+    )
+    approach_distance_m: float = param(
+        0.6, yaml="approach_distance", unit="m", gt=0, doc="slow down over this last stretch to the goal"
+    )
+    min_approach_speed_mps: float = param(
+        0.05, yaml="min_approach_speed", unit="m/s", doc="the slowest speed near the goal"
+    )
+    rotate_threshold_rad: float = param(
+        0.9,
+        yaml="rotate_threshold",
+        unit="rad",
+        doc="turn in place while the heading error to the carrot exceeds this",
+    )
+    rotate_gain: float = param(2.0, gt=0, doc="turn rate per radian of heading error")
+    corner_angle_rad: float = param(
+        0.35,
+        yaml="corner_angle",
+        unit="rad",
+        doc="a turn of the path sharper than this is a corner to drive to",
+    )
+    min_corner_lookahead_m: float = param(
+        0.12, yaml="min_corner_lookahead", unit="m", gt=0, doc="the shortest lookahead at a corner"
+    )
 
     TOP_SPEED_KEY: ClassVar[str] = "max_speed"
     """The scenario key of the fastest forward speed this controller commands."""

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from robot_nav.control.base import Controller
 from robot_nav.control.pure_pursuit import PurePursuitController, PurePursuitParams
@@ -16,7 +16,7 @@ from robot_nav.control.regulated_pure_pursuit import (
     RegulatedPurePursuitParams,
 )
 from robot_nav.costmap import Costmap
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.plugins import PluginRegistry, params_keys
 
 DEFAULT_CONTROLLER = "regulated_pure_pursuit"
@@ -83,22 +83,34 @@ def controller_entry(name: str) -> ControllerEntry:
 @dataclass(frozen=True)
 class ControllerConfig:
     """A controller chosen by name (bundled, an installed plugin's name or an import
-    string) with its parameters (of that controller's type; None: its defaults). Raises
-    UnknownName or PluginError for a name that resolves nowhere, ParameterError for
-    params of another type."""
+    string) with its parameters (of that controller's type; None: its defaults).
+
+    Making one loads no plugin: the name is resolved when a run is set up
+    (:meth:`resolved`, :func:`make_controller`), which raises UnknownName or PluginError
+    for a name that resolves nowhere and ParameterError for params of another type."""
+
+    SECTION: ClassVar[str] = "controller"
 
     type: str = DEFAULT_CONTROLLER
     params: Any = None
 
     def __post_init__(self) -> None:
+        if not isinstance(self.type, str) or not self.type:
+            raise field_error(type(self), "type", f"expected a controller's name, got {self.type!r}")
+
+    def resolved(self) -> ControllerConfig:
+        """This controller with its entry resolved: ``params`` filled with the entry's
+        defaults where None. Raises UnknownName or PluginError for the type,
+        ParameterError for params of another type than the entry's."""
         entry = controller_entry(self.type)
         if self.params is None:
-            object.__setattr__(self, "params", entry.params_type())
-        elif not isinstance(self.params, entry.params_type):
+            return ControllerConfig(self.type, entry.params_type())
+        if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"controller {self.type!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
+        return self
 
 
 @dataclass(frozen=True)
@@ -113,8 +125,9 @@ class TopSpeed:
 
 def top_speed(config: ControllerConfig) -> TopSpeed | None:
     """The top speed of ``config``'s controller, from its params type's ``TOP_SPEED_KEY``;
-    None for a controller whose params do not say which key it is."""
-    params = config.params
+    None for a controller whose params do not say which key it is. Resolves the
+    controller's name (raises as :meth:`ControllerConfig.resolved`)."""
+    params = config.resolved().params
     key = getattr(params, "TOP_SPEED_KEY", None)
     if key is None:
         return None
@@ -126,4 +139,5 @@ def make_controller(config: ControllerConfig, costmap: Costmap | None = None) ->
     """Build the controller a config asks for, on ``costmap`` (which controllers that
     check collisions or regulate speed by cost need). Raises UnknownName, PluginError or
     ParameterError."""
+    config = config.resolved()
     return controller_entry(config.type).build(config.params, costmap)

@@ -28,7 +28,7 @@ import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.config.params import check, param
-from robot_nav.errors import MapFormatError, ParameterError, field_error
+from robot_nav.errors import MapFormatError, field_error
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec
 
@@ -79,7 +79,8 @@ class InflationParams:
             raise field_error(
                 type(self),
                 "inflation_radius_m",
-                f"{self.inflation_radius_m} m must be at least the inscribed radius ({self.inscribed_radius_m} m)",
+                f"{self.inflation_radius_m} m must be at least the inscribed radius "
+                f"({self.inscribed_radius_m} m)",
             )
 
 

@@ -30,9 +30,9 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
-from robot_nav.costmap.inflation import LETHAL, Costmap, any_marked_within, inflation_cost
 from robot_nav.config.params import check, param
-from robot_nav.errors import ParameterError, field_error
+from robot_nav.costmap.inflation import LETHAL, Costmap, any_marked_within, inflation_cost
+from robot_nav.errors import field_error
 from robot_nav.grid.inflate import InflatedGrid
 
 _FAR = np.iinfo(np.int32).max

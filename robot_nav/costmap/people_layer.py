@@ -29,10 +29,9 @@ import numba
 import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
+from robot_nav.config.params import check, param
 from robot_nav.costmap.inflation import FREE, INSCRIBED, LETHAL, MAX_NON_OBSTACLE, Costmap
 from robot_nav.costmap.layers import LiveCostmap
-from robot_nav.config.params import check, param
-from robot_nav.errors import ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 
 

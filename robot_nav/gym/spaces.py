@@ -29,10 +29,12 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium import spaces
 
+from robot_nav.config.reader import located
 from robot_nav.control.base import VelocityCommand
 from robot_nav.control.registry import top_speed
-from robot_nav.errors import ScenarioError
+from robot_nav.errors import ScenarioError, field_error
 from robot_nav.geometry import wrap_angle
+from robot_nav.robot.spec import RobotSpec
 from robot_nav.sensors.lidar import LidarParams, LidarScan
 from robot_nav.settings import Scenario
 from robot_nav.sim.episode import Observation
@@ -128,18 +130,16 @@ def space_layout(world: World, scenario: Scenario) -> SpaceLayout:
     the lidar is off (the observation holds its scan), or when neither the wheels nor
     the controller bound the speed."""
     if not world.settings.lidar.enabled or world.lidar is None:
-        raise ScenarioError(
-            f"{scenario.source}: key 'sensors.lidar.enabled': the environment observes the lidar "
-            "scan; switch the lidar on"
-        )
+        problem = "the environment observes the lidar scan; switch the lidar on"
+        raise located(scenario.source, field_error(LidarParams, "enabled", problem))
     robot = world.robot
     speed_mps = robot.max_speed_mps
     if speed_mps is None:
         wanted = top_speed(scenario.episode.controller)
         if wanted is None:
             raise ScenarioError(
-                f"{scenario.source}: key 'robot': the environment's action space needs a speed "
-                "bound; give the wheel actuators a ctrlrange"
+                f"{scenario.source}: key '{RobotSpec.SECTION}': the environment's action space needs a "
+                "speed bound; give the wheel actuators a ctrlrange"
             )
         speed_mps = wanted.speed_mps
     turn_radps = 2.0 * speed_mps / robot.geometry.track_width_m

@@ -43,14 +43,22 @@ class NavigationParams:
     Raises ParameterError for an unknown mode or an out-of-range value.
     """
 
-    mode: str = param("replanning", choices=MODES, doc="replanning: sense, replan, recover; static: follow one plan blind")
+    mode: str = param(
+        "replanning", choices=MODES, doc="replanning: sense, replan, recover; static: follow one plan blind"
+    )
     replan_rate_hz: float = param(
-        1.0, yaml="replan_rate", unit="Hz", gt=0,
+        1.0,
+        yaml="replan_rate",
+        unit="Hz",
+        gt=0,
         doc="periodic replanning on the live costmap (Nav2's rate controller)",
     )
     max_recoveries: int = param(6, min=0, doc="recoveries an episode may run (Nav2's number_of_retries)")
     reset_distance_m: float = param(
-        3.0, yaml="reset_distance", unit="m", min=0,
+        3.0,
+        yaml="reset_distance",
+        unit="m",
+        min=0,
         doc="side of the square of the obstacle layer a recovery clears",
     )
     wait_duration_s: float = param(
@@ -69,19 +77,31 @@ class NavigationParams:
         0.05, yaml="backup_speed", unit="m/s", gt=0, doc="how fast the backup recovery drives back"
     )
     required_movement_radius_m: float = param(
-        0.5, yaml="required_movement_radius", unit="m", min=0,
+        0.5,
+        yaml="required_movement_radius",
+        unit="m",
+        min=0,
         doc="progress checker: the robot must move this far ...",
     )
     movement_time_allowance_s: float = param(
-        10.0, yaml="movement_time_allowance", unit="s", gt=0,
+        10.0,
+        yaml="movement_time_allowance",
+        unit="s",
+        gt=0,
         doc="... within this time, else a recovery starts",
     )
     max_robot_pose_search_dist_m: float = param(
-        2.0, yaml="max_robot_pose_search_dist", unit="m", min=0,
+        2.0,
+        yaml="max_robot_pose_search_dist",
+        unit="m",
+        min=0,
         doc="how far ahead along its path the robot's progress is searched",
     )
     yield_distance_m: float = param(
-        0.35, yaml="yield_distance", unit="m", min=0,
+        0.35,
+        yaml="yield_distance",
+        unit="m",
+        min=0,
         doc="a person this close to the footprint (surface to surface) can make the robot yield",
     )
     yield_wait_s: float = param(
@@ -93,7 +113,6 @@ class NavigationParams:
     yield_speed_mps: float = param(
         0.15, yaml="yield_speed", unit="m/s", gt=0, doc="how fast a yield backs off"
     )
-
 
     SECTION: ClassVar[str] = "navigation"
 

@@ -38,11 +38,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage, spatial
 
-from robot_nav.errors import ParameterError, PlanningError
+from robot_nav.errors import ParameterError, PlanningError, field_error
 from robot_nav.grid.inflate import InflatedGrid, clearance_map, inflate
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
 from robot_nav.grid.regions import free_region_labels
-from robot_nav.people.settings import BodyKind, PatrolMode, PatrolParams
+from robot_nav.people.settings import BodyKind, CrowdParams, PatrolMode, PatrolParams
 from robot_nav.planning.registry import PlannerConfig, make_planner
 
 GRID_SLACK_CELLS = math.sqrt(2.0)
@@ -118,15 +118,13 @@ def blocked_mask(occupancy: OccupancyGrid) -> np.ndarray:
 def people_space(occupancy: OccupancyGrid, radius_m: float) -> PeopleSpace:
     """The space people of ``radius_m`` walk in on ``occupancy`` (see the module docstring).
 
-    Raises ParameterError (naming ``people.crowd.radius``) for a radius that is not a
+    Raises ParameterError (of ``CrowdParams.radius_m``) for a radius that is not a
     finite number > 0, or when no cell of the building is wide enough for such a person.
     """
     if isinstance(radius_m, bool) or not (
         isinstance(radius_m, int | float) and math.isfinite(radius_m) and radius_m > 0
     ):
-        raise ParameterError(
-            f"key 'people.crowd.radius': must be a finite number > 0 metres, got {radius_m!r}"
-        )
+        raise field_error(CrowdParams, "radius_m", f"must be a finite number > 0 metres, got {radius_m!r}")
     spec = occupancy.spec
     blocked = blocked_mask(occupancy)
     inflated_radius_m = float(radius_m) + GRID_SLACK_CELLS * spec.resolution_m
@@ -134,9 +132,11 @@ def people_space(occupancy: OccupancyGrid, radius_m: float) -> PeopleSpace:
     labels, inside = free_region_labels(grid)
     pool = labels[inside] if inside.any() else labels[labels > 0]
     if pool.size == 0:
-        raise ParameterError(
-            f"key 'people.crowd.radius': no free cell of the map is more than {inflated_radius_m:.3f} m "
-            f"(radius {radius_m} m plus a cell diagonal) from every obstacle; lower the radius"
+        raise field_error(
+            CrowdParams,
+            "radius_m",
+            f"no free cell of the map is more than {inflated_radius_m:.3f} m "
+            f"(radius {radius_m} m plus a cell diagonal) from every obstacle; lower the radius",
         )
     region_ids, sizes = np.unique(pool, return_counts=True)
     region = int(region_ids[np.argmax(sizes)])  # the largest; ties go to the lowest label
@@ -237,10 +237,12 @@ def draw_starts(
     for index in range(count):
         choices = np.flatnonzero(ok)
         if len(choices) == 0:
-            raise ParameterError(
-                f"key 'people.crowd.count': could not place {count} people of radius {radius} m in the "
-                f"building, {min_robot_distance_m} m from the robot's start and {spacing_m} m apart (placed "
-                f"{index}); lower people.crowd.count or people.crowd.min_start_distance"
+            raise field_error(
+                CrowdParams,
+                "count",
+                f"could not place {count} people of radius {radius} m in the building, "
+                f"{min_robot_distance_m} m from the robot's start and {spacing_m} m apart (placed "
+                f"{index}); lower count or min_start_distance_m",
             )
         chosen = points[choices[rng.integers(len(choices))]]
         starts[index] = chosen
@@ -369,8 +371,11 @@ def check_patrol(occupancy: OccupancyGrid, patrol: PatrolParams, index: int) -> 
             col = math.floor((x_m - spec.origin_x_m) / spec.resolution_m)
             row = math.floor((y_m - spec.origin_y_m) / spec.resolution_m)
             if not spec.contains_cell(row, col) or clearance_m[row, col] < half_width_m:
-                raise ParameterError(
-                    f"key 'people.patrols[{index}].waypoints': the leg from ({first[0]}, {first[1]}) to "
-                    f"({second[0]}, {second[1]}) runs into a wall or off the map at ({x_m:.2f}, {y_m:.2f}); "
-                    f"keep it {half_width_m} m from every obstacle"
+                raise field_error(
+                    PatrolParams,
+                    "waypoints",
+                    f"the leg from ({first[0]}, {first[1]}) to ({second[0]}, {second[1]}) runs into a "
+                    f"wall or off the map at ({x_m:.2f}, {y_m:.2f}); keep it {half_width_m} m from every "
+                    "obstacle",
+                    index=index,
                 )

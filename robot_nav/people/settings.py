@@ -118,7 +118,9 @@ class PatrolParams:
     speed_mps: float = param(1.0, yaml="speed", unit="m/s", gt=0, doc="walking speed")
     mode: PatrolMode = param(PatrolMode.BACK_AND_FORTH, doc="back_and_forth or loop")
     pause_s: float = param(0.0, yaml="pause", unit="s", min=0, doc="standing time at every waypoint reached")
-    delay_s: float = param(0.0, yaml="delay", unit="s", min=0, doc="standing time at the first before setting off")
+    delay_s: float = param(
+        0.0, yaml="delay", unit="s", min=0, doc="standing time at the first before setting off"
+    )
     kind: BodyKind = param(BodyKind.PERSON, doc="person or box")
     radius_m: float = param(0.25, yaml="radius", unit="m", gt=0, doc="a person's radius (kind: person)")
     box_size_m: tuple[float, float, float] = param(
@@ -130,7 +132,9 @@ class PatrolParams:
         check(self)
         points = self.waypoints
         if len(points) < 2:
-            raise field_error(type(self), "waypoints", f"expected at least two [x, y] points in metres, got {points!r}")
+            raise field_error(
+                type(self), "waypoints", f"expected at least two [x, y] points in metres, got {points!r}"
+            )
         closing = [(points[-1], points[0])] if self.mode is PatrolMode.LOOP else []
         for first, second in [*itertools.pairwise(points), *closing]:
             if math.hypot(second[0] - first[0], second[1] - first[1]) < 1e-6:
@@ -187,7 +191,9 @@ def _crowd(reader: DocumentReader, raw: Any) -> CrowdParams | None:
     if "count" not in doc:
         raise reader.fail(f"{section}.count", "missing; say how many people walk")
     model = SocialForceParams.SECTION
-    social_force = reader.params(reader.mapping(doc.get("social_force"), model, yaml_keys(SocialForceParams)), model, SocialForceParams)
+    social_force = reader.params(
+        reader.mapping(doc.get("social_force"), model, yaml_keys(SocialForceParams)), model, SocialForceParams
+    )
     crowd = reader.params(doc, section, CrowdParams, skip={"social_force"})
     return dataclasses.replace(crowd, social_force=social_force) if "social_force" in doc else crowd
 
@@ -211,7 +217,9 @@ def _patrol(reader: DocumentReader, raw: Any, index: int) -> PatrolParams:
         tuple(reader.vector(point, f"{key}.waypoints", 2, "x, y in metres")) for point in points
     )
     patrol = reader.params({**doc, "waypoints": [[0.0, 0.0], [1.0, 0.0]]}, key, PatrolParams)
-    return reader.made(functools.partial(dataclasses.replace, patrol), key, PatrolParams, {"waypoints": waypoints})
+    return reader.made(
+        functools.partial(dataclasses.replace, patrol), key, PatrolParams, {"waypoints": waypoints}
+    )
 
 
 def people_from_dict(doc: Any, fail: Fail) -> PeopleParams:

@@ -63,7 +63,6 @@ import numpy as np
 
 from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.config.params import check, param
-from robot_nav.errors import ParameterError
 
 NO_EVENT = 0
 """Kernel event code: nothing for the caller to do."""

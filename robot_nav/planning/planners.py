@@ -34,9 +34,16 @@ from typing import ClassVar, Protocol
 
 import numpy as np
 
-from robot_nav.costmap.inflation import MAX_NON_OBSTACLE, Costmap
 from robot_nav.config.params import check, param
-from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied, field_error
+from robot_nav.costmap.inflation import MAX_NON_OBSTACLE, Costmap
+from robot_nav.errors import (
+    GoalOccupied,
+    NoPathFound,
+    OutOfBounds,
+    ParameterError,
+    StartOccupied,
+    field_error,
+)
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
@@ -132,7 +139,9 @@ class AStarParams:
 
     heuristic: str = param("octile", choices=tuple(sorted(HEURISTIC_KINDS)), doc="the search's heuristic")
     weight: float = param(1.0, min=0, doc="the heuristic's weight (> 1: weighted A*)")
-    line_weight: float = param(0.25, min=0, doc="the combined heuristic's d1 (distance to the start-goal line)")
+    line_weight: float = param(
+        0.25, min=0, doc="the combined heuristic's d1 (distance to the start-goal line)"
+    )
     goal_weight: float = param(1.0, min=0, doc="the combined heuristic's d2 (distance to the goal)")
     neighbours: int = param(8, doc="4- or 8-connected grid (4 or 8)")
     cost_weight: float = param(
@@ -174,8 +183,13 @@ class ImprovedAStarParams(AStarParams):
         "line_euclidean", choices=tuple(sorted(HEURISTIC_KINDS)), doc="the search's heuristic"
     )
     increment_limit: float = param(
-        0.5, unit="cells", min=0, finite=False, doc="f increment beyond which a neighbour is deferred (inf: off)"
+        0.5,
+        unit="cells",
+        min=0,
+        finite=False,
+        doc="f increment beyond which a neighbour is deferred (inf: off)",
     )
+
 
 def _cell_description(grid: InflatedGrid, cell: Cell) -> str:
     x_m, y_m = grid.spec.cell_to_world(*cell)

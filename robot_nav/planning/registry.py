@@ -7,9 +7,9 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.planning.planners import (
     AStarParams,
     AStarPlanner,
@@ -87,21 +87,34 @@ def planner_entry(name: str) -> PlannerEntry:
 class PlannerConfig:
     """A planner chosen by name (a bundled method, an installed plugin's name or an
     import string) with its parameters, of that planner's params type (None: its
-    defaults). Raises UnknownName or PluginError for a name that resolves nowhere,
-    ParameterError for params of another type."""
+    defaults).
+
+    Making one loads no plugin: the name is resolved when a run is set up
+    (:meth:`resolved`, :func:`make_planner`), which raises UnknownName or PluginError for
+    a name that resolves nowhere and ParameterError for params of another type."""
+
+    SECTION: ClassVar[str] = "planner"
 
     method: str = DEFAULT_PLANNER
     params: Any = None
 
     def __post_init__(self) -> None:
+        if not isinstance(self.method, str) or not self.method:
+            raise field_error(type(self), "method", f"expected a planner's name, got {self.method!r}")
+
+    def resolved(self) -> PlannerConfig:
+        """This planner with its entry resolved: ``params`` filled with the entry's
+        defaults where None. Raises UnknownName or PluginError for the method,
+        ParameterError for params of another type than the entry's."""
         entry = planner_entry(self.method)
         if self.params is None:
-            object.__setattr__(self, "params", entry.params_type())
-        elif not isinstance(self.params, entry.params_type):
+            return PlannerConfig(self.method, entry.params_type())
+        if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"planner {self.method!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
+        return self
 
     @classmethod
     def of(cls, method: str = DEFAULT_PLANNER, **options: Any) -> PlannerConfig:
@@ -121,7 +134,7 @@ class PlannerConfig:
     def with_params(self, **changes: Any) -> PlannerConfig:
         """This planner with the params fields ``changes`` replaced. Raises
         ParameterError as :meth:`of`."""
-        return PlannerConfig.of(self.method, **{**_fields_of(self.params), **changes})
+        return PlannerConfig.of(self.method, **{**_fields_of(self.resolved().params), **changes})
 
     @property
     def heuristic(self) -> str | None:
@@ -145,6 +158,7 @@ def make_planner(config: PlannerConfig | str) -> Planner:
     Raises UnknownName or PluginError for an unknown method."""
     if isinstance(config, str):
         config = PlannerConfig(method=config)
+    config = config.resolved()
     return planner_entry(config.method).build(config.params)
 
 

@@ -23,6 +23,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from robot_nav.config.reader import key_of
 from robot_nav.control.base import VelocityCommand, wheel_speeds
 from robot_nav.errors import SceneError
 from robot_nav.geometry import Pose2D, yaw_of
@@ -177,8 +178,8 @@ def missing_part(path: Path, key: str, name: str, noun: str, known: Sequence[str
     """The error for a robot file without the part a ``robot.`` key names, listing the
     names the file has for that kind of part."""
     return SceneError(
-        f"{path}: key 'robot.{key}': this robot file has no {noun} named {name!r}; "
-        f"set robot.{key} in the scenario to one of: {_listing(noun, known)}"
+        f"{path}: key '{key_of(RobotSpec, key)}': this robot file has no {noun} named {name!r}; "
+        f"set {key_of(RobotSpec, key)} in the scenario to one of: {_listing(noun, known)}"
     )
 
 
@@ -193,11 +194,13 @@ def check_part_names(path: Path, spec: RobotSpec, known: Mapping[str, Sequence[s
         raise missing_part(path, key, getattr(spec, key), PART_KINDS[key], known[PART_KINDS[key]])
     if missing:
         details = "; ".join(
-            f"key 'robot.{key}': no {PART_KINDS[key]} named {getattr(spec, key)!r} "
+            f"key '{key_of(RobotSpec, key)}': no {PART_KINDS[key]} named {getattr(spec, key)!r} "
             f"(set it to one of: {_listing(PART_KINDS[key], known[PART_KINDS[key]])})"
             for key in missing
         )
-        raise SceneError(f"{path}: {len(missing)} names under robot are not in this robot file: {details}")
+        raise SceneError(
+            f"{path}: {len(missing)} names under {RobotSpec.SECTION} are not in this robot file: {details}"
+        )
 
 
 class _Binder:
@@ -209,7 +212,7 @@ class _Binder:
 
     def fail(self, key: str, problem: str) -> SceneError:
         """A SceneError about the part ``robot.<key>`` names."""
-        return SceneError(f"{self.path}: key 'robot.{key}': {problem}")
+        return SceneError(f"{self.path}: key '{key_of(RobotSpec, key)}': {problem}")
 
     def known_names(self) -> dict[str, list[str]]:
         """The robot's names (without the prefix) of each kind of part, by noun (``body``,
@@ -270,7 +273,9 @@ class _Binder:
             int(model.actuator_trntype[actuator]) != mujoco.mjtTrn.mjTRN_JOINT
             or int(model.actuator_trnid[actuator, 0]) != joint
         ):
-            raise self.fail(key, f"actuator {name!r} does not drive the joint of robot.{wheel_key}")
+            raise self.fail(
+                key, f"actuator {name!r} does not drive the joint of {key_of(RobotSpec, wheel_key)}"
+            )
         drive = _drive_of(model, actuator)
         if drive is None:
             raise self.fail(
@@ -286,8 +291,8 @@ class _Binder:
         if drive is WheelDrive.MOTOR and self.spec.motor_kv is None:
             raise self.fail(
                 "motor_kv",
-                "the wheels have motor (torque) actuators: give robot.motor_kv, the wheel-speed "
-                "servo gain in N m s/rad, or drive them with <velocity> actuators",
+                f"the wheels have motor (torque) actuators: give {key_of(RobotSpec, 'motor_kv')}, the "
+                "wheel-speed servo gain in N m s/rad, or drive them with <velocity> actuators",
             )
         if drive is WheelDrive.VELOCITY and self.spec.motor_kv is not None:
             raise self.fail(

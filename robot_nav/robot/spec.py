@@ -27,9 +27,15 @@ class RobotSpec:
     SECTION: ClassVar[str] = "robot"
 
     file: Path | None = param(None, doc="the MJCF robot file (default: builtin:robots/diffbot.xml)")
-    base: str = param("base", meaning="a name in the robot file", doc="the root body (with a free joint, +x forward)")
-    left_wheel: str = param("left_wheel", meaning="a name in the robot file", doc="the left wheel's hinge joint")
-    right_wheel: str = param("right_wheel", meaning="a name in the robot file", doc="the right wheel's hinge joint")
+    base: str = param(
+        "base", meaning="a name in the robot file", doc="the root body (with a free joint, +x forward)"
+    )
+    left_wheel: str = param(
+        "left_wheel", meaning="a name in the robot file", doc="the left wheel's hinge joint"
+    )
+    right_wheel: str = param(
+        "right_wheel", meaning="a name in the robot file", doc="the right wheel's hinge joint"
+    )
     left_actuator: str = param(
         "left_motor", meaning="a name in the robot file", doc="the actuator driving the left wheel"
     )

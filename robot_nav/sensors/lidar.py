@@ -41,7 +41,9 @@ class LidarParams:
     enabled: bool = param(True, doc="whether the robot scans (false: no lidar, no live costmap updates)")
     site: str = param("lidar", doc="the site on the robot the scanner sits at")
     rays: int = param(360, min=1, doc="readings a scan")
-    fov_rad: float = param(2.0 * math.pi, yaml="fov", unit="rad", gt=0, max=2.0 * math.pi, doc="field of view")
+    fov_rad: float = param(
+        2.0 * math.pi, yaml="fov", unit="rad", gt=0, max=2.0 * math.pi, doc="field of view"
+    )
     range_min_m: float = param(0.12, yaml="range_min", unit="m", min=0, doc="nearer returns read nan")
     range_max_m: float = param(12.0, yaml="range_max", unit="m", gt=0, doc="farther returns read inf")
     rate_hz: float = param(10.0, yaml="rate", unit="Hz", gt=0, doc="scans per sim second")
@@ -52,7 +54,9 @@ class LidarParams:
         check(self)
         if self.range_min_m >= self.range_max_m:
             raise field_error(
-                type(self), "range_min_m", f"{self.range_min_m} must be below range_max_m ({self.range_max_m})"
+                type(self),
+                "range_min_m",
+                f"{self.range_min_m} must be below range_max_m ({self.range_max_m})",
             )
 
     @property

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robot_nav.errors import ParameterError
+from robot_nav.errors import field_error
 from robot_nav.grid.distance_transform import distance_to_mask
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.occupancy import CellClass, OccupancyGrid
@@ -145,9 +145,11 @@ def scatter_boxes(grid: InflatedGrid, settings: UnmappedSettings) -> tuple[Unmap
         if boxes is not None:
             return boxes
     low_m, high_m = settings.size_m
-    raise ParameterError(
-        f"key 'unmapped.count': could not place {settings.count} boxes of {low_m}-{high_m} m in the free "
-        f"space inside the building in {MAX_ATTEMPTS} tries; lower unmapped.count or unmapped.size"
+    raise field_error(
+        UnmappedSettings,
+        "count",
+        f"could not place {settings.count} boxes of {low_m}-{high_m} m in the free space inside the "
+        f"building in {MAX_ATTEMPTS} tries; lower count or size_m",
     )
 
 

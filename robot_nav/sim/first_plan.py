@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robot_nav.control.registry import top_speed
+from robot_nav.config.reader import key_of, located
+from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import (
     GoalOccupied,
     NoPathFound,
@@ -21,6 +22,7 @@ from robot_nav.errors import (
     ParameterError,
     ScenarioError,
     StartOccupied,
+    field_error,
 )
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
@@ -29,7 +31,7 @@ from robot_nav.navigation.global_planner import GlobalPlanner
 from robot_nav.navigation.navigator import PlanRecord
 from robot_nav.planning.pipeline import PlannedRoute
 from robot_nav.robot.model import Robot
-from robot_nav.settings import EpisodeSettings, Scenario
+from robot_nav.settings import EpisodeSettings, GridSettings, Scenario, UnmappedSettings
 from robot_nav.sim.guard import ProximityGuard
 from robot_nav.sim.scene import ComposedScene
 from robot_nav.sim.world import World
@@ -82,11 +84,20 @@ class EpisodePlan:
         return self.world.steps_per_tick
 
 
+_ENDPOINTS = {"start": "start", "goal": "goal_xy_m"}
+"""The task's endpoints: name -> the Scenario field holding it."""
+
+
+def _endpoint_error(scenario: Scenario, endpoint: str, problem: str) -> ScenarioError:
+    """The error of the scenario's start or goal, naming its file and key."""
+    return located(scenario.source, field_error(Scenario, _ENDPOINTS[endpoint], problem))
+
+
 def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key: str) -> tuple[int, int]:
     try:
         return world.cell_of(x_m, y_m)
     except OutOfBounds as exc:
-        raise ScenarioError(f"{scenario.source}: key '{key}': {exc}") from None
+        raise _endpoint_error(scenario, key, str(exc)) from None
 
 
 def _check_top_speed(scenario: Scenario, world: World) -> None:
@@ -97,11 +108,14 @@ def _check_top_speed(scenario: Scenario, world: World) -> None:
     if wanted is None or top_speed_mps is None:
         return
     if wanted.speed_mps > top_speed_mps + 1e-9:
-        raise ScenarioError(
-            f"{scenario.source}: key 'controller.{wanted.key}': {wanted.speed_mps:g} m/s is more "
-            f"than the robot's wheels can give ({top_speed_mps:.3f} m/s: "
+        problem = (
+            f"{wanted.speed_mps:g} m/s is more than the robot's wheels can give ({top_speed_mps:.3f} m/s: "
             f"{robot.max_wheel_speed_radps:g} rad/s on wheels of {robot.geometry.wheel_radius_m:g} m, "
             f"from the actuators' ctrlrange in {robot.path.name}); lower it or widen the ctrlrange"
+        )
+        params_type = type(scenario.episode.controller.resolved().params)
+        raise located(
+            scenario.source, field_error(params_type, wanted.field_name, problem), ControllerConfig.SECTION
         )
 
 
@@ -123,9 +137,11 @@ def _check_known_free(scenario: Scenario, world: World, cells: dict[str, tuple[i
         return
     for key, cell in cells.items():
         if world.known_grid.classes[cell] == CellClass.OCCUPIED:
-            raise ScenarioError(
-                f"{scenario.source}: key '{key}': it lies inside an obstacle left off the map "
-                "(geom group 3); move it, or draw the boxes elsewhere with another unmapped.seed"
+            raise _endpoint_error(
+                scenario,
+                key,
+                "it lies inside an obstacle left off the map (geom group 3); move it, or draw the boxes "
+                f"elsewhere with another {key_of(UnmappedSettings, 'seed')}",
             )
 
 
@@ -150,9 +166,11 @@ def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         footprint_m, margin_m = world.robot.geometry.footprint_radius_m, scenario.world.grid.margin_m
-        raise ScenarioError(
-            f"{scenario.source}: key '{key}': {exc} (the inflation radius is the robot's footprint "
-            f"{footprint_m:.3f} m plus grid.margin {margin_m:g} m)"
+        raise _endpoint_error(
+            scenario,
+            key,
+            f"{exc} (the inflation radius is the robot's footprint {footprint_m:.3f} m plus "
+            f"{key_of(GridSettings, 'margin_m')} {margin_m:g} m)",
         ) from None
     except NoPathFound as exc:
         failed = PlanRecord(

@@ -101,7 +101,7 @@ def _within_speed(world: World, controller: ControllerConfig) -> ControllerConfi
     if wanted is None or limit_mps is None:
         return controller
     speed_mps = min(wanted.speed_mps, limit_mps)
-    return replace(controller, params=replace(controller.params, **{wanted.field_name: speed_mps}))
+    return replace(controller, params=replace(controller.resolved().params, **{wanted.field_name: speed_mps}))
 
 
 def warm_up_scenario(world: World, settings: EpisodeSettings) -> Scenario:

@@ -13,10 +13,11 @@ from dataclasses import dataclass, field
 
 import mujoco
 
+from robot_nav.config.reader import key_of, located
 from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
-from robot_nav.errors import ParameterError, ScenarioError, SceneError
+from robot_nav.errors import ParameterError, SceneError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
@@ -25,8 +26,8 @@ from robot_nav.people import PeopleBodies, body_shapes
 from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.robot.model import Robot
-from robot_nav.sensors.lidar import Lidar, find_lidar_site
-from robot_nav.settings import WorldSettings
+from robot_nav.sensors.lidar import Lidar, LidarParams, find_lidar_site
+from robot_nav.settings import CostmapSettings, WorldSettings
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
 from robot_nav.sim.guard import ProximityGuard
 from robot_nav.sim.people import WorldPeople, people_edit, world_people
@@ -167,9 +168,11 @@ def build_world(settings: WorldSettings) -> World:
     try:
         inflation = settings.costmap.params(inscribed_radius_m)
     except ParameterError:
-        raise ParameterError(
-            f"key 'costmap.inflation_radius': must be at least the robot's inscribed radius "
-            f"{inscribed_radius_m:.3f} m (footprint {geometry.footprint_radius_m:.3f} m plus one cell)"
+        raise field_error(
+            CostmapSettings,
+            "inflation_radius_m",
+            f"must be at least the robot's inscribed radius {inscribed_radius_m:.3f} m "
+            f"(footprint {geometry.footprint_radius_m:.3f} m plus one cell)",
         ) from None
     costmap = inflation_costmap(grid, inflation)
     timestep = float(model.opt.timestep)
@@ -214,7 +217,7 @@ def build_world_of(settings: WorldSettings, source: object) -> World:
     try:
         return build_world(settings)
     except ParameterError as exc:
-        raise ScenarioError(f"{source}: {exc}") from None
+        raise located(source, exc) from None
 
 
 def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
@@ -224,7 +227,7 @@ def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
     site = find_lidar_site(scene.model, params.site, ROBOT_PREFIX)
     if site < 0:
         raise SceneError(
-            f"{scene.robot.path}: key 'sensors.lidar.site': the robot has no site named {params.site!r}; "
-            "add one where the scanner sits, or set sensors: {lidar: {enabled: false}}"
+            f"{scene.robot.path}: key '{key_of(LidarParams, 'site')}': the robot has no site named "
+            f"{params.site!r}; add one where the scanner sits, or set {key_of(LidarParams, 'enabled')}: false"
         )
     return Lidar(scene.model, site, scene.robot.body_ids, params)

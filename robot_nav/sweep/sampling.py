@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robot_nav.errors import ScenarioError
+from robot_nav.config.reader import key_of, located
+from robot_nav.errors import ScenarioError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.regions import free_region_labels
@@ -70,10 +71,8 @@ class TaskSampler:
         self._grid = grid
         self.regions = free_regions(grid, params.clearance_m)
         if len(self.regions.cells) == 0:
-            raise ScenarioError(
-                f"{source}: key 'tasks.clearance': no free cell inside the building is "
-                f"{params.clearance_m} m from every mapped obstacle; lower the clearance"
-            )
+            problem = f"no free cell inside the building is {params.clearance_m} m from every mapped obstacle"
+            raise located(source, field_error(TaskParams, "clearance_m", f"{problem}; lower the clearance"))
         order = np.argsort(self.regions.labels, kind="stable")
         boundaries = np.flatnonzero(np.diff(self.regions.labels[order])) + 1
         self._members = {int(self.regions.labels[group[0]]): group for group in np.split(order, boundaries)}
@@ -109,17 +108,21 @@ class TaskSampler:
                 world=0 if self.world is None else self.world,
             )
         where = f"task {index}{'' if self.world is None else f' of world {self.world}'}"
+        ratio, length, distance, clearance = (
+            key_of(TaskParams, name)
+            for name in ("min_path_ratio", "path_length_m", "min_distance_m", "clearance_m")
+        )
         if self.params.filters_paths:
             raise ScenarioError(
-                f"{self.source}: key 'tasks': no start/goal pair {self.params.min_distance_m} m apart "
-                "with the shortest path tasks.min_path_ratio and tasks.path_length ask for found in "
-                f"{MAX_DRAWS_PER_TASK} draws for {where}; relax them, tasks.min_distance or tasks.clearance"
+                f"{self.source}: key '{TaskParams.SECTION}': no start/goal pair "
+                f"{self.params.min_distance_m} m apart with the shortest path {ratio} and {length} ask for "
+                f"found in {MAX_DRAWS_PER_TASK} draws for {where}; relax them, {distance} or {clearance}"
             )
-        raise ScenarioError(
-            f"{self.source}: key 'tasks.min_distance': no start/goal pair {self.params.min_distance_m} m "
-            f"apart found in {MAX_DRAWS_PER_TASK} draws for {where}; the free space inside the "
-            "building is too small: lower tasks.min_distance or tasks.clearance"
+        problem = (
+            f"no start/goal pair {self.params.min_distance_m} m apart found in {MAX_DRAWS_PER_TASK} draws "
+            f"for {where}; the free space inside the building is too small: lower {distance} or {clearance}"
         )
+        raise ScenarioError(f"{self.source}: key '{distance}': {problem}")
 
     def _path_filter(self, start: int, members: np.ndarray, straight_m: np.ndarray) -> np.ndarray:
         """Which of the region's cells ``members`` (at ``straight_m`` from the start)

@@ -31,9 +31,15 @@ class TaskParams:
 
     count: int = param(100, min=1, doc="tasks to draw (per world, in a sweep over many worlds)")
     seed: int = param(0, min=0, doc="seed of the draw")
-    min_distance_m: float = param(3.0, yaml="min_distance", unit="m", min=0, doc="start and goal at least this far apart")
-    clearance_m: float = param(0.3, yaml="clearance", unit="m", min=0, doc="start and goal at least this far from mapped obstacles")
-    min_path_ratio: float = param(1.0, min=1, doc="the shortest path at least this many times the straight line")
+    min_distance_m: float = param(
+        3.0, yaml="min_distance", unit="m", min=0, doc="start and goal at least this far apart"
+    )
+    clearance_m: float = param(
+        0.3, yaml="clearance", unit="m", min=0, doc="start and goal at least this far from mapped obstacles"
+    )
+    min_path_ratio: float = param(
+        1.0, min=1, doc="the shortest path at least this many times the straight line"
+    )
     path_length_m: tuple[float, float] | None = param(
         None, yaml="path_length", unit="m", min=0, meaning="shortest, longest in metres",
         doc="the shortest path's length within this range",

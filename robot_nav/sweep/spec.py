@@ -98,7 +98,9 @@ def _worlds(reader: DocumentReader, raw: Any) -> Worlds:
     building = _generator(reader, doc["generator"])
     if "count" not in doc:
         raise reader.fail("worlds.count", "missing; say how many worlds to generate")
-    return reader.params(doc, "worlds", GeneratedWorlds, {"generator", "folder", "scenes"}, given={"building": building})
+    return reader.params(
+        doc, "worlds", GeneratedWorlds, {"generator", "folder", "scenes"}, given={"building": building}
+    )
 
 
 def _expect(reader: DocumentReader, raw: Any) -> SweepExpect | None:
@@ -123,7 +125,18 @@ def sweep_from_dict(doc: Any, source: Path | None = None, overrides: Sequence[st
         scene = worlds.scenes[0] if isinstance(worlds, SceneWorlds) else GENERATED_SCENE
     world, episode = read_settings(reader, doc, scene)
     expect = _expect(reader, doc.get("expect"))
-    return reader.build(Sweep, "", name=name, source=source, world=world, tasks=tasks, episode=episode, expect=expect, overrides=tuple(overrides), worlds=worlds)
+    return reader.build(
+        Sweep,
+        "",
+        name=name,
+        source=source,
+        world=world,
+        tasks=tasks,
+        episode=episode,
+        expect=expect,
+        overrides=tuple(overrides),
+        worlds=worlds,
+    )
 
 
 def load_sweep(path: str | Path, overrides: Sequence[str] = ()) -> Sweep:

@@ -84,9 +84,15 @@ class MapImportParams:
 
     unknown: UnknownAs = param(UnknownAs.WALL, doc="what unknown cells become: wall or free")
     min_speck_cells: int = param(2, min=0, doc="occupied specks of fewer cells are dropped")
-    close_gaps_m: float = param(0.0, yaml="close_gaps", unit="m", min=0, doc="close gaps in walls narrower than this")
+    close_gaps_m: float = param(
+        0.0, yaml="close_gaps", unit="m", min=0, doc="close gaps in walls narrower than this"
+    )
     spray_width_m: float = param(
-        0.3, yaml="spray_width", unit="m", min=0, doc="close free spray (rays through doorways) narrower than this"
+        0.3,
+        yaml="spray_width",
+        unit="m",
+        min=0,
+        doc="close free spray (rays through doorways) narrower than this",
     )
     min_free_region_m2: float = param(
         2.0, yaml="min_free_region", unit="m^2", min=0, doc="fill free regions smaller than this"
@@ -95,7 +101,11 @@ class MapImportParams:
         0.0, yaml="reachable_width", unit="m", min=0, doc="keep only the free space a disk this wide reaches"
     )
     crop_margin_m: float | None = param(
-        1.0, yaml="crop_margin", unit="m", min=0, doc="crop to the free space plus this margin (None: no crop)"
+        1.0,
+        yaml="crop_margin",
+        unit="m",
+        min=0,
+        doc="crop to the free space plus this margin (None: no crop)",
     )
     wall_height_m: float = param(1.2, yaml="wall_height", unit="m", gt=0.2, doc="wall boxes' height")
     floor_material: str = param("concrete_floor", choices=FLOOR_MATERIALS, doc="the floor's material")

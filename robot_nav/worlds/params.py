@@ -118,9 +118,7 @@ class BuildingParams:
     loop_probability: float = param(
         0.3, min=0, max=1, doc="chance of an extra door between neighbouring spaces (0: a tree)"
     )
-    furniture_density: float = param(
-        0.12, min=0, max=0.5, doc="share of each room's floor furnished"
-    )
+    furniture_density: float = param(0.12, min=0, max=0.5, doc="share of each room's floor furnished")
     furniture: FurnitureMix = field(default_factory=FurnitureMix)
     floor_material: str = param("wood_floor", choices=FLOOR_MATERIALS, doc="the floor's material")
     wall_thickness_m: float = param(0.1, yaml="wall_thickness", unit="m", gt=0, doc="walls' thickness")

@@ -17,12 +17,11 @@ import math
 
 import numpy as np
 import pytest
-
-from robot_nav.config.params import yaml_keys
-from robot_nav.config.reader import error_key, problem_of
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from robot_nav.config.params import yaml_keys
+from robot_nav.config.reader import error_key, problem_of
 from robot_nav.control import RegulatedPurePursuitController, RegulatedPurePursuitParams, VelocityCommand
 from robot_nav.control.regulated_pure_pursuit import (
     COLLISION_AHEAD,
@@ -867,7 +866,9 @@ def test_needs_a_costmap_for_collision_detection_or_cost_regulation() -> None:
 # --------------------------------------------------------------------------- parameters
 
 NUMERIC_KEYS = [
-    key for key, name in yaml_keys(RegulatedPurePursuitParams).items() if not isinstance(getattr(P, name), bool)
+    key
+    for key, name in yaml_keys(RegulatedPurePursuitParams).items()
+    if not isinstance(getattr(P, name), bool)
 ]
 
 

@@ -10,6 +10,7 @@ from functools import cache
 import numpy as np
 import pytest
 
+from robot_nav.config import error_key
 from robot_nav.errors import ParameterError
 from robot_nav.people.crowd import BUMP_DEPTH_M, Crowd, Discs
 from robot_nav.people.routes import PeopleSpace, disc_clearance_m, people_space
@@ -189,8 +190,9 @@ def test_bad_ticks_and_mismatched_spaces_are_refused() -> None:
         crowd.step(0.5, ROBOT_XY, (0.0, 0.0))
     with pytest.raises(ParameterError, match="radius"):
         Crowd(CrowdParams(count=2, radius_m=0.3), rooms_space(), ROBOT_XY, ROBOT_RADIUS_M)
-    with pytest.raises(ParameterError, match=r"people\.crowd\.count"):
+    with pytest.raises(ParameterError, match=r"^CrowdParams\.count: could not place 200") as info:
         Crowd(CrowdParams(count=200), rooms_space(), ROBOT_XY, ROBOT_RADIUS_M)
+    assert error_key(info.value) == "people.crowd.count"
     with pytest.raises(ParameterError, match="not walkable"):
         crowd.place(0, (4.0, 0.5), (1.0, 1.0))
 

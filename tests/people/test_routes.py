@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from robot_nav.config import error_key
 from robot_nav.errors import ParameterError
 from robot_nav.grid import GridSpec, OccupancyGrid
 from robot_nav.people.routes import (
@@ -78,10 +79,10 @@ def test_unknown_cells_are_blocked_for_people() -> None:
 
 
 def test_a_radius_too_wide_for_the_building_is_refused() -> None:
-    with pytest.raises(ParameterError, match=r"people\.crowd\.radius"):
-        people_space(two_rooms(), 2.5)
-    with pytest.raises(ParameterError, match=r"people\.crowd\.radius"):
-        people_space(two_rooms(), 0.0)
+    for radius_m in (2.5, 0.0):
+        with pytest.raises(ParameterError, match=r"^CrowdParams\.radius_m: ") as info:
+            people_space(two_rooms(), radius_m)
+        assert error_key(info.value) == "people.crowd.radius"
 
 
 def test_routes_go_through_the_doorway_and_stay_walkable() -> None:
@@ -151,9 +152,10 @@ def test_patrols_running_into_walls_are_refused() -> None:
     occupancy = two_rooms()
     check_patrol(occupancy, PatrolParams(((1.0, 2.0), (7.0, 2.0))), 0)  # through the doorway
     check_patrol(occupancy, PatrolParams(((1.0, 1.0), (3.0, 1.0), (3.0, 2.0)), mode=PatrolMode.LOOP), 0)
-    with pytest.raises(ParameterError, match=r"people\.patrols\[2\]\.waypoints"):
+    with pytest.raises(ParameterError, match=r"^PatrolParams\[2\]\.waypoints: ") as info:
         check_patrol(occupancy, PatrolParams(((1.0, 1.0), (7.0, 1.0))), 2)  # through the wall at x = 4
-    with pytest.raises(ParameterError, match=r"patrols\[0\]"):  # the crate at (6, 1)
+    assert error_key(info.value) == "people.patrols[2].waypoints"
+    with pytest.raises(ParameterError, match=r"PatrolParams\[0\]"):  # the crate at (6, 1)
         check_patrol(occupancy, PatrolParams(((5.0, 1.0), (7.0, 1.0)), kind=BodyKind.BOX), 0)
     with pytest.raises(ParameterError, match="off the map"):
         check_patrol(occupancy, PatrolParams(((1.0, 1.0), (1.0, 9.0))), 0)

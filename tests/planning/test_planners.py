@@ -156,7 +156,7 @@ def test_start_equal_to_goal_is_a_zero_length_path() -> None:
 def test_unknown_names_raise() -> None:
     with pytest.raises(UnknownName, match="choose one of"):
         make_planner("rrt")
-    with pytest.raises(ParameterError, match="unknown heuristic 'taxicab'"):
+    with pytest.raises(ParameterError, match=r"^AStarParams\.heuristic: expected one of .*got 'taxicab'"):
         make_planner(PlannerConfig.of("astar", heuristic="taxicab"))
     with pytest.raises(ParameterError, match="takes no 'heuristic'"):
         make_planner(PlannerConfig.of("dijkstra", heuristic="octile"))

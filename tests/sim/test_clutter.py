@@ -12,6 +12,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from robot_nav.config import error_key
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
@@ -168,7 +169,7 @@ def test_the_robot_collides_with_a_box_and_the_guard_sees_it(tmp_path: Path, clu
 
 
 def test_too_many_boxes_name_unmapped_count(tmp_path: Path) -> None:
-    with pytest.raises(ParameterError, match=r"unmapped\.count") as info:
+    with pytest.raises(ParameterError, match=r"^UnmappedSettings\.count: ") as info:
         room_world(tmp_path, UnmappedSettings(50, (0.6, 0.6), 0))
     assert "could not place 50 boxes" in str(info.value) and "\n" not in str(info.value)
     # run as a scenario, it is a ScenarioError naming the file and the key
@@ -229,7 +230,7 @@ def test_every_placed_box_is_valid(seed: int, count: int, size: tuple[float, flo
     try:
         boxes = scatter_boxes(grid, UnmappedSettings(count, size, seed))
     except ParameterError as exc:
-        assert "unmapped.count" in str(exc)
+        assert error_key(exc) == "unmapped.count"
         return
     assert len(boxes) == count
     check_box_valid(grid, boxes, *size)
@@ -253,5 +254,5 @@ def test_boxes_avoid_unknown_cells_and_the_outside() -> None:
         boxes = scatter_boxes(grid, UnmappedSettings(1, (0.3, 0.3), seed))
         check_box_valid(grid, boxes, 0.3, 0.3)
         assert boxes[0].x_m > 3.0  # right of the unknown block
-    with pytest.raises(ParameterError, match=r"unmapped\.count"):
+    with pytest.raises(ParameterError, match=r"^UnmappedSettings\.count: "):
         scatter_boxes(grid, UnmappedSettings(1, (3.0, 3.0), 0))
