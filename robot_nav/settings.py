@@ -1,11 +1,14 @@
 """The settings of a run: what a world is built from, how an episode plans, drives and
 ends, and a scenario (one task with its expectation).
 
-Each dataclass checks its own values when it is made, so the Python API cannot build a
-setting the scenario reader (:mod:`robot_nav.scenario`) refuses: a value out of range is
-a ParameterError whose ``key`` is the scenario key it came from. Every default has one
-home: these classes and the ``...Params`` classes they hold (planners', controllers',
-lidar, navigation, costmap layers, smoother).
+Each field declares its YAML key, unit, default and bound once
+(:func:`robot_nav.config.param`), and each dataclass checks its own values from those
+declarations when it is made (:func:`robot_nav.config.check`), so the Python API cannot
+build a setting the scenario reader (:mod:`robot_nav.scenario`) refuses: a value out of
+range is a ParameterError naming the class and field, which the reader turns into the
+line of the file and key. Every default has one home: these classes and the
+``...Params`` classes they hold (planners', controllers', lidar, navigation, costmap
+layers, smoother).
 """
 
 from __future__ import annotations

@@ -29,10 +29,11 @@ CONTROLLER_GROUP = "robot_nav.controllers"
 class ControllerEntry:
     """A controller by name: its parameters type and how to build it.
 
-    ``params_type`` is a frozen dataclass: its field names (or, where it has one, its
-    ``KEYS`` mapping from scenario key to field) are the scenario keys under
-    ``controller``, its defaults are the defaults and its ``__post_init__`` validates
-    (raising ParameterError). ``build(params, costmap)`` returns a
+    ``params_type`` is a frozen dataclass: its fields declared with
+    :func:`robot_nav.config.param` (YAML key, unit, bound; else its ``KEYS`` mapping, else
+    its field names) are the scenario keys under ``controller``, its defaults are the
+    defaults and its ``__post_init__`` validates (:func:`robot_nav.config.check`, raising
+    ParameterError). ``build(params, costmap)`` returns a
     :class:`~robot_nav.control.Controller` following paths on ``costmap`` (the live
     costmap in replanning mode, the map's in static mode). A params type's
     ``TOP_SPEED_KEY`` (optional) names the key of its top speed, which is checked

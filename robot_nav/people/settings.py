@@ -14,8 +14,10 @@ The format (every key but ``crowd.count`` and a patrol's ``waypoints`` is option
 Lengths in metres, speeds in metres per second, times in seconds (the dataclass fields
 carry the units in their names). Every default has one home: the dataclasses below
 (:class:`~robot_nav.people.social_force.SocialForceParams` for the crowd model's
-constants). Each dataclass checks itself in ``__post_init__`` and raises
-:class:`~robot_nav.errors.ParameterError` with one line naming the key.
+constants). Each field declares its YAML key, unit and bound
+(:func:`robot_nav.config.param`); each dataclass checks itself from them and raises
+:class:`~robot_nav.errors.ParameterError` naming its field, which the reader below turns
+into the line naming the key.
 """
 
 from __future__ import annotations

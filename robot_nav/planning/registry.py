@@ -33,9 +33,10 @@ PLANNER_GROUP = "robot_nav.planners"
 class PlannerEntry:
     """A planner by name: its parameters type and how to build it.
 
-    ``params_type`` is a frozen dataclass: its field names (or, where it has one, its
-    ``KEYS`` mapping from scenario key to field) are the scenario keys under ``planner``,
-    its defaults are the defaults and its ``__post_init__`` validates (raising
+    ``params_type`` is a frozen dataclass: its fields declared with
+    :func:`robot_nav.config.param` (YAML key, unit, bound; else its ``KEYS`` mapping, else
+    its field names) are the scenario keys under ``planner``, its defaults are the
+    defaults and its ``__post_init__`` validates (:func:`robot_nav.config.check`, raising
     ParameterError). ``build(params)`` returns a :class:`~robot_nav.planning.Planner`.
     """
 
