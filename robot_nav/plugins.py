@@ -83,6 +83,11 @@ class PluginRegistry(Generic[Entry]):
         """The bundled names and those registered in this process, in that order."""
         return [*self._bundled, *self._registered]
 
+    def local(self, name: str) -> Entry | None:
+        """The entry of ``name`` where it is bundled or registered in this process; None
+        for any other name (a plugin to import or load). Loads nothing."""
+        return self._bundled.get(name) or self._registered.get(name)
+
     def names(self) -> list[str]:
         """Every name known here: bundled, registered, then installed entry points."""
         return [*self.bundled_names(), *(n for n in _entry_points(self.group) if n not in self._bundled)]

@@ -152,14 +152,14 @@ class EpisodeSettings:
 
     SECTION: ClassVar[str] = ""
 
-    planner: PlannerConfig = field(default_factory=lambda: PlannerConfig().resolved())
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
     smooth: bool = param(True, yaml="planner.smooth", doc="run the node optimisation (shortcuts)")
     shortcut_max_cost: int | None = param(
         DEFAULT_SHORTCUT_MAX_COST, yaml="planner.shortcut_max_cost", min=0, max=252,
         doc="the dearest cell a shortcut may cross (null: only lethal and inflated cells stop it)",
     )  # fmt: skip
     smoother: SmootherParams | None = field(default_factory=SmootherParams)
-    controller: ControllerConfig = field(default_factory=lambda: ControllerConfig().resolved())
+    controller: ControllerConfig = field(default_factory=ControllerConfig)
     goal_tolerance_m: float = param(
         0.15, yaml="controller.goal_tolerance", unit="m", gt=0, doc="distance at which the goal is reached"
     )

@@ -86,9 +86,10 @@ class ControllerConfig:
     """A controller chosen by name (bundled, an installed plugin's name or an import
     string) with its parameters (of that controller's type; None: its defaults).
 
-    Making one loads no plugin: the name is resolved when a run is set up
-    (:meth:`resolved`, :func:`make_controller`), which raises UnknownName or PluginError
-    for a name that resolves nowhere and ParameterError for params of another type."""
+    Making one loads no plugin: a bundled or registered name gets its params (their
+    defaults where None) at once, any other name when a run is set up
+    (:meth:`resolved`, :func:`make_controller`), which raises UnknownName or PluginError for a
+    name that resolves nowhere and ParameterError for params of another type."""
 
     SECTION: ClassVar[str] = "controller"
 
@@ -98,20 +99,29 @@ class ControllerConfig:
     def __post_init__(self) -> None:
         if not isinstance(self.type, str) or not self.type:
             raise field_error(type(self), "type", f"expected a controller's name, got {self.type!r}")
+        entry = _CONTROLLERS.local(self.type)  # a plugin's name is resolved at set-up
+        if entry is not None:
+            object.__setattr__(self, "params", self._checked(entry))
 
-    def resolved(self) -> ControllerConfig:
-        """This controller with its entry resolved: ``params`` filled with the entry's
-        defaults where None. Raises UnknownName or PluginError for the type,
-        ParameterError for params of another type than the entry's."""
-        entry = controller_entry(self.type)
+    def _checked(self, entry: Any) -> Any:
+        """``params`` for ``entry`` (its defaults where None). Raises ParameterError for
+        params of another type than the entry's."""
         if self.params is None:
-            return ControllerConfig(self.type, entry.params_type())
+            return entry.params_type()
         if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"controller {self.type!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
-        return self
+        return self.params
+
+    def resolved(self) -> ControllerConfig:
+        """This controller with its entry resolved (a plugin imported or loaded where it is
+        one): ``params`` filled with the entry's defaults where None. Raises UnknownName
+        or PluginError for the name, ParameterError for params of another type than the
+        entry's."""
+        params = self._checked(controller_entry(self.type))
+        return self if params is self.params else ControllerConfig(self.type, params)
 
 
 @dataclass(frozen=True)

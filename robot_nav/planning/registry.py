@@ -90,9 +90,10 @@ class PlannerConfig:
     import string) with its parameters, of that planner's params type (None: its
     defaults).
 
-    Making one loads no plugin: the name is resolved when a run is set up
-    (:meth:`resolved`, :func:`make_planner`), which raises UnknownName or PluginError for
-    a name that resolves nowhere and ParameterError for params of another type."""
+    Making one loads no plugin: a bundled or registered name gets its params (their
+    defaults where None) at once, any other name when a run is set up
+    (:meth:`resolved`, :func:`make_planner`), which raises UnknownName or PluginError for a
+    name that resolves nowhere and ParameterError for params of another type."""
 
     SECTION: ClassVar[str] = "planner"
 
@@ -102,20 +103,29 @@ class PlannerConfig:
     def __post_init__(self) -> None:
         if not isinstance(self.method, str) or not self.method:
             raise field_error(type(self), "method", f"expected a planner's name, got {self.method!r}")
+        entry = _PLANNERS.local(self.method)  # a plugin's name is resolved at set-up
+        if entry is not None:
+            object.__setattr__(self, "params", self._checked(entry))
 
-    def resolved(self) -> PlannerConfig:
-        """This planner with its entry resolved: ``params`` filled with the entry's
-        defaults where None. Raises UnknownName or PluginError for the method,
-        ParameterError for params of another type than the entry's."""
-        entry = planner_entry(self.method)
+    def _checked(self, entry: Any) -> Any:
+        """``params`` for ``entry`` (its defaults where None). Raises ParameterError for
+        params of another type than the entry's."""
         if self.params is None:
-            return PlannerConfig(self.method, entry.params_type())
+            return entry.params_type()
         if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"planner {self.method!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
-        return self
+        return self.params
+
+    def resolved(self) -> PlannerConfig:
+        """This planner with its entry resolved (a plugin imported or loaded where it is
+        one): ``params`` filled with the entry's defaults where None. Raises UnknownName
+        or PluginError for the name, ParameterError for params of another type than the
+        entry's."""
+        params = self._checked(planner_entry(self.method))
+        return self if params is self.params else PlannerConfig(self.method, params)
 
     @classmethod
     def of(cls, method: str = DEFAULT_PLANNER, **options: Any) -> PlannerConfig:
