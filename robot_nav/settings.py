@@ -20,7 +20,7 @@ from enum import Enum
 from pathlib import Path
 from typing import Any, ClassVar
 
-from robot_nav.config.params import check, param
+from robot_nav.config.params import check, declaration, param, value_problem
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.costmap.inflation import InflationParams
 from robot_nav.costmap.layers import ObstacleLayerParams
@@ -195,21 +195,11 @@ class Scenario:
     spawn key."""
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            raise field_error(type(self), "name", f"expected a non-empty string, got {self.name!r}")
+        check(self)
         start = (self.start.x_m, self.start.y_m, self.start.yaw_rad)
-        if not all(map(_finite, start)):
-            raise field_error(type(self), "start", f"expected finite x, y, yaw, got {list(start)}")
-        if len(self.goal_xy_m) != 2 or not all(map(_finite, self.goal_xy_m)):
-            raise field_error(type(self), "goal_xy_m", f"expected finite x, y, got {list(self.goal_xy_m)}")
-        if self.expect not in EXPECTABLE:
-            raise field_error(
-                type(self), "expect", f"expected one of {', '.join(EXPECTABLE)}, got {self.expect!r}"
-            )
-
-
-def _finite(value: object) -> bool:
-    return not isinstance(value, bool) and isinstance(value, int | float) and math.isfinite(value)
+        problem = value_problem(start, tuple[float, float, float], declaration(Scenario, "start"))
+        if problem is not None:
+            raise field_error(type(self), "start", problem)
 
 
 def _json_ready(value: Any) -> Any:

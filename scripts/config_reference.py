@@ -78,7 +78,8 @@ def _top_level() -> list[Row]:
 
 def _plugins(noun: str, registry, entry_of, default: str, section: str) -> str:
     parts = []
-    for name in registry().bundled_names():
+    shipped = [name for name in registry().bundled_names() if name not in registry().registered]
+    for name in shipped:  # robot_nav's own, not those registered in this process
         label = f"{name} (the default)" if name == default else name
         parts.append(f"### {section}: {label}\n\n" + table(rows(entry_of(name).params_type, section)) + "\n")
     return "\n".join(parts)

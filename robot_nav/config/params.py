@@ -163,11 +163,13 @@ def value_problem(value: Any, hint: Any, spec: Param) -> str | None:
     if hint is str:
         return _string_problem(value, spec)
     if isinstance(hint, type) and issubclass(hint, Enum):
+        allowed = spec.choices or tuple(hint)
         try:
-            hint(value)
+            if hint(value) in allowed:
+                return None
         except ValueError:
-            return f"expected one of {', '.join(str(m.value) for m in hint)}, got {value!r}"
-        return None
+            pass
+        return f"expected one of {', '.join(str(getattr(m, 'value', m)) for m in allowed)}, got {value!r}"
     if hint is Path:
         return None if isinstance(value, str | os.PathLike) else f"expected a path, got {value!r}"
     if isinstance(hint, type) and not isinstance(value, hint):
