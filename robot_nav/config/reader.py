@@ -1,5 +1,5 @@
-"""One YAML reader for every document robot_nav reads (scenario, sweep, people, worlds,
-robot, video): typed access to a parsed document that names the file and the key in
+"""One YAML reader for the documents robot_nav reads (scenario, sweep, people, the
+worlds generator's options, robot): typed access to a parsed document that names the file and the key in
 every error, and builds settings dataclasses from a section's keys by their declarations
 (:mod:`robot_nav.config.params`).
 
