@@ -5,16 +5,19 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
 from robot_nav.control.base import VelocityCommand
-from robot_nav.errors import EpisodeNotRunning
+from robot_nav.errors import EpisodeNotRunning, ParameterError
 from robot_nav.outcomes import Outcome
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.episode import Episode, run_episode
 from robot_nav.sim.first_plan import plan_episode
+from robot_nav.sim.monitors import CollisionEvent
 from robot_nav.sim.result import without_wall_clock
+from robot_nav.sim.task import NavigationTask
 from robot_nav.sim.world import build_world, timestep_decimals
 from tests.sweep.scenes import walled_room
 
@@ -161,3 +164,62 @@ def test_times_are_stored_rounded_to_the_timestep(tmp_path: Path) -> None:
     assert episode.result().collisions and len(times) > 100
     for time_s in map(float, times):
         assert len(repr(time_s).split(".")[1]) <= 3, time_s  # 14.62, never 14.620000000001552
+
+
+def test_mujocos_warnings_are_the_episodes_from_its_reset_to_its_end(task) -> None:
+    """The warning callback is taken once per episode (not swapped every tick) and given
+    back at the end, at close() or at the next reset; episodes side by side in one
+    process each give back only their own."""
+    before = mujoco.get_mju_user_warning()
+    world = build_world(task.world)
+    first, second = Episode(world), Episode(build_world(task.world))
+    first.reset(task)
+    taken = mujoco.get_mju_user_warning()
+    assert taken is not before
+    first.step()
+    assert mujoco.get_mju_user_warning() is taken  # the same callback through the ticks
+    second.reset(task)
+    first.close()  # the first gives back its hold; the second still runs and keeps its own
+    assert mujoco.get_mju_user_warning() not in (before, taken)
+    while second.outcome is None:
+        second.step()
+    assert mujoco.get_mju_user_warning() is before
+    first.reset(task)
+    first.reset(task)  # a reset ends the hold of the episode it leaves
+    first.close()
+    assert mujoco.get_mju_user_warning() is before
+
+
+def test_without_the_reference_agent_the_caller_drives_and_nothing_is_planned(task) -> None:
+    world = build_world(task.world)
+    driven = Episode(world)
+    driven.reset(task)
+    commands = []
+    for _ in range(30):
+        commands.append(driven.reference)
+        driven.step(commands[-1])
+    plain = Episode(world, reference=False)
+    observation = plain.reset(task)
+    assert observation.reference is None and plain.reference is None
+    with pytest.raises(ParameterError, match="needs a command"):
+        plain.step()
+    for command in commands:
+        assert plain.step(command).observation.reference is None
+    with_agent, without = driven.result(), plain.result()
+    assert np.array_equal(with_agent.trajectory, without.trajectory)
+    assert with_agent.navigation.plans and not without.navigation.plans
+
+
+def test_a_collision_earlier_in_the_episode_decides_a_reached_or_timeout_end(task) -> None:
+    plan = plan_episode(build_world(task.world), task)
+    collisions: list[CollisionEvent] = []
+    judge = NavigationTask(plan, None, collisions)
+    assert [judge.decide(outcome) for outcome in Outcome] == list(Outcome)
+    collisions.append(CollisionEvent(1.0, 0.0, 0.0, "base", "pillar", "world", 0.01))
+    decided = {outcome: judge.decide(outcome) for outcome in Outcome}
+    assert decided[Outcome.REACHED] == decided[Outcome.TIMEOUT] == Outcome.COLLISION
+    assert all(
+        decided[outcome] == outcome
+        for outcome in Outcome
+        if outcome not in (Outcome.REACHED, Outcome.TIMEOUT)
+    )
