@@ -22,9 +22,7 @@ into the line naming the key.
 
 from __future__ import annotations
 
-import dataclasses
 import enum
-import functools
 import itertools
 import math
 from collections.abc import Callable
@@ -193,11 +191,9 @@ def _crowd(reader: DocumentReader, raw: Any) -> CrowdParams | None:
     if "count" not in doc:
         raise reader.fail(f"{section}.count", "missing; say how many people walk")
     model = SocialForceParams.SECTION
-    social_force = reader.params(
-        reader.mapping(doc.get("social_force"), model, yaml_keys(SocialForceParams)), model, SocialForceParams
-    )
-    crowd = reader.params(doc, section, CrowdParams, skip={"social_force"})
-    return dataclasses.replace(crowd, social_force=social_force) if "social_force" in doc else crowd
+    constants = reader.mapping(doc.get("social_force"), model, yaml_keys(SocialForceParams))
+    social_force = reader.params(constants, model, SocialForceParams)
+    return reader.params(doc, section, CrowdParams, {"social_force"}, given={"social_force": social_force})
 
 
 def _patrol(reader: DocumentReader, raw: Any, index: int) -> PatrolParams:
@@ -218,10 +214,7 @@ def _patrol(reader: DocumentReader, raw: Any, index: int) -> PatrolParams:
     waypoints = tuple(
         tuple(reader.vector(point, f"{key}.waypoints", 2, "x, y in metres")) for point in points
     )
-    patrol = reader.params({**doc, "waypoints": [[0.0, 0.0], [1.0, 0.0]]}, key, PatrolParams)
-    return reader.made(
-        functools.partial(dataclasses.replace, patrol), key, PatrolParams, {"waypoints": waypoints}
-    )
+    return reader.params(doc, key, PatrolParams, {"waypoints"}, given={"waypoints": waypoints})
 
 
 def people_from_dict(doc: Any, fail: Fail) -> PeopleParams:
