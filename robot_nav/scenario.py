@@ -57,7 +57,7 @@ from typing import Any
 
 import yaml
 
-from robot_nav.config.params import declarations, hints, yaml_keys
+from robot_nav.config.params import keys_within, yaml_keys
 from robot_nav.config.reader import DID_YOU_MEAN_CUTOFF, DocumentReader
 from robot_nav.control.registry import ControllerConfig, controller_entry
 from robot_nav.costmap.layers import ObstacleLayerParams
@@ -120,27 +120,7 @@ _SETTINGS = (WorldSettings, EpisodeSettings)
 
 def _keys_within(section: str) -> set[str]:
     """The keys under ``section`` that fields of the top-level settings declare."""
-    prefix = f"{section}."
-    return {
-        (spec.yaml or name)[len(prefix) :]
-        for cls in _SETTINGS
-        for name, spec in declarations(cls)
-        if (spec.yaml or name).startswith(prefix)
-    }
-
-
-def _declared_values(reader: DocumentReader, doc: Mapping[str, Any], cls: type) -> dict[str, Any]:
-    """The fields of ``cls`` whose (dotted) keys ``doc`` sets, each read as its type."""
-    values = {}
-    for name, spec in declarations(cls):
-        key = spec.yaml or name
-        *path, last = key.split(".")
-        holder: Any = doc
-        for part in path:
-            holder = holder.get(part) if isinstance(holder, dict) else None
-        if isinstance(holder, dict) and last in holder:
-            values[name] = reader.typed(holder[last], hints(cls)[name], key, spec)
-    return values
+    return keys_within(section, *_SETTINGS)
 
 
 def _entry_for(reader: DocumentReader, key: str, find: Callable[[str], Any], name: Any) -> Any:
@@ -236,7 +216,7 @@ def read_settings(
         "lidar": _lidar(reader, doc.get("sensors")),
         "unmapped": _unmapped(reader, doc.get("unmapped")),
         "people": people_from_dict(doc["people"], reader.fail) if doc.get("people") is not None else None,
-        **_declared_values(reader, doc, WorldSettings),
+        **reader.dotted(doc, WorldSettings),
     }
     episode = {
         "planner": _planner(reader, doc),
@@ -247,7 +227,7 @@ def read_settings(
             "navigation",
             NavigationParams,
         ),
-        **_declared_values(reader, doc, EpisodeSettings),
+        **reader.dotted(doc, EpisodeSettings),
     }
     return reader.build(WorldSettings, "", **world), reader.build(EpisodeSettings, "", **episode)
 
@@ -271,7 +251,7 @@ def scenario_from_dict(doc: Any, source: Path | None = None, overrides: Sequence
         if required not in doc:
             raise reader.fail(required, "missing; it is required")
     start = reader.vector(doc["start"], "start", 3, "x, y, yaw in metres and radians")
-    task = _declared_values(reader, {k: v for k, v in doc.items() if k != "start"}, Scenario)
+    task = reader.dotted({k: v for k, v in doc.items() if k != "start"}, Scenario)
     world, episode = read_settings(reader, doc)
     crowd_seed = _crowd_seed(reader, doc.get("crowd_seed"))
     if crowd_seed is not None and (world.people is None or world.people.crowd is None):

@@ -8,7 +8,17 @@ classes import :func:`param` and :func:`check` from it, and the document readers
 its reader.
 """
 
-from robot_nav.config.params import Param, check, declaration, declarations, param, yaml_key, yaml_keys
+from robot_nav.config.params import (
+    Param,
+    check,
+    declaration,
+    declarations,
+    keys_within,
+    param,
+    value_problem,
+    yaml_key,
+    yaml_keys,
+)
 from robot_nav.config.reader import DocumentReader, error_key, join_key, key_of, located, problem_of
 
 __all__ = [
@@ -20,9 +30,11 @@ __all__ = [
     "error_key",
     "join_key",
     "key_of",
+    "keys_within",
     "located",
     "param",
     "problem_of",
+    "value_problem",
     "yaml_key",
     "yaml_keys",
 ]

@@ -126,6 +126,18 @@ def yaml_keys(cls: type) -> dict[str, str]:
     return {item.name: item.name for item in dataclasses.fields(cls)}
 
 
+def keys_within(section: str, *classes: type) -> set[str]:
+    """The keys directly under ``section`` that fields of ``classes`` declare with a
+    dotted YAML key (``limits.time`` -> ``time`` within ``limits``)."""
+    prefix = f"{section}."
+    return {
+        key[len(prefix) :]
+        for cls in classes
+        for key in yaml_keys(cls)
+        if key.startswith(prefix) and "." not in key[len(prefix) :]
+    }
+
+
 def yaml_key(cls: type, field: str) -> str:
     """The YAML key of ``cls``'s ``field`` (the field's name where nothing maps it)."""
     return next((key for key, name in yaml_keys(cls).items() if name == field), field)

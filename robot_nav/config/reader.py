@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from robot_nav.assets import BUILTIN_PREFIX, builtin_path
-from robot_nav.config.params import Param, declaration, hints, section_of, yaml_key, yaml_keys
+from robot_nav.config.params import Param, declaration, declarations, hints, section_of, yaml_key, yaml_keys
 from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error
 
 DID_YOU_MEAN_CUTOFF = 0.6
@@ -226,6 +226,20 @@ class DocumentReader:
         item = args[0] if args else Any
         items = [self.typed(v, item, key, spec if fixed is None else None) for v in value]
         return tuple(items) if origin is tuple else items
+
+    def dotted(self, doc: Mapping[str, Any], cls: type) -> dict[str, Any]:
+        """The fields of ``cls`` whose keys, dotted paths from the top of ``doc``
+        (``limits.time``), ``doc`` sets, each read as its field's type."""
+        values = {}
+        for name, spec in declarations(cls):
+            key = spec.yaml or name
+            *path, last = key.split(".")
+            holder: Any = doc
+            for part in path:
+                holder = holder.get(part) if isinstance(holder, dict) else None
+            if isinstance(holder, dict) and last in holder:
+                values[name] = self.typed(holder[last], hints(cls)[name], key, spec)
+        return values
 
     def build(self, cls: Callable[..., Any], section: str, **values: Any) -> Any:
         """``cls(**values)``, a ParameterError from its checks turned into the error of
