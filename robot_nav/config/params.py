@@ -196,8 +196,12 @@ def _tuple_problem(value: Any, args: tuple[Any, ...], spec: Param) -> str | None
         return f"expected {shape}, got {value!r}"
     for item in value:
         problem = value_problem(item, args[0], spec)
+        if problem is not None and spec.meaning is not None:
+            bounds = spec.bounds()
+            each = f", each {bounds}{' ' + spec.unit if spec.unit else ''}" if bounds else ""
+            return f"expected [{spec.meaning}]{each}, got {list(value)!r}"
         if problem is not None:
-            return problem if spec.meaning is None else f"expected [{spec.meaning}], got {value!r}: {problem}"
+            return problem
     return None
 
 
