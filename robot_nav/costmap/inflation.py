@@ -26,7 +26,6 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from robot_nav import kernel_cache  # noqa: F401  (caches the kernels below in robot_nav's folder)
 from robot_nav.config.params import check, param
 from robot_nav.errors import MapFormatError, field_error
 from robot_nav.grid.inflate import InflatedGrid
