@@ -26,6 +26,7 @@ from types import TracebackType
 from typing import Any, Protocol, Self
 
 from robot_nav.errors import ParameterError, RobotNavError
+from robot_nav.records import SweepRow
 from robot_nav.runtime import set_up
 from robot_nav.sim.world import World
 from robot_nav.sweep import BACKENDS
@@ -38,7 +39,7 @@ class Backend(Protocol):
     name: str
     workers: int
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` in completion order. ``world`` (already built for these
         requests' sweep) may be used by a backend that runs in this process."""
         ...
@@ -62,7 +63,7 @@ class SweepWorker:
         set_up()
         self._runner = TaskRunner()
 
-    def run(self, request: TaskRequest) -> dict[str, Any]:
+    def run(self, request: TaskRequest) -> SweepRow:
         """The row of one task (raises as :meth:`TaskRunner.run`)."""
         return self._runner.run(request)
 
@@ -180,7 +181,7 @@ def _stop_workers(pool: concurrent.futures.ProcessPoolExecutor) -> None:
             process.terminate()
 
 
-def run_pool_task(request: TaskRequest) -> dict[str, Any]:
+def run_pool_task(request: TaskRequest) -> SweepRow:
     """A local pool worker's task: the row of ``request``, run by the process's
     :class:`SweepWorker`. Raises RobotNavError in a process that no pool started with
     :func:`start_pool_worker`."""
@@ -241,7 +242,7 @@ class LocalBackend(_Closing):
             )
         return self._pool
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` as they finish. Raises RobotNavError (one line saying what
         to do) when a worker process dies, as every worker of a script without an
         ``if __name__ == "__main__":`` guard does."""
@@ -315,7 +316,7 @@ class RayBackend(_Closing):
             count = max(1, min(self.workers, cpus))
             self._actors = [self._worker_class.remote() for _ in range(count)]
 
-    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[dict[str, Any]]:
+    def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` as they finish."""
         ray = self._ray
         self.start()
