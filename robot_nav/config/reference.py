@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Any
 
-from robot_nav.config.params import declarations
+from robot_nav.config.params import Param, declarations, yaml_keys
 from robot_nav.config.reader import join_key
 
 
@@ -56,8 +56,9 @@ def rows(cls: type, section: str = "", only: str | None = None) -> list[Row]:
     by default); with ``only``, those whose key lies directly in that section."""
     where = getattr(cls, "SECTION", "") if section == "" else section
     fields = {item.name: item for item in dataclasses.fields(cls)}
+    declared = declarations(cls) or tuple((name, Param(yaml=key)) for key, name in yaml_keys(cls).items())
     found = []
-    for name, spec in declarations(cls):
+    for name, spec in declared:  # a type that declares nothing: its keys, defaults only
         key = join_key(where, spec.yaml or name)
         if only is not None and key.rpartition(".")[0] != only:
             continue
