@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from robot_nav.control.base import Controller
 from robot_nav.control.pure_pursuit import PurePursuitController, PurePursuitParams
@@ -20,7 +20,7 @@ from robot_nav.control.regulated_pure_pursuit import (
     RegulatedPurePursuitParams,
 )
 from robot_nav.costmap import Costmap
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.plugins import PluginRegistry, params_keys
 from robot_nav.runtime import set_up
 
@@ -34,10 +34,11 @@ CONTROLLER_GROUP = "robot_nav.controllers"
 class ControllerEntry:
     """A controller by name: its parameters type and how to build it.
 
-    ``params_type`` is a frozen dataclass: its field names (or, where it has one, its
-    ``KEYS`` mapping from scenario key to field) are the scenario keys under
-    ``controller``, its defaults are the defaults and its ``__post_init__`` validates
-    (raising ParameterError). ``build(params, costmap)`` returns a
+    ``params_type`` is a frozen dataclass: its fields declared with
+    :func:`robot_nav.config.param` (YAML key, unit, bound; else its ``KEYS`` mapping, else
+    its field names) are the scenario keys under ``controller``, its defaults are the
+    defaults and its ``__post_init__`` validates (:func:`robot_nav.config.check`, raising
+    ParameterError). ``build(params, costmap)`` returns a
     :class:`~robot_nav.control.Controller` following paths on ``costmap`` (the live
     costmap in replanning mode, the map's in static mode). A params type's
     ``TOP_SPEED_KEY`` (optional) names the key of its top speed, which is checked
@@ -101,22 +102,44 @@ def controller_entry(name: str, registry: ControllerRegistry | None = None) -> C
 @dataclass(frozen=True)
 class ControllerConfig:
     """A controller chosen by name (bundled, an installed plugin's name or an import
-    string) with its parameters (of that controller's type; None: its defaults). Raises
-    UnknownName or PluginError for a name that resolves nowhere, ParameterError for
-    params of another type."""
+    string) with its parameters (of that controller's type; None: its defaults).
+
+    Making one loads no plugin: a bundled or registered name gets its params (their
+    defaults where None) at once, any other name when a run is set up
+    (:meth:`resolved`, :func:`make_controller`), which raises UnknownName or PluginError for a
+    name that resolves nowhere and ParameterError for params of another type."""
+
+    SECTION: ClassVar[str] = "controller"
 
     type: str = DEFAULT_CONTROLLER
     params: Any = None
 
     def __post_init__(self) -> None:
-        entry = controller_entry(self.type)
+        if not isinstance(self.type, str) or not self.type:
+            raise field_error(type(self), "type", f"expected a controller's name, got {self.type!r}")
+        entry = _CONTROLLERS.local(self.type)  # a plugin's name is resolved at set-up
+        if entry is not None:
+            object.__setattr__(self, "params", self._checked(entry))
+
+    def _checked(self, entry: Any) -> Any:
+        """``params`` for ``entry`` (its defaults where None). Raises ParameterError for
+        params of another type than the entry's."""
         if self.params is None:
-            object.__setattr__(self, "params", entry.params_type())
-        elif not isinstance(self.params, entry.params_type):
+            return entry.params_type()
+        if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"controller {self.type!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
+        return self.params
+
+    def resolved(self, registry: ControllerRegistry | None = None) -> ControllerConfig:
+        """This controller with its entry in ``registry`` (default the process-wide one)
+        resolved (a plugin imported or loaded where it is one): ``params`` filled with the
+        entry's defaults where None. Raises UnknownName or PluginError for the name,
+        ParameterError for params of another type than the entry's."""
+        params = self._checked(controller_entry(self.type, registry))
+        return self if params is self.params else ControllerConfig(self.type, params)
 
 
 @dataclass(frozen=True)
@@ -131,8 +154,9 @@ class TopSpeed:
 
 def top_speed(config: ControllerConfig) -> TopSpeed | None:
     """The top speed of ``config``'s controller, from its params type's ``TOP_SPEED_KEY``;
-    None for a controller whose params do not say which key it is."""
-    params = config.params
+    None for a controller whose params do not say which key it is. Resolves the
+    controller's name (raises as :meth:`ControllerConfig.resolved`)."""
+    params = config.resolved().params
     key = getattr(params, "TOP_SPEED_KEY", None)
     if key is None:
         return None
@@ -149,4 +173,5 @@ def make_controller(
     Sets the process up first (:func:`robot_nav.runtime.set_up`): its kernels are cached
     in robot_nav's folder."""
     set_up()
+    config = config.resolved(registry)
     return controller_entry(config.type, registry).build(config.params, costmap)

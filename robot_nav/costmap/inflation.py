@@ -35,10 +35,10 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from robot_nav.errors import MapFormatError, ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import MapFormatError, field_error
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec
-from robot_nav.validation import require_non_negative
 
 FREE = 0
 """Cost of a cell farther than the inflation radius from every obstacle."""
@@ -77,22 +77,33 @@ class InflationParams:
     radius is smaller than the inscribed radius.
     """
 
-    inscribed_radius_m: float
-    inflation_radius_m: float = 0.6
-    cost_scaling_factor: float = 5.0
+    inscribed_radius_m: float = param(unit="m", min=0, doc="the robot's inscribed radius")
+    inflation_radius_m: float = param(0.6, unit="m", min=0, doc="how far cost spreads from an obstacle")
+    cost_scaling_factor: float = param(5.0, unit="1/m", min=0, doc="how fast the cost decays")
     circumscribed_radius_m: float | None = None
-    """The robot's circumscribed radius (None: that of a round robot, the inscribed one)."""
+    """The robot's circumscribed radius (None: that of a round robot, the inscribed one);
+    the robot's, not the scenario's, so no key."""
 
     def __post_init__(self) -> None:
-        names = ("inscribed_radius_m", "inflation_radius_m", "cost_scaling_factor")
-        require_non_negative("costmap", self, {name: name for name in names})
+        check(self)
         if self.inflation_radius_m < self.inscribed_radius_m:
-            raise ParameterError(
-                f"costmap inflation_radius_m ({self.inflation_radius_m} m) must be at least "
-                f"inscribed_radius_m ({self.inscribed_radius_m} m)"
+            raise field_error(
+                type(self),
+                "inflation_radius_m",
+                f"{self.inflation_radius_m} m must be at least the inscribed radius "
+                f"({self.inscribed_radius_m} m)",
             )
-        if self.circumscribed_radius_m is not None:
-            check_circumscribed(self.circumscribed_radius_m, self.inscribed_radius_m, self.inflation_radius_m)
+        circumscribed_m = self.circumscribed_radius_m
+        if circumscribed_m is not None and not (
+            math.isfinite(circumscribed_m)
+            and self.inscribed_radius_m <= circumscribed_m <= self.inflation_radius_m
+        ):
+            raise field_error(
+                type(self),
+                "circumscribed_radius_m",
+                f"{circumscribed_m} m must lie between the inscribed radius ({self.inscribed_radius_m} m) "
+                f"and inflation_radius_m ({self.inflation_radius_m} m)",
+            )
 
     @property
     def circumscribed_m(self) -> float:
@@ -107,16 +118,6 @@ class InflationParams:
         a cell costing less is farther than that from every obstacle, so no heading of the
         footprint there touches one; :data:`INSCRIBED` for a round robot."""
         return int(inflation_cost(np.array([self.circumscribed_m]), self, 1.0)[0])
-
-
-def check_circumscribed(circumscribed_m: float, inscribed_m: float, inflation_m: float) -> None:
-    """Raise ParameterError unless the circumscribed radius is finite and lies between
-    the inscribed radius and the inflation radius (beyond it no cost tells the band)."""
-    if not (math.isfinite(circumscribed_m) and inscribed_m <= circumscribed_m <= inflation_m):
-        raise ParameterError(
-            f"costmap circumscribed_radius_m ({circumscribed_m} m) must lie between inscribed_radius_m "
-            f"({inscribed_m} m) and inflation_radius_m ({inflation_m} m)"
-        )
 
 
 @dataclass(frozen=True, eq=False)

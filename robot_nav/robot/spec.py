@@ -3,12 +3,12 @@ key, read without MuJoCo (the names are checked when a world compiles the robot)
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import ClassVar
 
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import field_error
 from robot_nav.robot.footprint import Footprint, FootprintError
 
 
@@ -28,15 +28,37 @@ class RobotSpec:
     ``footprint_padding``) grows either as Nav2's ``padFootprint`` does.
     """
 
-    file: Path | None = None
-    base: str = "base"
-    left_wheel: str = "left_wheel"
-    right_wheel: str = "right_wheel"
-    left_actuator: str = "left_motor"
-    right_actuator: str = "right_motor"
-    motor_kv: float | None = None
-    footprint: tuple[tuple[float, float], ...] | None = None
-    footprint_padding_m: float = 0.0
+    SECTION: ClassVar[str] = "robot"
+
+    file: Path | None = param(None, doc="the MJCF robot file (default: builtin:robots/diffbot.xml)")
+    base: str = param(
+        "base", meaning="a name in the robot file", doc="the root body (with a free joint, +x forward)"
+    )
+    left_wheel: str = param(
+        "left_wheel", meaning="a name in the robot file", doc="the left wheel's hinge joint"
+    )
+    right_wheel: str = param(
+        "right_wheel", meaning="a name in the robot file", doc="the right wheel's hinge joint"
+    )
+    left_actuator: str = param(
+        "left_motor", meaning="a name in the robot file", doc="the actuator driving the left wheel"
+    )
+    right_actuator: str = param(
+        "right_motor", meaning="a name in the robot file", doc="the actuator driving the right wheel"
+    )
+    motor_kv: float | None = param(
+        None, unit="N m s/rad", gt=0, doc="gain of the wheel-speed servo on motor (torque) actuators only"
+    )
+    footprint: tuple[tuple[float, float], ...] | None = param(
+        None,
+        unit="m",
+        meaning="x, y in metres",
+        doc="the robot's outline on the floor in its base frame, [[x, y], ...], a simple polygon "
+        "around the origin (Nav2's footprint; default: the outline of its collision geoms)",
+    )
+    footprint_padding_m: float = param(
+        0.0, yaml="footprint_padding", unit="m", doc="grows the footprint as Nav2's footprint_padding does"
+    )
 
     NAME_KEYS: ClassVar[tuple[str, ...]] = (
         "base",
@@ -45,20 +67,21 @@ class RobotSpec:
         "left_actuator",
         "right_actuator",
     )
-    """The scenario keys under ``robot`` that name a part (besides ``file``)."""
+    """The fields that name a part (besides ``file``)."""
 
     def __post_init__(self) -> None:
-        """Raises ParameterError for an empty name or a motor gain that is not positive, and
-        FootprintError (one line naming ``robot.footprint`` or ``robot.footprint_padding``)
-        for a footprint that is not a simple polygon of 3 or more points around the origin."""
-        for key in self.NAME_KEYS:
-            if not getattr(self, key):
-                raise ParameterError(f"robot.{key}: expected the name of a part of the robot file")
-        if self.motor_kv is not None and not self.motor_kv > 0.0:
-            raise ParameterError(f"robot.motor_kv: must be positive, got {self.motor_kv}")
+        """Raises ParameterError for an empty name, a motor gain that is not positive, or a
+        footprint that is not a simple polygon of 3 or more points around the origin (or one
+        its padding makes so)."""
+        for name in self.NAME_KEYS:
+            if not isinstance(getattr(self, name), str) or not getattr(self, name):
+                raise field_error(type(self), name, "expected the name of a part of the robot file")
+        check(self)
         if self.footprint is not None:
-            Footprint.polygon(self.footprint).padded(self.footprint_padding_m)
-        elif not math.isfinite(self.footprint_padding_m):
-            raise FootprintError(
-                "robot.footprint_padding", f"expected a length in metres, got {self.footprint_padding_m}"
-            )
+            try:
+                Footprint.polygon(self.footprint).padded(self.footprint_padding_m)
+            except FootprintError as exc:
+                padding = (exc.key or "").startswith("robot.footprint_padding")
+                raise field_error(
+                    type(self), "footprint_padding_m" if padding else "footprint", exc.problem
+                ) from None

@@ -161,7 +161,8 @@ def test_padding_that_loses_the_origin_names_the_padding_key() -> None:
         ("{footprint: [[0.2, 0.1], [-0.2, 0.1]]}", "robot.footprint", "at least 3 points"),
         ("{footprint: [[0.2, 0.2], [-0.2, -0.2], [0.2, -0.2], [-0.2, 0.2]]}", "robot.footprint", "simple"),
         ("{footprint: [[1, 1], [2, 1], [2, 2]]}", "robot.footprint", "origin"),
-        ("{footprint: 3}", "robot.footprint", "[x, y] points"),
+        ("{footprint: 3}", "robot.footprint", "x, y in metres"),
+        ("{footprint: [[0.2, 0.1, 0.0], [-0.2, 0.1], [0.0, -0.2]]}", "robot.footprint", "x, y in metres"),
         ("{footprint_padding: big}", "robot.footprint_padding", "expected a number"),
     ],
 )
@@ -173,6 +174,7 @@ def test_scenario_footprint_errors_name_the_key(tmp_path: Path, robot: str, key:
         load_scenario(path)
     message = str(raised.value)
     assert f"'{key}'" in message and problem in message and "\n" not in message
+    assert message.count("robot.footprint") == 1  # the key once, not repeated in the problem
 
 
 def test_scenario_reads_footprint_and_padding(tmp_path: Path) -> None:
