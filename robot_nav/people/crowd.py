@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from robot_nav.errors import ParameterError, PlanningError
-from robot_nav.people.crowd_inputs import ForceConstants, MovingDiscs, People, Routes, WalkGrid
+from robot_nav.people.crowd_inputs import MovingDiscs, People, Routes, WalkGrid
 from robot_nav.people.routes import PeopleSpace, RouteParams, RoutePlanner, draw_goal, draw_starts
 from robot_nav.people.settings import CrowdParams
 from robot_nav.people.social_force_step import OFF_ROUTE, crowd_step
@@ -112,9 +112,7 @@ class Crowd:
         self._planner = RoutePlanner(space)
         self.routes_planned = 0
         """Routes planned so far (the first ones included), for cost accounting."""
-        self._constants = tuple(
-            ForceConstants.of(params.social_force, params.radius_m, params.goal_tolerance_m)
-        )
+        self._constants = tuple(params.social_force.constants(params.radius_m, params.goal_tolerance_m))
         """The kernel's inputs as plain tuples (see ``crowd_step``): the constants,
         the grid, the discs (remade with the discs' buffers) and the people and their routes
         (remade with the routes)."""

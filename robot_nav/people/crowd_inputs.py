@@ -1,7 +1,7 @@
 """The crowd kernel's named inputs (:func:`robot_nav.people.social_force_step.crowd_step`):
 NamedTuples of arrays and floats, which numba passes to a compiled function as they are.
 :class:`ForceConstants` holds the model's constants (from
-:class:`~robot_nav.people.social_force.SocialForceParams` by :meth:`ForceConstants.of`),
+:class:`~robot_nav.people.social_force.SocialForceParams` by its ``constants`` method),
 :class:`People` the per-person arrays the step updates, :class:`Routes` every person's
 route laid out in one array, :class:`MovingDiscs` the robot and the patrols of a tick and
 :class:`WalkGrid` the walkable cells and the nearest blocked cell of each.
@@ -13,13 +13,9 @@ it turns back into these NamedTuples inside."""
 
 from __future__ import annotations
 
-import math
-from typing import TYPE_CHECKING, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
-
-if TYPE_CHECKING:
-    from robot_nav.people.social_force import SocialForceParams
 
 FACING_TIME_S = 0.3
 """Time constant of the heading a body is drawn with: the facing direction relaxes to
@@ -48,29 +44,6 @@ class ForceConstants(NamedTuple):
     evade_right_weight: float
     radius_m: float
     goal_tolerance_m: float
-
-    @classmethod
-    def of(cls, params: SocialForceParams, radius_m: float, goal_tolerance_m: float) -> ForceConstants:
-        """The constants of ``params`` for people of ``radius_m`` who arrive within
-        ``goal_tolerance_m`` of a goal."""
-        return cls(
-            float(params.relaxation_time_s),
-            float(params.agent_strength_mps2),
-            float(params.agent_range_m),
-            float(params.wall_strength_mps2),
-            float(params.wall_range_m),
-            math.cos(0.5 * params.field_of_view_rad),
-            float(params.behind_weight),
-            float(params.max_speed_factor),
-            float(params.lookahead_m),
-            float(params.replan_distance_m),
-            float(params.stall_time_s),
-            FACING_TIME_S,
-            float(params.anticipation_s),
-            float(params.evade_right_weight),
-            float(radius_m),
-            float(goal_tolerance_m),
-        )
 
 
 class People(NamedTuple):

@@ -139,3 +139,25 @@ class SocialForceParams:
 
     def __post_init__(self) -> None:
         check(self)
+
+    def constants(self, radius_m: float, goal_tolerance_m: float) -> ForceConstants:
+        """These constants as the crowd kernel reads them, for people of ``radius_m`` who
+        arrive within ``goal_tolerance_m`` of a goal."""
+        return ForceConstants(
+            float(self.relaxation_time_s),
+            float(self.agent_strength_mps2),
+            float(self.agent_range_m),
+            float(self.wall_strength_mps2),
+            float(self.wall_range_m),
+            math.cos(0.5 * self.field_of_view_rad),
+            float(self.behind_weight),
+            float(self.max_speed_factor),
+            float(self.lookahead_m),
+            float(self.replan_distance_m),
+            float(self.stall_time_s),
+            FACING_TIME_S,
+            float(self.anticipation_s),
+            float(self.evade_right_weight),
+            float(radius_m),
+            float(goal_tolerance_m),
+        )

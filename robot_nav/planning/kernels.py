@@ -49,16 +49,6 @@ from robot_nav.planning.workspace import pad_mask
 __all__ = ["COMPILE_EVENT", "compile_listener", "pad_mask"]
 
 
-def __getattr__(name: str) -> object:
-    """``search_kernel``, which lives in :mod:`robot_nav.planning.search` (it imports
-    this module), importable from here too."""
-    if name == "search_kernel":
-        from robot_nav.planning.search import search_kernel
-
-        return search_kernel
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 HEURISTIC_ZERO = 0
 HEURISTIC_MANHATTAN = 1
 HEURISTIC_EUCLIDEAN = 2

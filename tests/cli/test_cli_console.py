@@ -18,6 +18,7 @@ from robot_nav.cli.console import (
     user_cache_dir,
 )
 from robot_nav.planning import kernels
+from robot_nav.planning.search import search_kernel
 
 
 class _Terminal(io.StringIO):
@@ -87,10 +88,10 @@ def test_compile_notice_once_and_only_for_a_robot_nav_compile() -> None:
 
 
 def test_compile_listener_is_silent_for_a_kernel_already_compiled() -> None:
-    kernels.search_kernel(kernels.HEURISTIC_OCTILE, False)
+    search_kernel(kernels.HEURISTIC_OCTILE, False)
     heard: list[str] = []
     with kernels.compile_listener(heard.append):
-        kernels.search_kernel(kernels.HEURISTIC_OCTILE, False)
+        search_kernel(kernels.HEURISTIC_OCTILE, False)
     assert heard == []
 
 
