@@ -162,6 +162,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         from robot_nav.errors import ScenarioError
 
         raise ScenarioError(f"two sweeps are named {duplicates[0]!r}; give each a distinct 'name'")
+    from robot_nav.benchmarks.barn_sweep import barn_report_text
     from robot_nav.sim.warmup import warm_up_kernels
 
     backend = make_backend(args.backend, args.workers, args.ray_address)  # a bad option fails here
@@ -200,6 +201,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             finally:
                 display.close()
             print(summary_table(sweep.name, runs[-1].summary))
+            barn = barn_report_text(sweep, runs[-1].rows, folder)  # BARN's sweeps only
+            if barn:
+                print(barn)
             print(f"results in {folder}/ ({', '.join(OUTPUT_FILES)})")
     finally:
         backend.close()

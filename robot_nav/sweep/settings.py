@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.outcomes import Outcome
@@ -99,7 +100,7 @@ class SceneWorlds:
             raise ParameterError("no scene files", key="worlds")
 
 
-Worlds = GeneratedWorlds | SceneWorlds
+Worlds = GeneratedWorlds | SceneWorlds | BarnWorlds
 
 
 @dataclass(frozen=True)
@@ -164,7 +165,7 @@ class Sweep:
         """How many worlds the sweep runs in."""
         if self.worlds is None:
             return 1
-        return self.worlds.count if isinstance(self.worlds, GeneratedWorlds) else len(self.worlds.scenes)
+        return self.worlds.count if isinstance(self.worlds, GeneratedWorlds | BarnWorlds) else len(self.worlds.scenes)
 
     @property
     def task_count(self) -> int:
@@ -175,7 +176,7 @@ class Sweep:
         """The settings of world ``index`` (generated worlds are written into ``folder``)."""
         if self.worlds is None:
             return self.world
-        if isinstance(self.worlds, GeneratedWorlds):
+        if isinstance(self.worlds, GeneratedWorlds | BarnWorlds):
             return replace(self.world, scene=self.worlds.scene_of(index, Path(folder).resolve()))
         return replace(self.world, scene=self.worlds.scenes[index])
 
@@ -203,7 +204,7 @@ class Sweep:
             raise ParameterError(f"--worlds applies to a sweep over many worlds; {self.name} has one scene")
         if not _whole(count, 1):
             raise ParameterError(f"--worlds must be at least 1, got {count!r}")
-        if isinstance(self.worlds, GeneratedWorlds):
+        if isinstance(self.worlds, GeneratedWorlds | BarnWorlds):
             return replace(self, worlds=replace(self.worlds, count=count))
         return replace(self, worlds=SceneWorlds(self.worlds.scenes[:count]))
 

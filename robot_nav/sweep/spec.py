@@ -30,6 +30,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from robot_nav.benchmarks.barn_worlds import read_barn_worlds
 from robot_nav.errors import ScenarioError
 from robot_nav.scenario import (
     SHARED_KEYS,
@@ -51,7 +52,7 @@ _TASK_KEYS = {
     "min_path_ratio": "min_path_ratio",
     "path_length": "path_length_m",
 }
-_WORLDS_KEYS = {"generator", "count", "seed", "folder", "scenes"}
+_WORLDS_KEYS = {"generator", "count", "seed", "folder", "scenes", "barn"}
 GENERATED_SCENE = Path("(generated worlds)")
 """The template scene of a sweep over generated worlds (each world has its own file)."""
 _EXPECT_KEYS = {"min_success", "max_collisions"}
@@ -117,6 +118,10 @@ def _worlds(reader: DocumentReader, raw: Any) -> Worlds:
     if isinstance(raw, list):
         return SceneWorlds(tuple(reader.file(item, f"worlds[{i}]") for i, item in enumerate(raw)))
     doc = reader.mapping(raw, "worlds", _WORLDS_KEYS)
+    if "barn" in doc:  # BARN's worlds: robot_nav.benchmarks.barn_worlds
+        if set(doc) != {"barn"}:
+            raise reader.fail("worlds", "BARN's worlds take their options under worlds.barn")
+        return read_barn_worlds(reader, doc["barn"])
     if "folder" in doc:
         if set(doc) != {"folder"}:
             raise reader.fail("worlds", "a folder of scenes takes no other key")

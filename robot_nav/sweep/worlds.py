@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from robot_nav.benchmarks.barn_sweep import barn_tasks
+from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.world import World, build_world_of
@@ -92,6 +94,8 @@ def prepare_world(sweep: Sweep, index: int, folder: Path) -> SweepWorld:
     settings = sweep.world_settings(index, folder)
     if isinstance(sweep.worlds, GeneratedWorlds):
         return _generated(sweep, sweep.worlds, index, settings)
+    if isinstance(sweep.worlds, BarnWorlds):
+        return SweepWorld(index, settings, barn_tasks(sweep, sweep.worlds, index, settings))
     world = build_world_of(settings, sweep.source or sweep.name)
     tasks = _sampler(sweep, world, index).tasks(index * sweep.tasks.count)
     return SweepWorld(index, settings, tuple(tasks))

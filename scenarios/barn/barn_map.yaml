@@ -1,0 +1,15 @@
+# BARN (Perille et al. 2020; the ICRA BARN Challenge's 300 worlds, bundled from
+# https://github.com/Daffan/the-barn-challenge, MIT licence) with BARN's rules, the
+# cylinders on the map: the planner knows every obstacle from the start. The bundled
+# Jackal-like robot with BARN's Hokuyo UST-10 (270 degrees, 720 rays at 20 Hz, 0.06-10 m),
+# BARN's start (-2.25, 3, yaw 1.57) and goal 10 m ahead, success within 1 m in 100 s, a
+# collision fails the run. robot-nav sweep prints BARN's report (success, collision,
+# timeout, mean time, mean BARN score) after robot_nav's.
+name: barn_map
+worlds: {barn: {mapped: true}}
+tasks: {count: 1}
+robot: builtin:robots/jackal.xml
+sensors: {lidar: {rays: 720, fov: 4.71238898, range_min: 0.06, range_max: 10.0, rate: 20}}
+controller: {desired_linear_vel: 0.5, goal_tolerance: 1.0}
+limits: {time: 100}
+stop_on_collision: true
