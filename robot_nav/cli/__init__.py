@@ -1,6 +1,6 @@
 """The ``robot-nav`` command: the only place that prints or chooses exit codes, one module
 per subcommand (``plan``, ``bench``, ``run``, ``sweep``, ``show``, ``compare``,
-``generate``, ``import-map``) and what
+``generate``, ``import-map``, ``import-barn``) and what
 they share (``console``, ``video_options``, ``codes``).
 
 Exit codes: 0 success, 1 a run or benchmark that did not meet its expectation, 2 a bad
@@ -32,6 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
     from robot_nav.cli.bench import add_bench_command
     from robot_nav.cli.compare import add_compare_command
     from robot_nav.cli.generate import add_generate_command
+    from robot_nav.cli.import_barn import add_import_barn_command
     from robot_nav.cli.import_map import add_import_map_command
     from robot_nav.cli.plan import add_plan_command
     from robot_nav.cli.run import add_run_command
@@ -46,6 +47,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_compare_command(subparsers)
     add_generate_command(subparsers)
     add_import_map_command(subparsers)
+    add_import_barn_command(subparsers)
     return parser
 
 
