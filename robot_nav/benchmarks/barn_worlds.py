@@ -36,9 +36,10 @@ def _whole(value: object, minimum: int) -> bool:
 @dataclass(frozen=True)
 class BarnWorlds:
     """BARN worlds ``first``, ``first + step``, ... (``count`` of them; None: as many as
-    the bundled worlds or the file hold from ``first`` on, filled in when made), of the bundled 300 or of ``file`` (a file
-    :func:`~robot_nav.benchmarks.barn.save_worlds` wrote, the k-th world of the file being
-    world k), the cylinders on the map (``mapped``) or off it, for the lidar alone.
+    the worlds hold from ``first`` on, filled in when made) of the bundled 300 or of
+    ``file`` (a file :func:`~robot_nav.benchmarks.barn.save_worlds` wrote, the k-th world
+    of the file being world k), the cylinders on the map (``mapped``) or off it, for the
+    lidar alone.
     Raises ParameterError naming the key for a bad value or worlds the bundled 300 lack."""
 
     first: int = 0
@@ -51,7 +52,8 @@ class BarnWorlds:
         for key, minimum in (("first", 0), ("step", 1)):
             if not _whole(getattr(self, key), minimum):
                 raise ParameterError(
-                    f"expected a whole number >= {minimum}, got {getattr(self, key)!r}", key=f"worlds.barn.{key}"
+                    f"expected a whole number >= {minimum}, got {getattr(self, key)!r}",
+                    key=f"worlds.barn.{key}",
                 )
         if self.count is not None and not _whole(self.count, 1):
             raise ParameterError(f"expected a whole number >= 1, got {self.count!r}", key="worlds.barn.count")

@@ -62,8 +62,9 @@ def cmd_import_barn(args: argparse.Namespace) -> int:
         write_barn_scene(world, args.out / f"world_{world.index:03d}.xml", mapped=not args.lidar)
     saved = save_worlds(args.out / WORLDS_FILE, worlds)
     cylinders = sum(int(world.occupied.sum()) for world in worlds)
+    where = ", off the map" if args.lidar else ""
     print(
-        f"{args.out}: {len(worlds)} BARN worlds ({cylinders} cylinders{', off the map' if args.lidar else ''}) "
+        f"{args.out}: {len(worlds)} BARN worlds ({cylinders} cylinders{where}) "
         f"as world_NNN.xml, and {saved.name} for a sweep's worlds: {{barn: {{file: {saved}}}}}"
     )
     return EXIT_OK

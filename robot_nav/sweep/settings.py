@@ -165,7 +165,7 @@ class Sweep:
         """How many worlds the sweep runs in."""
         if self.worlds is None:
             return 1
-        return self.worlds.count if isinstance(self.worlds, GeneratedWorlds | BarnWorlds) else len(self.worlds.scenes)
+        return len(self.worlds.scenes) if isinstance(self.worlds, SceneWorlds) else self.worlds.count
 
     @property
     def task_count(self) -> int:

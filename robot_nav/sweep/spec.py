@@ -16,6 +16,7 @@ of ``scene``, ``worlds`` runs ``tasks.count`` tasks in each of many worlds::
 
     worlds: {generator: {preset: office, rooms: 8, loop_probability: 0.5}, count: 100, seed: 7}
     worlds: [../scenes/a.xml, ../scenes/b.xml]      # or {folder: ../scenes}
+    worlds: {barn: {mapped: false}}                 # BARN's 300 (robot_nav.benchmarks.barn_worlds)
 
 Every other key is a scenario key, validated by the same code with the same defaults.
 The settings this reads into are in :mod:`robot_nav.sweep.settings`.

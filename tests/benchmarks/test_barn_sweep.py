@@ -100,7 +100,11 @@ def test_barns_report_of_rows() -> None:
 @pytest.mark.slow
 def test_one_barn_world_run_on_the_map_reaches_the_goal(tmp_path: Path) -> None:
     sweep = sweep_from_dict(
-        {**SWEEP, "worlds": {"barn": {"count": 1}}, "sensors": {"lidar": {"rays": 720, "fov": 4.712, "rate": 20}}}
+        {
+            **SWEEP,
+            "worlds": {"barn": {"count": 1}},
+            "sensors": {"lidar": {"rays": 720, "fov": 4.712, "rate": 20}},
+        }
     )
     with make_backend("local", 1) as backend:
         run = run_sweep(sweep, tmp_path, backend)
