@@ -14,7 +14,7 @@ from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.sweep.backends import make_backend
 from robot_nav.sweep.runner import run_sweep
-from robot_nav.sweep.spec import sweep_from_dict
+from robot_nav.sweep.spec import load_sweep, sweep_from_dict
 from robot_nav.sweep.worlds import prepare_world
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -115,3 +115,14 @@ def test_one_barn_world_run_on_the_map_reaches_the_goal(tmp_path: Path) -> None:
     assert report.mean_score == pytest.approx(optimal_s / max(row["arrival_time_s"], 2.0 * optimal_s))
     assert "BARN report of barn_test" in barn_report_text(sweep, run.rows, tmp_path)
     assert (tmp_path / "barn_report.json").is_file()
+
+
+@pytest.mark.parametrize(("name", "mapped"), [("barn_map.yaml", True), ("barn_lidar.yaml", False)])
+def test_the_bundled_barn_sweeps_keep_barns_rules(name: str, mapped: bool) -> None:
+    sweep = load_sweep(REPO_ROOT / "scenarios" / "barn" / name)
+    rules = BarnRules()
+    assert sweep.worlds == BarnWorlds(0, 300, 1, mapped, None)
+    assert sweep.episode.goal_tolerance_m == rules.goal_tolerance_m
+    assert sweep.episode.time_limit_s == rules.time_limit_s
+    assert sweep.episode.stop_on_collision
+    assert sweep.world.robot.file.name == "jackal.xml"
