@@ -141,7 +141,7 @@ def test_wheel_ships_every_file_under_the_robots_and_scenes(wheel_names: set[str
     expected = {
         name.removeprefix("assets/")
         for name in [*listed, *_PROBES]
-        if name.startswith(("assets/robots/", "assets/scenes/"))
+        if name.startswith(("assets/robots/", "assets/scenes/", "assets/barn/"))
     }
     assert {"robots/diffbot.xml", "scenes/common.xml", "scenes/office.xml"} <= expected
     assert {"robots/meshes/packaging_probe.stl", "scenes/textures/packaging_probe.png"} <= expected
