@@ -33,7 +33,7 @@ def _kernel_modules() -> list[str]:
 def test_every_cached_kernel_of_robot_nav_is_in_robot_nav_s_folder() -> None:
     # this process was set up (tests/conftest.py), after some kernel modules were imported
     modules = _kernel_modules()
-    assert "robot_nav.planning.kernels" in modules and "robot_nav.people.social_force" in modules
+    assert "robot_nav.planning.kernels" in modules and "robot_nav.people.social_force_step" in modules
     dispatchers = []
     for name in modules:
         module = importlib.import_module(name)
