@@ -29,6 +29,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.geometry import Pose2D
@@ -157,6 +159,42 @@ def lattice_path_m(world: BarnWorld, rules: BarnRules | None = None) -> float:
         raise ParameterError(f"BARN world {world.index}: no path through the lattice joins start and goal")
     snapped = lattice_points_m(cells[:, 0], cells[:, 1])
     return through_m + float(np.linalg.norm(ends - snapped, axis=1).sum())
+
+
+WIDEST_DISC_STEPS = 24
+"""Bisection steps of :func:`widest_disc_m` (far below a cell)."""
+
+
+def widest_disc_m(world: BarnWorld, rules: BarnRules | None = None, resolution_m: float = 0.025) -> float:
+    """The radius of the widest disc that gets from the start to the goal between the
+    cylinders (their exact surfaces, the disc's centre on a grid of ``resolution_m`` over
+    the lattice, start and goal plus 1 m all round; at most 1 m): a planner that grows
+    obstacles by more than this finds no path. Raises ParameterError for a resolution
+    that is not positive."""
+    if not resolution_m > 0.0:
+        raise ParameterError(f"resolution must be positive, got {resolution_m}")
+    rules = rules or BarnRules()
+    centres = world.cylinder_centres_m()
+    if len(centres) == 0:
+        return 1.0
+    ends = np.array([[rules.start.x_m, rules.start.y_m], rules.goal_xy_m])
+    low = np.minimum(centres.min(axis=0), ends.min(axis=0)) - 1.0
+    high = np.maximum(centres.max(axis=0), ends.max(axis=0)) + 1.0
+    xs = np.arange(low[0], high[0], resolution_m)
+    ys = np.arange(low[1], high[1], resolution_m)
+    grid_x, grid_y = np.meshgrid(xs, ys)
+    distance_m, _ = cKDTree(centres).query(np.column_stack([grid_x.ravel(), grid_y.ravel()]))
+    clearance_m = (distance_m - CYLINDER_RADIUS_M).reshape(grid_x.shape)
+    start, goal = (tuple(np.rint((end - low) / resolution_m).astype(int)[::-1]) for end in ends)
+    lowest, highest = 0.0, 1.0
+    for _ in range(WIDEST_DISC_STEPS):
+        radius_m = (lowest + highest) / 2.0
+        labels, _ = ndimage.label(clearance_m >= radius_m)
+        if labels[start] and labels[start] == labels[goal]:
+            lowest = radius_m
+        else:
+            highest = radius_m
+    return lowest
 
 
 def save_worlds(path: str | Path, worlds: list[BarnWorld]) -> Path:

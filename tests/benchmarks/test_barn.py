@@ -19,6 +19,7 @@ from robot_nav.benchmarks.barn import (
     lattice_points_m,
     load_worlds,
     save_worlds,
+    widest_disc_m,
 )
 from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.geometry import Pose2D
@@ -131,3 +132,16 @@ def test_worlds_saved_and_loaded_are_the_same(tmp_path) -> None:
     assert all((a.occupied == b.occupied).all() for a, b in zip(worlds, back, strict=True))
     with pytest.raises(MapFormatError, match="not a file of BARN worlds"):
         load_worlds(tmp_path / "missing.npz")
+
+
+def test_the_widest_disc_through_a_gap_is_half_the_gap() -> None:
+    # the gap at column 20: cylinders 0.3 m apart, 0.15 m of free space between them
+    assert widest_disc_m(wall_with_a_gap()) == pytest.approx(0.075, abs=0.02)
+    wider = wall_with_a_gap().occupied.copy()
+    wider[40, 21] = False  # 0.3 m between the surfaces
+    assert widest_disc_m(BarnWorld(1003, wider)) == pytest.approx(0.15, abs=0.02)
+    closed = wall_with_a_gap().occupied.copy()
+    closed[40, 20] = True
+    assert widest_disc_m(BarnWorld(1002, closed)) == pytest.approx(0.0, abs=1e-6)
+    with pytest.raises(ParameterError, match="resolution must be positive"):
+        widest_disc_m(wall_with_a_gap(), resolution_m=0.0)
