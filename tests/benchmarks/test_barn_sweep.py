@@ -4,6 +4,7 @@ timeout, mean time, mean BARN score), and one world run end to end."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -11,6 +12,7 @@ import pytest
 from robot_nav.benchmarks.barn import BarnRules, load_worlds, save_worlds
 from robot_nav.benchmarks.barn_sweep import barn_report, barn_report_text
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
+from robot_nav.cli import main
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.sweep.backends import make_backend
 from robot_nav.sweep.runner import run_sweep
@@ -126,3 +128,19 @@ def test_the_bundled_barn_sweeps_keep_barns_rules(name: str, mapped: bool) -> No
     assert sweep.episode.time_limit_s == rules.time_limit_s
     assert sweep.episode.stop_on_collision
     assert sweep.world.robot.file.name == "jackal.xml"
+
+
+@pytest.mark.slow
+def test_robot_nav_sweep_prints_barns_report_beside_its_own(tmp_path: Path, capsys) -> None:
+    sweep_file = REPO_ROOT / "scenarios" / "barn" / "barn_lidar.yaml"
+    args = ["sweep", str(sweep_file), "--worlds", "1", "--workers", "1", "--out", str(tmp_path)]
+    assert main(args) == 0
+    printed = capsys.readouterr().out
+    ours, _, barns = printed.partition("BARN report of barn_lidar")
+    assert "mean BARN score" in ours and "success (95 % CI)" in ours  # robot_nav's table first
+    header = next(line for line in barns.splitlines() if line.startswith("| runs"))
+    assert [cell.strip() for cell in header.split("|")[1:-1]] == [
+        "runs", "success", "collision", "timeout", "other", "mean time", "mean BARN score"
+    ]  # fmt: skip
+    report = json.loads((tmp_path / "barn_report.json").read_text())
+    assert report["runs"] == 1 and report["success"] == 1.0 and 0.125 <= report["mean_barn_score"] <= 0.5
