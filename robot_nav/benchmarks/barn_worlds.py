@@ -23,7 +23,7 @@ from robot_nav.benchmarks.barn import WORLD_COUNT
 from robot_nav.errors import MapFormatError, ParameterError
 
 if TYPE_CHECKING:
-    from robot_nav.scenario import DocumentReader
+    from robot_nav.config.reader import DocumentReader
 
 BARN_KEYS = ("first", "count", "step", "mapped", "file")
 """The keys of ``worlds.barn``."""
