@@ -16,6 +16,7 @@ of ``scene``, ``worlds`` runs ``tasks.count`` tasks in each of many worlds::
 
     worlds: {generator: {preset: office, rooms: 8, loop_probability: 0.5}, count: 100, seed: 7}
     worlds: [../scenes/a.xml, ../scenes/b.xml]      # or {folder: ../scenes}
+    worlds: {barn: {mapped: false}}                 # BARN's 300 (robot_nav.benchmarks.barn_worlds)
 
 Every other key is a scenario key, validated by the same code with the same defaults.
 The settings this reads into are in :mod:`robot_nav.sweep.settings`.
@@ -29,6 +30,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from robot_nav.benchmarks.barn_worlds import read_barn_worlds
 from robot_nav.config.params import yaml_keys
 from robot_nav.errors import ScenarioError
 from robot_nav.scenario import (
@@ -43,7 +45,7 @@ from robot_nav.scenario import (
 from robot_nav.sweep.settings import GeneratedWorlds, SceneWorlds, Sweep, SweepExpect, TaskParams, Worlds
 from robot_nav.worlds.params import PRESET_NAMES, BuildingParams, FurnitureMix, building_preset
 
-_WORLDS_KEYS = {"generator", "folder", "scenes", *yaml_keys(GeneratedWorlds)}
+_WORLDS_KEYS = {"generator", "folder", "scenes", "barn", *yaml_keys(GeneratedWorlds)}
 GENERATED_SCENE = Path("(generated worlds)")
 """The template scene of a sweep over generated worlds (each world has its own file)."""
 
@@ -83,6 +85,10 @@ def _worlds(reader: DocumentReader, raw: Any) -> Worlds:
     if isinstance(raw, list):
         return SceneWorlds(tuple(reader.file(item, f"worlds[{i}]") for i, item in enumerate(raw)))
     doc = reader.mapping(raw, "worlds", _WORLDS_KEYS)
+    if "barn" in doc:  # BARN's worlds: robot_nav.benchmarks.barn_worlds
+        if set(doc) != {"barn"}:
+            raise reader.fail("worlds", "BARN's worlds take their options under worlds.barn")
+        return read_barn_worlds(reader, doc["barn"])
     if "folder" in doc:
         if set(doc) != {"folder"}:
             raise reader.fail("worlds", "a folder of scenes takes no other key")
