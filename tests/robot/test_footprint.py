@@ -203,3 +203,14 @@ def test_footprint_is_a_polygon_or_a_circle() -> None:
         Footprint(points_m=((0.1, 0.1), (-0.1, 0.1), (0.0, -0.1)), radius_m=0.2)
     with pytest.raises(FootprintError, match="positive radius"):
         Footprint.circle(0.0)
+
+
+def test_bundled_jackal_outline_is_its_rectangle() -> None:
+    jackal = RobotSpec(file=REPO_ROOT / "assets" / "robots" / "jackal.xml")
+    footprint = compose_scene(
+        REPO_ROOT / "assets" / "scenes" / "apartment.xml", jackal
+    ).robot.geometry.footprint
+    corners = sorted((round(x, 6), round(y, 6)) for x, y in footprint.points_m)
+    assert corners == [(-0.254, -0.215), (-0.254, 0.215), (0.254, -0.215), (0.254, 0.215)]
+    assert footprint.inscribed_radius_m == pytest.approx(0.215)
+    assert footprint.circumscribed_radius_m == pytest.approx(math.hypot(0.254, 0.215))
