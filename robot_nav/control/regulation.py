@@ -7,15 +7,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from robot_nav.control.pursuit import lookahead_distance
+from robot_nav.control.regulated_params import RegulatedPurePursuitParams
 from robot_nav.costmap import INSCRIBED, MAX_NON_OBSTACLE, Costmap
-
-if TYPE_CHECKING:
-    from robot_nav.control.regulated_pure_pursuit import RegulatedPurePursuitParams
 
 
 def regulated_lookahead_m(params: RegulatedPurePursuitParams, speed_mps: float) -> float:
