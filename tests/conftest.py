@@ -1,15 +1,15 @@
-"""Shared fixtures and helpers."""
+"""Shared fixtures, markers and the hypothesis profile. Shared values and functions are in
+:mod:`tests.helpers`: import them from there, never from this module."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
 
-from robot_nav.grid import GridSpec, InflatedGrid, OccupancyGrid, inflate
-from robot_nav.kernel_cache import CACHE_DIR_ENV, kernel_cache_dir
+from robot_nav.kernel_cache import CACHE_DIR_ENV
+from tests.helpers import KERNEL_CACHE_DIR, MAPS_DIR
 
 settings.register_profile(
     "robot_nav", deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
@@ -17,30 +17,6 @@ settings.register_profile(
 settings.load_profile("robot_nav")
 """Hypothesis without deadlines or the too-slow health check, on any machine: a test's
 speed is the machine's (a first example also loads compiled kernels), never its verdict."""
-
-REPO_ROOT = Path(__file__).resolve().parents[1]
-MAPS_DIR = REPO_ROOT / "assets" / "maps"
-KERNEL_CACHE_DIR = kernel_cache_dir()
-"""The user's kernel cache folder, read before any test moves $XDG_CACHE_HOME: the
-subprocesses the tests start load the kernels from it rather than compile them anew."""
-
-
-def grid_from_rows(
-    rows_top_down: list[str], resolution_m: float = 1.0, radius_m: float = 0.0
-) -> InflatedGrid:
-    """A grid drawn as text ('#' occupied, '?' unknown, anything else free), first string
-    at the top, inflated by ``radius_m``."""
-    occupied = np.array([[ch == "#" for ch in row] for row in rows_top_down])[::-1]
-    unknown = np.array([[ch == "?" for ch in row] for row in rows_top_down])[::-1]
-    spec = GridSpec(len(rows_top_down), len(rows_top_down[0]), resolution_m)
-    return inflate(OccupancyGrid.from_masks(spec, occupied, unknown), radius_m)
-
-
-def grid_from_mask(occupied: np.ndarray, resolution_m: float = 1.0) -> InflatedGrid:
-    """A grid from a boolean occupied mask (row 0 at the bottom), not inflated."""
-    spec = GridSpec(occupied.shape[0], occupied.shape[1], resolution_m)
-    return inflate(OccupancyGrid.from_masks(spec, occupied), 0.0)
-
 
 IMPLY_SLOW = ("gl", "ray", "wheel")
 """Markers whose tests are slow as well (a GL context, a Ray cluster, a wheel build):

@@ -12,7 +12,7 @@ from robot_nav import assets
 from robot_nav.assets import asset_path, assets_root, builtin_path, include_fragments, shipped_assets
 from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.scenario import DocumentReader, scenario_from_dict
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 TASK = {"start": [1.0, 2.6, 0.0], "goal": [15.2, 6.6]}
 

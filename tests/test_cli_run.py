@@ -7,7 +7,7 @@ import pytest
 
 from robot_nav import __version__
 from robot_nav.cli import main
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENE = REPO_ROOT / "assets" / "scenes" / "apartment_hidden_box.xml"
 

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from robot_nav.cli import main
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 README = REPO_ROOT / "README.md"
 FOLDER = "examples/first_building"

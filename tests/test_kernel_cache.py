@@ -16,7 +16,7 @@ from numba.core.dispatcher import Dispatcher
 
 from robot_nav import kernel_cache
 from robot_nav.kernel_cache import CACHE_DIR_ENV, RobotNavCacheLocator, kernel_cache_dir
-from tests.conftest import KERNEL_CACHE_DIR, REPO_ROOT
+from tests.helpers import KERNEL_CACHE_DIR, REPO_ROOT
 from tests.timeouts import RUN_S
 
 PACKAGE = REPO_ROOT / "robot_nav"

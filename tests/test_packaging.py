@@ -24,7 +24,7 @@ from pathlib import Path
 import pytest
 
 from robot_nav.kernel_cache import CACHE_DIR_ENV
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import INSTALL_S, QUICK_S, RUN_S
 
 PACKAGED = "robot_nav/_assets"

@@ -21,7 +21,7 @@ from robot_nav.sim.result import without_wall_clock
 from robot_nav.sweep.backends import LocalBackend
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import load_sweep
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 from tests.timeouts import INSTALL_S, RUN_S
 

@@ -7,7 +7,7 @@ import pytest
 from robot_nav.errors import ScenarioError
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import find_scenarios, load_scenario
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENE = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from robot_nav.cli.console import COMPILE_NOTICE
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 

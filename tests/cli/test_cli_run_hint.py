@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from robot_nav.cli import main
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 HINT = "add --video to also write an MP4"
 

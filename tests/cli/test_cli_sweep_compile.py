@@ -15,7 +15,7 @@ import pytest
 from robot_nav.cli.console import COMPILE_NOTICE
 from robot_nav.planning.registry import PlannerConfig
 from robot_nav.settings import EpisodeSettings
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 from tests.timeouts import RUN_S
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import re
 
-from tests.conftest import MAPS_DIR
+from tests.helpers import MAPS_DIR
 
 README = MAPS_DIR / "README.md"
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 
 from robot_nav.scenario import load_scenario
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 README = REPO_ROOT / "README.md"
 BUNDLED = "scenarios/apartment_kitchen_to_bedroom.yaml"

@@ -22,7 +22,7 @@ from robot_nav.control.regulated_pure_pursuit import (
 )
 from robot_nav.costmap import InflationParams, inflation_costmap
 from robot_nav.geometry import Pose2D
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 STILL = VelocityCommand(0.0, 0.0)
 # twenty 1 m segments along +x

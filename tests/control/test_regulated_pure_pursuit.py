@@ -42,7 +42,7 @@ from robot_nav.costmap.inflation import inflation_cost
 from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import GridSpec
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 P = RegulatedPurePursuitParams()
 DT = 0.05

@@ -18,7 +18,7 @@ from robot_nav.costmap import (
 )
 from robot_nav.errors import MapFormatError, OutOfBounds, ParameterError
 from robot_nav.grid import GridSpec
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 
 def test_constants_are_nav2s() -> None:

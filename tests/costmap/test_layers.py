@@ -14,7 +14,7 @@ from robot_nav.errors import ParameterError
 from robot_nav.grid import GridSpec
 from robot_nav.grid.inflate import inflate
 from robot_nav.grid.occupancy import OccupancyGrid
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 RESOLUTION_M = 0.1
 

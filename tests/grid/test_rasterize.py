@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from robot_nav.grid.rasterize import HeightBand, RasterParams, rasterize_model
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENES = sorted((REPO_ROOT / "assets" / "scenes").glob("*.xml"))
 SCENES = [s for s in SCENES if s.name != "common.xml"]

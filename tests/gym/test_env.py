@@ -22,7 +22,7 @@ from robot_nav.sim.runner import run_scenario
 from robot_nav.sim.world import build_world
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worlds import sample_tasks
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 from tests.timeouts import RUN_S
 

@@ -18,7 +18,7 @@ from robot_nav.metrics import (
     tortuosity,
 )
 from robot_nav.metrics.difficulty import path_cells
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 SQRT2 = math.sqrt(2.0)
 

@@ -17,7 +17,7 @@ from robot_nav.navigation.recovery import BEHAVIOURS, ClearAround
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import run_scenario
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 from tests.sweep.scenes import walled_room
 
 # a 6 m x 4 m room split by a wall at x = 0 with two 0.9 m gaps, at y 0.75-1.65 and -1.65 to -0.75
@@ -166,7 +166,7 @@ def test_defaults_replan_with_a_lidar(tmp_path: Path) -> None:
 
 
 def test_a_goal_no_path_reaches_keeps_the_search_statistics() -> None:
-    from tests.conftest import REPO_ROOT
+    from tests.helpers import REPO_ROOT
 
     result = run_scenario(load_scenario(REPO_ROOT / "scenarios" / "office_locked_closet.yaml"))
     assert result.outcome == "no_path" and result.sim_time_s == 0.0

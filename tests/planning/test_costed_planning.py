@@ -17,7 +17,7 @@ from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planne
 from robot_nav.planning.pipeline import plan_route
 from robot_nav.planning.planners import step_penalty
 from robot_nav.planning.result import cell_path_cost
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 ROBOT = InflationParams(inscribed_radius_m=0.17)
 CORRIDOR_START = (6, 7)

@@ -12,7 +12,7 @@ from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.planning.metrics import path_metrics, sample_polyline
 from robot_nav.planning.pipeline import plan_route
 from robot_nav.planning.postprocess import optimise_nodes, smooth_path, turning_points
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 START = (25, 8)
 GOAL = (25, 41)

@@ -18,7 +18,7 @@ from robot_nav.errors import (
 )
 from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planner
 from robot_nav.planning.result import cell_path_length
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 OPTIMAL_CONFIGS = [
     PlannerConfig.of("dijkstra"),

@@ -11,7 +11,7 @@ from robot_nav.grid import GridSpec, OccupancyGrid, inflate
 from robot_nav.planning import make_planner
 from robot_nav.planning.metrics import heading_changes, path_metrics
 from robot_nav.planning.postprocess import optimise_nodes, segment_is_free, smooth_path, turning_points
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 
 def test_turning_points_mark_direction_changes_and_ends() -> None:

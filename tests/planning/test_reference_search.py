@@ -16,7 +16,7 @@ from robot_nav.errors import NoPathFound
 from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.planning.heuristics import HeuristicParams, start_goal_line
 from robot_nav.planning.planners import step_penalty
-from tests.conftest import grid_from_mask
+from tests.helpers import grid_from_mask
 
 SQRT2 = math.sqrt(2.0)
 EPSILON = 1e-9

@@ -19,7 +19,7 @@ from robot_nav.planning.smoothing import (
     path_curvature,
     smooth_corners,
 )
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 RESOLUTION_M = 0.1
 

@@ -15,7 +15,7 @@ from robot_nav.errors import NoPathFound, ParameterError
 from robot_nav.grid import CellClass
 from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planner
 from robot_nav.planning.planners import SearchWorkspace
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 
 def _random_grid(seed: int, shape: tuple[int, int], density: float):

@@ -10,7 +10,7 @@ import imageio.v3 as iio
 import numpy as np
 
 from robot_nav.cli import main
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 

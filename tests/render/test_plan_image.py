@@ -4,7 +4,7 @@ import numpy as np
 
 from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.render.plan_image import PlanImageStyle, plan_image
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 
 def test_colours_orientation_and_crop() -> None:

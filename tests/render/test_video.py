@@ -27,7 +27,7 @@ from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import prepare_run
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import QUICK_S, RUN_S
 
 SCENARIO = REPO_ROOT / "scenarios" / "apartment_hidden_box_static.yaml"

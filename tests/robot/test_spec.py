@@ -10,7 +10,7 @@ import pytest
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.scenario import load_scenario
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENE = REPO_ROOT / "assets" / "scenes" / "warehouse.xml"
 CARRIER = REPO_ROOT / "assets" / "robots" / "carrier.xml"

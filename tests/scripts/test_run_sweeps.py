@@ -7,7 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 TERCILES = ("easy", "medium", "hard")

@@ -13,7 +13,7 @@ from types import ModuleType
 
 import pytest
 
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 SCRIPTS = sorted(path for path in (REPO_ROOT / "scripts").glob("*.py") if not path.name.startswith("_"))

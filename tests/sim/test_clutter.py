@@ -23,7 +23,7 @@ from robot_nav.settings import UnmappedSettings, WorldSettings
 from robot_nav.sim.clutter import BOX_NAME_PREFIX, UnmappedBox, add_boxes, scatter_boxes
 from robot_nav.sim.runner import prepare_run
 from robot_nav.sim.world import World, build_world
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 from tests.sweep.scenes import ROOM_XML
 
 # the room of tests/sweep/scenes.py: inner walls at |x| = 3.0, |y| = 2.0, a 0.8 m crate

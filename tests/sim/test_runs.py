@@ -16,7 +16,7 @@ from robot_nav.sim.episode import run_episode
 from robot_nav.sim.result import without_wall_clock
 from robot_nav.sim.runner import prepare_run, run_scenario
 from robot_nav.sim.scene import compose_scene
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
 

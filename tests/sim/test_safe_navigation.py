@@ -20,7 +20,7 @@ from robot_nav.sim.first_plan import EpisodePlan, plan_episode
 from robot_nav.sim.world import build_world
 from robot_nav.sweep.sampling import TaskSampler
 from robot_nav.sweep.settings import TaskParams
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import walled_room
 
 CORRIDOR = walled_room(

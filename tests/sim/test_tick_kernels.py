@@ -24,7 +24,7 @@ from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import finish_ranges
 from robot_nav.sim.monitors import StabilityMonitor, _health
 from robot_nav.sim.world import build_world
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 FREE_BODY = "<mujoco><worldbody><body><freejoint/><geom size='0.1'/></body></worldbody></mujoco>"
 

@@ -21,7 +21,7 @@ from robot_nav.planning.registry import PlannerConfig
 from robot_nav.settings import EpisodeSettings
 from robot_nav.sim import warmup
 from robot_nav.sim.result import RunResult
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 # warm up for a bundled scenario and a bundled clutter sweep (what robot-nav sweep does

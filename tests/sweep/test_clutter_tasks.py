@@ -18,7 +18,7 @@ from robot_nav.sim.world import World, build_world
 from robot_nav.sweep.settings import Sweep, Task
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worlds import sample_tasks
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 
 CLUTTER = "unmapped: {count: 4, size: [0.3, 0.5], seed: 2}\n"

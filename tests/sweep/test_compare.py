@@ -28,7 +28,7 @@ from robot_nav.sweep.compare_figures import comparison_figure, transition_style
 from robot_nav.sweep.metrics import wilson_interval
 from robot_nav.sweep.paired import BootstrapInterval
 from robot_nav.sweep.report import OUTCOME_COLOURS
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 from tests.sweep.outputs import outputs, summary_of, sweep_row, write_output
 from tests.sweep.scenes import write_room_sweep
 

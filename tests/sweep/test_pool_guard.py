@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from robot_nav.sweep.backends import GUARD_ADVICE, broken_pool_message
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 from tests.timeouts import RUN_S
 

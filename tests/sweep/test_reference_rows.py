@@ -15,7 +15,7 @@ from robot_nav.sim.result import without_wall_clock
 from robot_nav.sweep.backends import LocalBackend
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import find_sweeps, load_sweep
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SWEEPS = find_sweeps([REPO_ROOT / "scenarios" / "sweeps"])
 REFERENCE_DIR = REPO_ROOT / "tests" / "data" / "sweep_rows"

@@ -12,7 +12,7 @@ from robot_nav.sweep.report import (
     trajectories_figure,
     unmapped_cells,
 )
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 SUMMARY = {
     "tasks": 200,

@@ -15,7 +15,7 @@ from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.registry import make_planner
 from robot_nav.sweep.sampling import TaskSampler, free_regions
 from robot_nav.sweep.settings import TaskParams
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 # Two rooms joined by a door, a closed-off closet (top right) and free space outside the
 # outer walls, which is no part of the building.

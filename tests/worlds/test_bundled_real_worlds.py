@@ -13,7 +13,7 @@ from robot_nav.assets import builtin_path
 from robot_nav.grid.regions import free_region_labels
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.world import build_world
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 REAL = REPO_ROOT / "assets" / "scenes" / "real"

@@ -18,7 +18,7 @@ from robot_nav.grid.rasterize import HeightBand, RasterParams, geom_shape, raste
 from robot_nav.grid.ros_map import RosMap, read_ros_map
 from robot_nav.grid.shapes import ShapeType, vertical_hits
 from robot_nav.worlds import MapImportParams, UnknownAs, clean_map, import_ros_map, map_agreement
-from tests.conftest import MAPS_DIR
+from tests.helpers import MAPS_DIR
 
 F, X, U = CellClass.FREE, CellClass.OCCUPIED, CellClass.UNKNOWN
 BAND = HeightBand(0.01, 0.19)
