@@ -1,5 +1,6 @@
-"""Headless runs: every bundled scenario meets its expectation (the CI gate), runs are
-deterministic, collisions are logged once per contact, and bad inputs are typed errors."""
+"""Headless runs: every bundled scenario meets its expectation (the CI gate, slow: minutes),
+collisions are logged once per contact, and bad inputs are typed errors. That a run repeats
+exactly is tests/sim/test_wall_clock.py's (one determinism test per layer)."""
 
 import json
 from dataclasses import replace
@@ -21,6 +22,7 @@ from tests.helpers import REPO_ROOT
 SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
 
 
+@pytest.mark.slow  # 19 whole episodes in the bundled buildings
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> None:
     result = run_scenario(load_scenario(path))
@@ -59,13 +61,7 @@ def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> N
     assert csv_path.read_text().splitlines()[0] == "time_s,x_m,y_m,yaw_rad,v_mps,omega_radps"
 
 
-def test_runs_are_deterministic() -> None:
-    scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_kitchen_to_bedroom.yaml")
-    first = without_wall_clock(run_scenario(scenario).to_dict())
-    second = without_wall_clock(run_scenario(scenario).to_dict())
-    assert first == second
-
-
+@pytest.mark.slow  # two episodes in the apartment
 def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box_static.yaml")
     stopped = run_scenario(scenario)
@@ -123,6 +119,7 @@ def test_a_scene_with_nothing_to_map_names_its_file(tmp_path: Path) -> None:
         build_world(WorldSettings(scene))
 
 
+@pytest.mark.slow  # four episodes in the apartment and the office
 @pytest.mark.parametrize("name", ["apartment_hidden_box", "office_north_to_open_plan"])
 def test_fast_stepping_away_from_obstacles_changes_nothing(name: str) -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")

@@ -143,12 +143,23 @@ def test_the_room_is_written_to_a_temporary_folder_and_removed(
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed() -> None:
+def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed(
+    recorder: _Recorder,
+) -> None:
     """A sweep's own robot may drive faster than the warm-up room's built-in one: the
-    warm-up cuts the top speed rather than refuse the settings."""
+    warm-up cuts the top speed to the built-in robot's rather than refuse the settings,
+    and changes nothing else."""
     from robot_nav.control import RegulatedPurePursuitParams
 
     fast = EpisodeSettings(
         controller=ControllerConfig(params=RegulatedPurePursuitParams(desired_linear_vel_mps=1.4))
     )
     warmup.warm_up_kernels([fast])
+    [(episode, result)] = recorder.runs
+    limit_mps = episode.world.robot.max_speed_mps
+    assert limit_mps is not None and limit_mps < 1.4
+    params = episode.scenario.episode.controller.params
+    assert params.desired_linear_vel_mps == pytest.approx(limit_mps)
+    assert replace(params, desired_linear_vel_mps=1.4) == fast.controller.params  # nothing else cut
+    assert result.outcome == "reached"
+    assert result.trajectory[:, 4].max() <= limit_mps + 0.01  # v_mps: never faster than the wheels

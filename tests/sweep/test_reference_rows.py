@@ -28,6 +28,7 @@ def _kept(row: dict) -> dict:
     return kept
 
 
+@pytest.mark.slow  # the first tasks of every bundled sweep: minutes
 @pytest.mark.parametrize("path", SWEEPS, ids=[p.stem for p in SWEEPS])
 def test_the_first_rows_of_every_bundled_sweep_are_unchanged(path: Path, tmp_path: Path) -> None:
     reference = [json.loads(line) for line in (REFERENCE_DIR / f"{path.stem}.jsonl").read_text().splitlines()]
