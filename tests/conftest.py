@@ -10,6 +10,7 @@ from hypothesis import HealthCheck, settings
 
 from robot_nav.kernel_cache import CACHE_DIR_ENV
 from tests.helpers import KERNEL_CACHE_DIR, MAPS_DIR
+from tests.sweep.scenes import write_room_sweep
 
 settings.register_profile(
     "robot_nav", deadline=None, suppress_health_check=[HealthCheck.too_slow], print_blob=True
@@ -45,3 +46,11 @@ def maps_dir() -> Path:
     """The in-repo benchmark maps folder (assets/maps); a missing folder fails the test."""
     assert MAPS_DIR.is_dir(), f"benchmark maps not found at {MAPS_DIR}"
     return MAPS_DIR
+
+
+@pytest.fixture(scope="session")
+def room_sweep(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """``room.yaml``: the default 4 tasks in the tiny walled room of
+    :mod:`tests.sweep.scenes`, beside its ``room.xml``; written once for the session, so
+    read it and write nothing beside it (a test's own files go into its ``tmp_path``)."""
+    return write_room_sweep(tmp_path_factory.mktemp("room"))

@@ -90,16 +90,17 @@ def _wait_for_a_row(process: subprocess.Popen[bytes], folder: Path) -> None:
 
 
 @pytest.fixture
-def room(tmp_path: Path) -> Path:
+def sweep_folder(tmp_path: Path) -> Path:
+    """A folder holding ``room.yaml``: :data:`TASKS` tasks in the tiny walled room."""
     write_room_sweep(tmp_path, f"tasks: {{count: {TASKS}, seed: 3, min_distance: 1.5, clearance: 0.3}}\n")
     return tmp_path
 
 
-def test_a_killed_sweep_leaves_no_process_behind(room: Path) -> None:
-    process = _start(room)
+def test_a_killed_sweep_leaves_no_process_behind(sweep_folder: Path) -> None:
+    process = _start(sweep_folder)
     try:
-        _wait_for_a_row(process, room)
-        assert len(_rows(room)) < TASKS, "the sweep finished before it could be killed"
+        _wait_for_a_row(process, sweep_folder)
+        assert len(_rows(sweep_folder)) < TASKS, "the sweep finished before it could be killed"
         process.kill()
         process.wait(timeout=EXIT_S)
         assert _wait_until_gone(process.pid) == []
@@ -114,18 +115,18 @@ def test_a_killed_sweep_leaves_no_process_behind(room: Path) -> None:
     [("SIGINT", True), ("SIGTERM", False)],  # Ctrl-C reaches the whole group; a service manager the process
 )
 def test_a_stopped_sweep_keeps_its_rows_says_so_in_one_line_and_resumes(
-    room: Path, name: str, to_group: bool
+    sweep_folder: Path, name: str, to_group: bool
 ) -> None:
-    process = _start(room)
+    process = _start(sweep_folder)
     try:
-        _wait_for_a_row(process, room)
+        _wait_for_a_row(process, sweep_folder)
         (os.killpg if to_group else os.kill)(process.pid, signal.Signals[name])
         code = process.wait(timeout=RUN_S)
     finally:
         if process.poll() is None:
             process.kill()
         _kill_session(process.pid)
-    stderr = (room / "stderr.txt").read_text()
+    stderr = (sweep_folder / "stderr.txt").read_text()
     assert code == 128 + signal.Signals[name], stderr
     assert "Traceback" not in stderr
     lines = stderr.strip().splitlines()
@@ -137,12 +138,12 @@ def test_a_stopped_sweep_keeps_its_rows_says_so_in_one_line_and_resumes(
     )
     assert _wait_until_gone(process.pid) == []
 
-    kept = {row["task"]: row for row in _rows(room)}  # every line is a whole row
+    kept = {row["task"]: row for row in _rows(sweep_folder)}  # every line is a whole row
     assert 1 <= len(kept) < TASKS
-    resumed = _start(room, "--resume")
-    assert resumed.wait(timeout=RUN_S) == 0, (room / "stderr.txt").read_text()
-    rows = _rows(room)
+    resumed = _start(sweep_folder, "--resume")
+    assert resumed.wait(timeout=RUN_S) == 0, (sweep_folder / "stderr.txt").read_text()
+    rows = _rows(sweep_folder)
     assert sorted(row["task"] for row in rows) == list(range(TASKS))
     final = {row["task"]: row for row in rows}
     assert all(final[index] == row for index, row in kept.items())
-    assert (room / "out" / "summary.json").exists()
+    assert (sweep_folder / "out" / "summary.json").exists()

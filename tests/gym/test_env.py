@@ -46,14 +46,10 @@ def _expert_run(env) -> tuple[dict, list[np.ndarray]]:
 
 
 @pytest.fixture
-def room_sweep(tmp_path: Path) -> Path:
-    return write_room_sweep(tmp_path)
-
-
-@pytest.fixture
 def room_scenario(tmp_path: Path, room_sweep: Path) -> Path:
     path = tmp_path / "task.yaml"
-    path.write_text("scene: room.xml\nstart: [-2.2, -1.3, 0.0]\ngoal: [2.2, 1.3]\nlimits: {time: 30}\n")
+    scene = room_sweep.parent / "room.xml"
+    path.write_text(f"scene: {scene}\nstart: [-2.2, -1.3, 0.0]\ngoal: [2.2, 1.3]\nlimits: {{time: 30}}\n")
     return path
 
 
@@ -123,7 +119,8 @@ def test_the_task_over_at_its_reset_ends_at_the_first_step() -> None:
         env.step(env.action_space.sample())
 
 
-def test_bad_files_are_one_line(tmp_path: Path, room_sweep: Path) -> None:
+def test_bad_files_are_one_line(tmp_path: Path) -> None:
+    write_room_sweep(tmp_path)  # room.xml, which the files below name
     with pytest.raises(ScenarioError, match="file not found"):
         _make(tmp_path / "missing.yaml")
     empty = tmp_path / "empty_tasks.yaml"

@@ -25,7 +25,8 @@ CLUTTER = "unmapped: {count: 4, size: [0.3, 0.5], seed: 2}\n"
 
 
 @pytest.fixture(scope="module")
-def cluttered(tmp_path_factory: pytest.TempPathFactory) -> tuple[Sweep, World, list[Task]]:
+def cluttered_sweep(tmp_path_factory: pytest.TempPathFactory) -> tuple[Sweep, World, list[Task]]:
+    """A 30-task sweep of the walled room with 4 unmapped boxes, its world and its tasks."""
     folder = tmp_path_factory.mktemp("clutter")
     sweep = load_sweep(
         write_room_sweep(folder, "tasks: {count: 30, seed: 5, min_distance: 1.5, clearance: 0.3}\n" + CLUTTER)
@@ -44,8 +45,10 @@ def distance_to_box_m(box: UnmappedBox, x_m: float, y_m: float) -> float:
     return math.hypot(out_x, out_y)
 
 
-def test_the_sweep_carries_its_boxes_into_every_task(cluttered: tuple[Sweep, World, list[Task]]) -> None:
-    sweep, world, tasks = cluttered
+def test_the_sweep_carries_its_boxes_into_every_task(
+    cluttered_sweep: tuple[Sweep, World, list[Task]],
+) -> None:
+    sweep, world, tasks = cluttered_sweep
     assert sweep.world.unmapped == UnmappedSettings(4, (0.3, 0.5), 2)
     assert len(world.boxes) == 4
     assert sweep.scenario(tasks[0]).world == sweep.world  # a task run alone gets the same boxes
@@ -53,9 +56,9 @@ def test_the_sweep_carries_its_boxes_into_every_task(cluttered: tuple[Sweep, Wor
 
 
 def test_tasks_are_solvable_on_the_known_grid_and_never_in_a_box(
-    cluttered: tuple[Sweep, World, list[Task]],
+    cluttered_sweep: tuple[Sweep, World, list[Task]],
 ) -> None:
-    sweep, world, tasks = cluttered
+    sweep, world, tasks = cluttered_sweep
     known = world.known_grid
     labels, _ = ndimage.label(known.traversable)
     planner = make_planner("astar")
@@ -75,9 +78,9 @@ def test_tasks_are_solvable_on_the_known_grid_and_never_in_a_box(
 
 
 def test_tasks_differ_from_the_uncluttered_sweep_only_where_boxes_are(
-    tmp_path: Path, cluttered: tuple[Sweep, World, list[Task]]
+    tmp_path: Path, cluttered_sweep: tuple[Sweep, World, list[Task]]
 ) -> None:
-    _, world, tasks = cluttered
+    _, world, tasks = cluttered_sweep
     bare_sweep = load_sweep(
         write_room_sweep(tmp_path, "tasks: {count: 30, seed: 5, min_distance: 1.5, clearance: 0.3}\n")
     )

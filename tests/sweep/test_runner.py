@@ -27,11 +27,6 @@ def stripped(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
 
 @pytest.fixture(scope="module")
-def room_sweep(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return write_room_sweep(tmp_path_factory.mktemp("room"))
-
-
-@pytest.fixture(scope="module")
 def serial_rows(room_sweep: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, Any]]:
     backend = LocalBackend(1)
     run = run_sweep(load_sweep(room_sweep), tmp_path_factory.mktemp("serial"), backend)
