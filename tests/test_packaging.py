@@ -12,6 +12,7 @@ in subfolders of ``assets/robots/`` and ``assets/scenes/`` (and a file under
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import shutil
@@ -25,6 +26,7 @@ import pytest
 
 from robot_nav.kernel_cache import CACHE_DIR_ENV
 from tests.helpers import REPO_ROOT
+from tests.helpers.venvs import purelib, site_dirs, venv_seeing_this_environment
 from tests.timeouts import INSTALL_S, QUICK_S, RUN_S
 
 PACKAGED = "robot_nav/_assets"
@@ -223,22 +225,15 @@ def test_installed_wheel_runs_a_builtin_scenario_outside_the_checkout(
 def test_installing_and_uninstalling_in_either_order_leaves_nothing_behind(
     tmp_path: Path, listed: list[str]
 ) -> None:
-    # a fresh venv that sees this environment's dependencies (and pip, setuptools), with
-    # robot_nav installed into it from a copy of the checkout: non-editable, then editable
-    # over it, then non-editable over that; the kernels cache in the user's folder
+    # a fresh venv that sees this environment's dependencies (and its pip and setuptools,
+    # the test extra's, whatever the base interpreter has), with robot_nav installed into
+    # it from a copy of the checkout: non-editable, then editable over it, then
+    # non-editable over that; the kernels cache in the user's folder
     source = tmp_path / "src"
     _copy_checkout(REPO_ROOT, listed, source)
     venv = tmp_path / "venv"
-    command = [sys.executable, "-m", "venv", "--system-site-packages", "--without-pip", str(venv)]
-    subprocess.run(command, check=True, capture_output=True, timeout=INSTALL_S)
-    python = str(venv / "bin" / "python")
-    purelib = "import sysconfig; print(sysconfig.get_path('purelib'))"
-    site = Path(
-        subprocess.run(
-            [python, "-c", purelib], capture_output=True, text=True, timeout=QUICK_S
-        ).stdout.strip()
-    )
-    assert site.is_relative_to(venv), site
+    python = str(venv_seeing_this_environment(venv))
+    site = purelib(Path(python))
     unset = ("PYTHONPATH", CACHE_DIR_ENV, "NUMBA_CACHE_DIR")
     env = {**{k: v for k, v in os.environ.items() if k not in unset}, "XDG_CACHE_HOME": str(tmp_path / "xdg")}
     kernels = tmp_path / "xdg" / "robot_nav" / "numba"
@@ -260,3 +255,23 @@ def test_installing_and_uninstalling_in_either_order_leaves_nothing_behind(
     _pip("uninstall", "-y", "robot_nav", cwd=tmp_path, python=python, env=env)
     assert not (site / "robot_nav").exists(), sorted((site / "robot_nav").rglob("*"))[:20]
     assert not [path.name for path in site.iterdir() if "robot_nav" in path.name]
+
+
+def test_a_fresh_venv_builds_with_this_environments_setuptools(tmp_path: Path) -> None:
+    # what pip install -e ".[test]" brought (setuptools that builds wheels itself, pip,
+    # robot_nav's dependencies) is what the venvs of the install tests import, not the
+    # base interpreter's packages (an old setuptools without wheel fails to build)
+    python = venv_seeing_this_environment(tmp_path / "venv")
+    site = purelib(python)
+    assert site.is_relative_to(tmp_path / "venv")
+    code = (
+        "import json, sys, numpy, pip, setuptools\n"
+        "print(json.dumps([sys.path, numpy.__file__, pip.__file__, setuptools.__file__]))"
+    )
+    done = subprocess.run([str(python), "-c", code], capture_output=True, text=True, timeout=QUICK_S)
+    assert done.returncode == 0, done.stderr
+    path, *files = json.loads(done.stdout)
+    assert files == [importlib.util.find_spec(name).origin for name in ("numpy", "pip", "setuptools")]
+    # its own site-packages, then this environment's, and no other (not the base's unseen)
+    sites = [entry for entry in path if Path(entry).name in ("site-packages", "dist-packages")]
+    assert sites == [str(site), *site_dirs()]

@@ -6,9 +6,9 @@ the file; a plugin registered from Python reaches the sweep's workers."""
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
-import venv
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -96,40 +96,33 @@ def _room_task(folder: Path, body: str) -> tuple[Path, Path]:
 
 
 @pytest.fixture(scope="module")
-def plugin_python(tmp_path_factory: pytest.TempPathFactory) -> str:
-    """A fresh virtual environment that sees this one's packages, with the example plugin
-    package installed into it (so its entry point is that environment's alone)."""
-    folder = tmp_path_factory.mktemp("plugin_venv")
-    venv.EnvBuilder(system_site_packages=True, with_pip=False).create(folder)
-    python = str(folder / "bin" / "python")
+def plugin_site(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder with the example plugin package installed into it, built from a copy of
+    the example by this environment's pip and setuptools (the test extra's, whatever the
+    base interpreter has): only the processes given it on PYTHONPATH see its entry point."""
+    folder = tmp_path_factory.mktemp("plugin")
+    source = folder / "src"
+    shutil.copytree(EXAMPLE, source, ignore=shutil.ignore_patterns("build", "*.egg-info", "__pycache__"))
+    install = ["install", "--no-deps", "--no-build-isolation", "--no-index", "--target", str(folder / "site")]
     done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "pip",
-            "--python",
-            python,
-            "install",
-            "--no-deps",
-            "--no-build-isolation",
-            str(EXAMPLE),
-        ],
+        [sys.executable, "-m", "pip", *install, str(source)],
         capture_output=True,
         text=True,
         timeout=INSTALL_S,
+        cwd=folder,
     )
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    return python
+    return folder / "site"
 
 
 @pytest.mark.slow
 @pytest.mark.ray
 @pytest.mark.wheel
 def test_an_entry_point_planner_runs_in_run_and_every_sweep_backend(
-    plugin_python: str, tmp_path: Path
+    plugin_site: Path, tmp_path: Path
 ) -> None:
     sweep, scenario = _room_task(tmp_path, "planner: {method: pyastar2d, cost_weight: 2.0}\n")
-    one, two, ray, result = _everywhere(plugin_python, sweep, scenario, tmp_path)
+    one, two, ray, result = _everywhere(sys.executable, sweep, scenario, tmp_path, plugin_site)
     assert one == two == ray
     assert all(row["plan"] is not None for row in one)
     assert result["plan"]["method"] == "pyastar2d" and result["outcome"] == "reached"
