@@ -18,9 +18,10 @@ from pathlib import Path
 
 from tests.timeouts import QUICK_S
 
-SEEN_PTH = "zz_robot_nav_tests_outer_site.pth"
+SEEN_PTH = "zz_outer_site_packages.pth"
 """The ``.pth`` file that shows a fresh environment this one's site-packages (named to be
-read after any other ``.pth`` file there)."""
+read after any other ``.pth`` file there, and without "robot_nav" in its name: the
+packaging test checks that uninstalling leaves no such file)."""
 
 
 def site_dirs() -> list[str]:

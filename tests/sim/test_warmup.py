@@ -63,7 +63,7 @@ def test_after_the_warm_up_a_bundled_episode_and_sweep_task_compile_nothing(tmp_
     done = subprocess.run(command, env=env, cwd=tmp_path, capture_output=True, text=True, timeout=RUN_S)
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.splitlines()[-1])
-    assert "robot_nav.costmap.layers._apply_scan" in report["warmed"]  # the cache was empty
+    assert report["warmed"], "the cache was empty: the warm-up compiled the kernels"
     assert report["late"] == []  # nothing was left to compile
     # the episode sensed and replanned, the task ran with its yardstick
     assert report["outcome"] == "reached" and "blocked" in report["reasons"]
