@@ -219,6 +219,7 @@ def _slow(params: _SlowParams, costmap: object) -> PurePursuitController:
     return PurePursuitController(PurePursuitParams(max_speed_mps=params.max_speed))
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_a_controller_registered_from_python_reaches_the_workers(tmp_path: Path) -> None:
     register_controller("slow_registered", ControllerEntry(_SlowParams, _slow))
     path = write_room_sweep(tmp_path, "controller: {type: slow_registered, max_speed: 0.35}\n")

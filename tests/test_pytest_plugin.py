@@ -46,6 +46,7 @@ def test_scenarios_pass_and_fail_with_their_expectation(pytester: pytest.Pyteste
     assert (pytester.path / "report.xml").read_text().count("<testcase") == 3
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_selection_and_stop_at_first_failure_work(pytester: pytest.Pytester) -> None:
     _room(pytester.path)
     _scenario(pytester.path, "a_fails", "expect: collision\n")
@@ -66,6 +67,7 @@ def test_without_the_option_yaml_files_are_not_collected(pytester: pytest.Pytest
     assert "no tests ran" in result.stdout.str()
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_a_sweep_file_is_one_item_judged_by_its_expect(pytester: pytest.Pytester) -> None:
     write_room_sweep(
         pytester.path,

@@ -73,6 +73,7 @@ def test_every_planner_returns_a_valid_path_or_raises_no_path(occupied: np.ndarr
         assert result.search_wall_time_s >= 0.0
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=150, deadline=None)
 @given(occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))), data=st.data())
 def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
@@ -90,6 +91,7 @@ def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
         assert lengths == pytest.approx([lengths[0]] * len(lengths), rel=1e-9)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=100, deadline=None)
 @given(
     occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))),

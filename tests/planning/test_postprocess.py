@@ -39,6 +39,7 @@ def _dense_segment_cells(row0, col0, row1, col1) -> set[tuple[int, int]]:
     return set(zip(np.floor(rows).astype(int).tolist(), np.floor(cols).astype(int).tolist(), strict=True))
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=200, deadline=None)
 @given(arrays(bool, (8, 8)), st.integers(0, 7), st.integers(0, 7), st.integers(0, 7), st.integers(0, 7))
 def test_segment_check_agrees_with_dense_sampling(blocked, row0, col0, row1, col1) -> None:
@@ -53,6 +54,7 @@ def test_segment_check_agrees_with_dense_sampling(blocked, row0, col0, row1, col
         assert np.gcd(abs(row1 - row0), abs(col1 - col0)) > 0
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=150, deadline=None)
 @given(
     arrays(bool, st.tuples(st.integers(3, 20), st.integers(3, 20))), st.data(), st.sampled_from([0.0, 1.0])

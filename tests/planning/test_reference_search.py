@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -208,6 +209,7 @@ def reference(config: PlannerConfig, grid, penalty, start, goal):
     return best_first(free, penalty, start, goal, chosen.neighbours, h, params.weight, limit)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=120, deadline=None)
 @given(
     occupied=arrays(bool, st.tuples(st.integers(1, 11), st.integers(1, 11))),

@@ -271,6 +271,7 @@ def _import_robot_nav(env: dict[str, str]) -> str:
     return completed.stdout.strip()
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_importing_robot_nav_changes_nothing_and_egl_is_chosen_unless_the_user_chose() -> None:
     assert _import_robot_nav(_clean_env()) == "None egl True True"
     # MuJoCo itself sets PYOPENGL_PLATFORM when it loads the backend the user chose
@@ -285,6 +286,7 @@ def test_a_backend_mujoco_refuses_is_one_line(tmp_path: Path) -> None:
     assert "MUJOCO_GL='nonsense'" in lines[0] and "unset it" in lines[0]
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_a_headless_run_never_needs_a_gl_backend(tmp_path: Path) -> None:
     # whether or not OSMesa is installed, a run without --video must work
     completed = _cli(_clean_env(MUJOCO_GL="osmesa"), tmp_path / "out", video=False)
@@ -292,6 +294,7 @@ def test_a_headless_run_never_needs_a_gl_backend(tmp_path: Path) -> None:
     assert "Traceback" not in completed.stderr
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.skipif(ctypes.util.find_library("OSMesa") is not None, reason="OSMesa is installed here")
 def test_unavailable_backend_is_one_line_and_exit_2(tmp_path: Path) -> None:
     completed = _cli(_clean_env(MUJOCO_GL="osmesa"), tmp_path / "out")

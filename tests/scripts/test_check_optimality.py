@@ -6,12 +6,15 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 RESULTS = REPO_ROOT / "docs" / "results.md"
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_one_map_is_checked_and_the_results_file_is_left_alone() -> None:
     before = RESULTS.read_bytes()
     done = subprocess.run(

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
@@ -23,6 +25,7 @@ def compare(before: Path, after: Path) -> subprocess.CompletedProcess[str]:
     )
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_wall_clock_and_order_do_not_count_but_outcomes_do(tmp_path: Path) -> None:
     rows = [
         {"task": 0, "outcome": "reached", "wall_time_s": 0.1, "config": "a"},

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
@@ -33,6 +35,7 @@ def _summary(worlds: list[dict[str, object]]) -> dict[str, object]:
     }
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_worlds_with_a_failure_are_those_that_ran_and_failed(tmp_path: Path) -> None:
     worlds = [
         {"world": 0, "tasks": 2, "success_rate": 1.0, "spl_mean": 0.9},

@@ -44,6 +44,7 @@ def test_a_bad_people_key_is_one_line(tmp_path: Path) -> None:
     assert "task.yaml" in text and "people.crowd.speed" in text and "\n" not in text
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_crowd_rows_are_the_same_on_one_and_two_workers(tmp_path: Path) -> None:
     (tmp_path / "hall.xml").write_text(walled_room("hall", 4.0, 2.5))
     path = tmp_path / "crowd.yaml"

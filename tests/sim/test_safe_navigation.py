@@ -28,6 +28,7 @@ CORRIDOR = walled_room(
 )
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_followed_paths_keep_off_inscribed_cells_and_report_their_clearance() -> None:
     world = build_world(WorldSettings((REPO_ROOT / "assets" / "scenes" / "apartment.xml").resolve()))
     tasks = TaskSampler(world.grid, TaskParams(count=12, seed=11, min_distance_m=3.0)).tasks()

@@ -11,6 +11,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import WALL_CLOCK_FIELDS, without_wall_clock
 from robot_nav.sim.runner import run_scenario
@@ -96,6 +98,7 @@ print(json.dumps({"search_s": result["plan"]["search_wall_time_s"],
 """
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_first_plan_in_a_fresh_process_is_timed_without_the_kernel_loading() -> None:
     # the process's first plan loads (or compiles) the search, node optimisation and
     # smoothing kernels; its planning time is of the order of its own search (Dijkstra

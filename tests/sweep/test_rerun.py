@@ -43,6 +43,7 @@ def room(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str,
     return path, rows
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_task_and_only_rerun_tasks_as_the_whole_sweep_ran_them(
     room: tuple[Path, list[dict[str, Any]]], tmp_path: Path
 ) -> None:
@@ -117,6 +118,7 @@ def test_export_carries_set_overrides_and_refuses_what_it_cannot_run(
         export_task(faster, 4, tmp_path / "none.yaml", tmp_path)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_a_task_of_a_generated_world_exports_with_its_world(tmp_path: Path) -> None:
     sweep_file = tmp_path / "built.yaml"
     sweep_file.write_text(

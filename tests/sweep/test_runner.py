@@ -127,6 +127,7 @@ def test_resume_runs_only_the_missing_tasks(
         run_sweep(sweep.with_tasks(seed=4), tmp_path, backend, resume=True)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_cli_verdict_and_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     met = write_room_sweep(tmp_path, "expect: {min_success: 0.5, max_collisions: 4}\n", name="easy")
     assert main(["sweep", str(met), "--out", str(tmp_path / "easy"), "--workers", "1"]) == 0

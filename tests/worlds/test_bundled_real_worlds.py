@@ -24,6 +24,7 @@ WORLDS = {
 }
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_bundled_worlds_are_what_the_script_makes() -> None:
     script = REPO_ROOT / "scripts" / "import_real_maps.py"
     done = subprocess.run(

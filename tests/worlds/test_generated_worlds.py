@@ -52,6 +52,7 @@ print(hashlib.sha256("".join(texts).encode()).hexdigest())
 """
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_bytes_do_not_depend_on_the_process() -> None:
     digests = set()
     for hash_seed in ("1", "2"):
