@@ -6,7 +6,6 @@ lacks, scans written, a missing lidar site, bad keys)."""
 
 from dataclasses import replace
 from pathlib import Path
-from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,10 +13,9 @@ import pytest
 from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.costmap import InflationParams, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap, ObstacleLayerParams
-from robot_nav.errors import NoPathFound, ScenarioError, SceneError
+from robot_nav.errors import ScenarioError, SceneError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.occupancy import CellClass
-from robot_nav.navigation.global_planner import GlobalPath
 from robot_nav.navigation.navigator import NavigationEnd, Navigator, nearest_free_cell
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.recovery import BEHAVIOURS, ClearAround
@@ -26,6 +24,7 @@ from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sim.runner import run_scenario
 from tests.helpers import REPO_ROOT, grid_from_rows
+from tests.navigation.fakes import DRIVE, FakeController, FakePlanner, straight_path
 from tests.sweep.scenes import walled_room
 
 # a 6 m x 4 m room split by a wall at x = 0 with two 0.9 m gaps, at y 0.75-1.65 and -1.65 to -0.75
@@ -68,51 +67,6 @@ ROOM = ["." * 60] * 20
 START = Pose2D(0.55, 1.05, 0.0)
 GOAL_XY_M = (5.55, 1.05)
 TICK_S = 0.05
-DRIVE = VelocityCommand(0.4, 0.1)
-"""What the fake controller always asks for."""
-
-
-class FakeController:
-    """Follows nothing: keeps the paths it is given and answers every tick with DRIVE."""
-
-    name = "fake"
-    stop_reason = None
-
-    def __init__(self) -> None:
-        self.paths: list[np.ndarray] = []
-        self.ticks = 0
-
-    def reset(self) -> None:
-        self.paths.clear()
-
-    def set_path(self, path_points_m: np.ndarray) -> None:
-        self.paths.append(np.array(path_points_m, dtype=np.float64))
-
-    def command(self, pose: Pose2D, measured: VelocityCommand, dt_s: float) -> VelocityCommand:
-        self.ticks += 1
-        return DRIVE
-
-
-def _straight(points_m: list[tuple[float, float]], nodes: int = 7) -> GlobalPath:
-    """A global path along ``points_m`` whose search expanded ``nodes`` nodes."""
-    route = SimpleNamespace(plan=SimpleNamespace(nodes_expanded=nodes))
-    return GlobalPath(route, np.array(points_m, dtype=np.float64), 0.0)  # type: ignore[arg-type]
-
-
-class FakePlanner:
-    """Plans the straight line from the start cell's centre to the goal, or (``found``
-    False) finds no path; keeps the start cells it was asked from."""
-
-    def __init__(self, found: bool = True) -> None:
-        self.found = found
-        self.starts: list[tuple[int, int]] = []
-
-    def plan(self, grid, costmap, start_cell, goal_cell) -> GlobalPath:  # type: ignore[no-untyped-def]
-        self.starts.append(start_cell)
-        if not self.found:
-            raise NoPathFound("walled in", nodes_expanded=42)
-        start_xy, goal_xy = grid.spec.cells_to_world(np.array([start_cell, goal_cell]))
-        return _straight([tuple(start_xy), tuple(goal_xy)])
 
 
 def _navigator(params: NavigationParams, planner: FakePlanner) -> tuple[Navigator, FakeController]:
@@ -122,7 +76,7 @@ def _navigator(params: NavigationParams, planner: FakePlanner) -> tuple[Navigato
     controller = FakeController()
     goal_cell = grid.spec.world_to_cell(*GOAL_XY_M)
     navigator = Navigator(params, planner, controller, goal_cell, live, scanning=True)  # type: ignore[arg-type]
-    navigator.start(0.0, START, _straight([(START.x_m, START.y_m), GOAL_XY_M]))
+    navigator.start(0.0, START, straight_path([(START.x_m, START.y_m), GOAL_XY_M]))
     return navigator, controller
 
 
