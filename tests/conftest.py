@@ -9,6 +9,7 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from robot_nav.kernel_cache import CACHE_DIR_ENV
+from robot_nav.runtime import set_up
 from tests.helpers import KERNEL_CACHE_DIR, MAPS_DIR
 from tests.sweep.scenes import write_room_sweep
 
@@ -22,6 +23,12 @@ speed is the machine's (a first example also loads compiled kernels), never its 
 IMPLY_SLOW = ("gl", "ray", "wheel")
 """Markers whose tests are slow as well (a GL context, a Ray cluster, a wheel build):
 ``pytest -m "not slow"`` leaves them out, and ``-m "not gl"`` (say) just those."""
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """The test process is an entry point: robot_nav's kernel cache and work clock set up
+    before any test calls a kernel (:func:`robot_nav.runtime.set_up`)."""
+    set_up()
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
