@@ -7,7 +7,10 @@ lists in the checkout (tracked, plus untracked ones that are not ignored), so th
 build's ``build/`` and ``*.egg-info`` stay out of the checkout and nothing ignored (a
 ``.venv``, outputs, caches) leaks into the build. The copy also gets a mesh and a texture
 in subfolders of ``assets/robots/`` and ``assets/scenes/`` (and a file under
-``assets/maps/``), which the wheel must (and must not) carry.
+``assets/maps/``), which the wheel must (and must not) carry. The fresh virtual
+environment that robot_nav is installed into and uninstalled from sees this environment's
+site-packages (:mod:`tests.helpers.venvs`), so it builds with the ``test`` extra's
+setuptools whatever setuptools the base interpreter has, with or without ``wheel``.
 """
 
 from __future__ import annotations
