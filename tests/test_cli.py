@@ -46,6 +46,7 @@ def test_plan_writes_json_and_png(small_map: Path, tmp_path: Path, capsys) -> No
     assert "nodes expanded" in capsys.readouterr().out
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_bench_writes_records(small_map: Path, tmp_path: Path, capsys) -> None:
     code = main(
         [

@@ -29,6 +29,7 @@ def test_the_plugin_is_registered_under_pytest11() -> None:
     assert "robot_nav.pytest_plugin" in names
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_scenarios_pass_and_fail_with_their_expectation(pytester: pytest.Pytester) -> None:
     _room(pytester.path, HIDDEN_BOX)
     _scenario(pytester.path, "goes_round", "expect: reached\n")

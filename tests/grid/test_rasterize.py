@@ -54,6 +54,7 @@ def ray_grid(model, data, xs: np.ndarray, ys: np.ndarray, band: HeightBand) -> n
     return occupied
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
 def test_rasteriser_matches_ray_casting_on_asset_scenes(scene: Path) -> None:
     model, data = _compiled(scene)

@@ -53,6 +53,7 @@ def five_minutes(seed: int, reacts: bool) -> tuple[np.ndarray, np.ndarray]:
     return run(crowd, 6000)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.parametrize("reacts", [True, False])
 def test_people_never_enter_walls_or_furniture_in_five_minutes(reacts: bool) -> None:
     """5 min at 20 Hz, 6 people: every centre in a walkable cell after every tick, and

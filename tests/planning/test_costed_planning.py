@@ -60,6 +60,7 @@ def _cases() -> list[tuple[InflatedGrid, tuple[int, int], tuple[int, int]]]:
     return cases
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.parametrize("name", bundled_planner_names())
 def test_cost_weight_zero_plans_exactly_as_without_costs(name: str) -> None:
     compared = 0

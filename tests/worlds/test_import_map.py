@@ -104,6 +104,7 @@ def _boxes_at(model: mujoco.MjModel, data: mujoco.MjData, points_xy_m: np.ndarra
     return hit
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_boxes_of_a_turned_map_cover_its_occupied_cells_where_the_yaw_puts_them(tmp_path: Path) -> None:
     imported = import_ros_map(write_map(tmp_path), NO_CLEANING)
     model, data = _compiled(imported.xml)
