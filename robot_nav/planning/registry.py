@@ -11,9 +11,9 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
 from robot_nav.planning.planners import (
     AStarParams,
@@ -39,9 +39,10 @@ PLANNER_GROUP = "robot_nav.planners"
 class PlannerEntry:
     """A planner by name: its parameters type and how to build it.
 
-    ``params_type`` is a frozen dataclass: its field names (or, where it has one, its
-    ``KEYS`` mapping from scenario key to field) are the scenario keys under ``planner``,
-    its defaults are the defaults and its ``__post_init__`` validates (raising
+    ``params_type`` is a frozen dataclass: its fields declared with
+    :func:`robot_nav.config.param` (YAML key, unit, bound; else its ``KEYS`` mapping, else
+    its field names) are the scenario keys under ``planner``, its defaults are the
+    defaults and its ``__post_init__`` validates (:func:`robot_nav.config.check`, raising
     ParameterError). ``build(params)`` returns a :class:`~robot_nav.planning.Planner`.
     """
 
@@ -105,21 +106,44 @@ def planner_entry(name: str, registry: PlannerRegistry | None = None) -> Planner
 class PlannerConfig:
     """A planner chosen by name (a bundled method, an installed plugin's name or an
     import string) with its parameters, of that planner's params type (None: its
-    defaults). Raises UnknownName or PluginError for a name that resolves nowhere,
-    ParameterError for params of another type."""
+    defaults).
+
+    Making one loads no plugin: a bundled or registered name gets its params (their
+    defaults where None) at once, any other name when a run is set up
+    (:meth:`resolved`, :func:`make_planner`), which raises UnknownName or PluginError for a
+    name that resolves nowhere and ParameterError for params of another type."""
+
+    SECTION: ClassVar[str] = "planner"
 
     method: str = DEFAULT_PLANNER
     params: Any = None
 
     def __post_init__(self) -> None:
-        entry = planner_entry(self.method)
+        if not isinstance(self.method, str) or not self.method:
+            raise field_error(type(self), "method", f"expected a planner's name, got {self.method!r}")
+        entry = _PLANNERS.local(self.method)  # a plugin's name is resolved at set-up
+        if entry is not None:
+            object.__setattr__(self, "params", self._checked(entry))
+
+    def _checked(self, entry: Any) -> Any:
+        """``params`` for ``entry`` (its defaults where None). Raises ParameterError for
+        params of another type than the entry's."""
         if self.params is None:
-            object.__setattr__(self, "params", entry.params_type())
-        elif not isinstance(self.params, entry.params_type):
+            return entry.params_type()
+        if not isinstance(self.params, entry.params_type):
             raise ParameterError(
                 f"planner {self.method!r} takes {entry.params_type.__name__}, "
                 f"got {type(self.params).__name__}"
             )
+        return self.params
+
+    def resolved(self, registry: PlannerRegistry | None = None) -> PlannerConfig:
+        """This planner with its entry in ``registry`` (default the process-wide one)
+        resolved (a plugin imported or loaded where it is one): ``params`` filled with the
+        entry's defaults where None. Raises UnknownName or PluginError for the name,
+        ParameterError for params of another type than the entry's."""
+        params = self._checked(planner_entry(self.method, registry))
+        return self if params is self.params else PlannerConfig(self.method, params)
 
     @classmethod
     def of(cls, method: str = DEFAULT_PLANNER, **options: Any) -> PlannerConfig:
@@ -139,7 +163,7 @@ class PlannerConfig:
     def with_params(self, **changes: Any) -> PlannerConfig:
         """This planner with the params fields ``changes`` replaced. Raises
         ParameterError as :meth:`of`."""
-        return PlannerConfig.of(self.method, **{**_fields_of(self.params), **changes})
+        return PlannerConfig.of(self.method, **{**_fields_of(self.resolved().params), **changes})
 
     @property
     def heuristic(self) -> str | None:
@@ -165,8 +189,8 @@ def make_planner(config: PlannerConfig | str, registry: PlannerRegistry | None =
     (:func:`robot_nav.runtime.set_up`): its kernels are cached in robot_nav's folder."""
     set_up()
     if isinstance(config, str):
-        entry = planner_entry(config, registry)
-        return entry.build(entry.params_type())
+        config = PlannerConfig(method=config)
+    config = config.resolved(registry)
     return planner_entry(config.method, registry).build(config.params)
 
 
