@@ -9,7 +9,7 @@ from types import ModuleType
 from robot_nav.config import yaml_keys
 from robot_nav.control import RegulatedPurePursuitParams
 from robot_nav.sweep.settings import TaskParams
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 
 def _script() -> ModuleType:
