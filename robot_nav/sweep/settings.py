@@ -11,6 +11,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.config.params import check, param
 from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
@@ -94,7 +95,7 @@ class SceneWorlds:
             raise field_error(type(self), "scenes", "no scene files")
 
 
-Worlds = GeneratedWorlds | SceneWorlds
+Worlds = GeneratedWorlds | SceneWorlds | BarnWorlds
 
 
 @dataclass(frozen=True)
@@ -160,7 +161,7 @@ class Sweep:
         """How many worlds the sweep runs in."""
         if self.worlds is None:
             return 1
-        return self.worlds.count if isinstance(self.worlds, GeneratedWorlds) else len(self.worlds.scenes)
+        return len(self.worlds.scenes) if isinstance(self.worlds, SceneWorlds) else self.worlds.count
 
     @property
     def task_count(self) -> int:
@@ -171,7 +172,7 @@ class Sweep:
         """The settings of world ``index`` (generated worlds are written into ``folder``)."""
         if self.worlds is None:
             return self.world
-        if isinstance(self.worlds, GeneratedWorlds):
+        if isinstance(self.worlds, GeneratedWorlds | BarnWorlds):
             return replace(self.world, scene=self.worlds.scene_of(index, Path(folder).resolve()))
         return replace(self.world, scene=self.worlds.scenes[index])
 
@@ -199,7 +200,7 @@ class Sweep:
             raise ParameterError(f"--worlds applies to a sweep over many worlds; {self.name} has one scene")
         if isinstance(count, bool) or not isinstance(count, int) or count < 1:
             raise ParameterError(f"--worlds must be at least 1, got {count!r}")
-        if isinstance(self.worlds, GeneratedWorlds):
+        if isinstance(self.worlds, GeneratedWorlds | BarnWorlds):
             return replace(self, worlds=replace(self.worlds, count=count))
         return replace(self, worlds=SceneWorlds(self.worlds.scenes[:count]))
 
