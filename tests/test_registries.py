@@ -27,7 +27,7 @@ from robot_nav.planning.registry import (
     register_planner,
 )
 from robot_nav.plugins import PluginRegistry
-from tests.conftest import grid_from_rows
+from tests.helpers import grid_from_rows
 
 
 @dataclass(frozen=True)

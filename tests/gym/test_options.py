@@ -21,12 +21,6 @@ from robot_nav.geometry import Pose2D
 from robot_nav.gym import ENV_ID
 from robot_nav.gym.path import PathWaypoints
 from robot_nav.gym.spaces import to_frame
-from tests.sweep.scenes import write_room_sweep
-
-
-@pytest.fixture
-def room_sweep(tmp_path: Path) -> Path:
-    return write_room_sweep(tmp_path)
 
 
 def _drive(env, steps: int, action=None) -> tuple[dict, dict]:

@@ -14,7 +14,7 @@ from robot_nav.planning.metrics import clearance_along, path_metrics, sample_pol
 from robot_nav.planning.postprocess import smooth_path
 from robot_nav.planning.smoothing import SmootherParams, path_curvature, smooth_corners
 from robot_nav.planning.smoothing_checks import Checker, make_checker
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 RESOLUTION_M = 0.1
 

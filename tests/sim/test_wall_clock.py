@@ -11,13 +11,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pytest
+
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import WALL_CLOCK_FIELDS, without_wall_clock
 from robot_nav.sim.runner import run_scenario
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worker import TaskRequest, TaskRunner
 from robot_nav.sweep.worlds import sample_tasks
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 from tests.timeouts import RUN_S
 
@@ -96,6 +98,7 @@ print(json.dumps({"search_s": result["plan"]["search_wall_time_s"],
 """
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_first_plan_in_a_fresh_process_is_timed_without_the_kernel_loading() -> None:
     # the process's first plan loads (or compiles) the search, node optimisation and
     # smoothing kernels; its planning time is of the order of its own search (Dijkstra

@@ -30,11 +30,6 @@ def stripped(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
 
 @pytest.fixture(scope="module")
-def room_sweep(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return write_room_sweep(tmp_path_factory.mktemp("room"))
-
-
-@pytest.fixture(scope="module")
 def serial_rows(room_sweep: Path, tmp_path_factory: pytest.TempPathFactory) -> list[dict[str, Any]]:
     backend = LocalBackend(1)
     run = run_sweep(load_sweep(room_sweep), tmp_path_factory.mktemp("serial"), backend)
@@ -140,6 +135,7 @@ def test_resume_runs_only_the_missing_tasks(
         run_sweep(sweep.with_tasks(seed=4), tmp_path, backend, resume=True)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_cli_verdict_and_outputs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     met = write_room_sweep(tmp_path, "expect: {min_success: 0.5, max_collisions: 4}\n", name="easy")
     assert main(["sweep", str(met), "--out", str(tmp_path / "easy"), "--workers", "1"]) == 0

@@ -13,7 +13,7 @@ from robot_nav.assets import builtin_path
 from robot_nav.grid.regions import free_region_labels
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.world import build_world
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 REAL = REPO_ROOT / "assets" / "scenes" / "real"
@@ -24,6 +24,7 @@ WORLDS = {
 }
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_bundled_worlds_are_what_the_script_makes() -> None:
     script = REPO_ROOT / "scripts" / "import_real_maps.py"
     done = subprocess.run(

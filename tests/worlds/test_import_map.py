@@ -18,7 +18,7 @@ from robot_nav.grid.rasterize import HeightBand, RasterParams, geom_shape, raste
 from robot_nav.grid.ros_map import RosMap, read_ros_map
 from robot_nav.grid.shapes import ShapeType, vertical_hits
 from robot_nav.worlds import MapImportParams, UnknownAs, clean_map, import_ros_map, map_agreement
-from tests.conftest import MAPS_DIR
+from tests.helpers import MAPS_DIR
 
 F, X, U = CellClass.FREE, CellClass.OCCUPIED, CellClass.UNKNOWN
 BAND = HeightBand(0.01, 0.19)
@@ -104,6 +104,7 @@ def _boxes_at(model: mujoco.MjModel, data: mujoco.MjData, points_xy_m: np.ndarra
     return hit
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_the_boxes_of_a_turned_map_cover_its_occupied_cells_where_the_yaw_puts_them(tmp_path: Path) -> None:
     imported = import_ros_map(write_map(tmp_path), NO_CLEANING)
     model, data = _compiled(imported.xml)
