@@ -16,7 +16,7 @@ from robot_nav.errors import ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import GridSpec
 from robot_nav.robot.footprint import Footprint
-from tests.conftest import grid_from_mask
+from tests.helpers import grid_from_mask
 
 RESOLUTION_M = 0.05
 LONG = Footprint.polygon([[0.3, 0.1], [-0.3, 0.1], [-0.3, -0.1], [0.3, -0.1]])

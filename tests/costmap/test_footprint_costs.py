@@ -15,7 +15,7 @@ from robot_nav.robot.footprint import Footprint
 from robot_nav.robot.spec import RobotSpec
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.world import build_world
-from tests.conftest import REPO_ROOT, grid_from_rows
+from tests.helpers import REPO_ROOT, grid_from_rows
 
 RECTANGLE = Footprint.polygon([[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]])
 

@@ -11,7 +11,7 @@ from robot_nav.costmap.layers import LiveCostmap, ObstacleLayerParams
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.recovery import BackUp, Spin
 from robot_nav.robot.footprint import Footprint
-from tests.conftest import grid_from_mask
+from tests.helpers import grid_from_mask
 
 LONG = Footprint.polygon([[0.3, 0.1], [-0.3, 0.1], [-0.3, -0.1], [0.3, -0.1]])
 """A 0.6 m x 0.2 m robot: circumscribed radius 0.316 m, half width 0.1 m."""
