@@ -204,12 +204,41 @@ def cmd_sweep(args: argparse.Namespace) -> int:
             barn = barn_report_text(sweep, runs[-1].rows, folder)  # BARN's sweeps only
             if barn:
                 print(barn)
-            print(f"results in {folder}/ ({', '.join(OUTPUT_FILES)})")
+            for line in closing_lines(args, runs[-1].videos, folder):
+                print(line)
     finally:
         backend.close()
     if len(runs) > 1:
         print(sweeps_table([(run.sweep.name, run.summary) for run in runs]))
     return EXIT_OK if all(run.expect_met for run in runs) else EXIT_FAILED
+
+
+def closing_lines(args: argparse.Namespace, videos: tuple[int, ...], folder: Path) -> list[str]:
+    """The lines after a sweep's table: why no video was recorded where one was asked for
+    and none was (``videos``: the tasks recorded), then where the results are, ``videos/``
+    among them when videos were written."""
+    lines = []
+    if (args.video or args.video_failed) and not videos:
+        lines.append(f"no video recorded: {_why_no_video(args)}")
+    files = [*OUTPUT_FILES, "videos/"] if videos else list(OUTPUT_FILES)
+    lines.append(f"results in {folder}/ ({', '.join(files)})")
+    return lines
+
+
+def _why_no_video(args: argparse.Namespace) -> str:
+    """Why a sweep asked for videos recorded none (one clause)."""
+    if args.video and args.resume:
+        every = args.video_every if args.video_every is not None else VIDEO_EVERY
+        return (
+            f"the tasks --video-every {every} records were already in results.jsonl and --resume "
+            "ran none of them again; name the tasks to record with --task K or --only K,L,..."
+        )
+    if args.video_failed and not args.video:
+        return (
+            "no task failed that has no video yet "
+            "(--video-failed records the tasks that did not reach their goal)"
+        )
+    return "no task ran"
 
 
 def _load_sweeps(args: argparse.Namespace) -> list[Any]:

@@ -55,6 +55,8 @@ class SweepRun:
     folder: Path
     rows: list[SweepRow]
     summary: dict[str, Any]
+    videos: tuple[int, ...] = ()
+    """The tasks this run recorded videos of (in ``folder/videos/``), sorted."""
 
     @property
     def expect_met(self) -> bool:
@@ -263,7 +265,7 @@ def run_sweep(
         )
 
     requests = [
-        request(prepared, task, video if video is not None and video.records(task.index) else None)
+        request(prepared, task, video if recorded_here(video, chosen, task.index) else None)
         for prepared in worlds
         for task in prepared.tasks
         if task.index in wanted and task.index not in skipped
@@ -284,8 +286,8 @@ def run_sweep(
                 progress(done, len(wanted), reached)
     wall_time_s = time.perf_counter() - begin
     _write_sorted(results_path, [finished[i] for i in sorted(finished)])
+    recorded = {item.task.index for item in requests if item.video is not None}
     if video_failed is not None:
-        recorded = {item.task.index for item in requests if item.video is not None}
         ran = {item.task.index for item in requests}
         videos = folder / "videos"
         failed = [
@@ -299,10 +301,20 @@ def run_sweep(
         ]
         for row in backend.run(failed, world):
             _check_rerun(finished[_task_of(row)], row)
+        recorded |= {item.task.index for item in failed}
     rows = [finished[i] for i in sorted(finished) if i < len(tasks)]
     summary = summarise(sweep, rows, backend, wall_time_s, len(requests), worlds)
     write_reports(sweep.name, rows, summary, folder, len(worlds) if sweep.worlds is not None else 0)
-    return SweepRun(sweep, folder, rows, summary)
+    return SweepRun(sweep, folder, rows, summary, tuple(sorted(recorded)))
+
+
+def recorded_here(video: VideoSpec | None, chosen: Sequence[int] | None, index: int) -> bool:
+    """Whether task ``index`` is recorded by a sweep run with ``video``: every task named
+    (``chosen``, from ``--task`` or ``--only``) whatever ``video.every`` says, else every
+    ``every``-th task; none without ``video``."""
+    if video is None:
+        return False
+    return chosen is not None or video.records(index)
 
 
 def _task_of(row: SweepRow) -> int:
