@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import sys
+import threading
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from robot_nav.cli.codes import EXIT_FAILED, EXIT_OK
-from robot_nav.cli.console import ProgressLine
+from robot_nav.cli.console import PLAIN_PROGRESS_EVERY_S, ProgressLine
 from robot_nav.cli.set_option import add_set_option
 from robot_nav.cli.video_options import add_video_options, failed_video_spec, video_spec
 from robot_nav.sweep import BACKENDS
@@ -107,25 +107,59 @@ def _task_numbers(text: str) -> list[int]:
         raise argparse.ArgumentTypeError(f"expected task numbers such as 3,17,42, got {text!r}") from None
 
 
-class _ProgressDisplay:
+class ProgressDisplay:
     """A tqdm bar on a terminal; one plain line every few seconds otherwise (the rule of
-    :class:`~robot_nav.cli.console.ProgressLine`)."""
+    :class:`~robot_nav.cli.console.ProgressLine`).
 
-    def __init__(self, label: str) -> None:
+    The sweep reports only when a task finishes, and one recorded task can take minutes;
+    so, after the first report and until :meth:`close` (or the last task), a daemon
+    thread shows the last state again every ``every_s`` seconds (its elapsed time
+    brought up to date), and the lines keep coming while a task is running."""
+
+    def __init__(
+        self, label: str, every_s: float = PLAIN_PROGRESS_EVERY_S, stream: TextIO | None = None
+    ) -> None:
         self.label = label
+        self.every_s = every_s
         self._bar: Any = None
-        self._line = ProgressLine()
+        self._line = ProgressLine(stream, plain_every_s=every_s)
         self._interactive = self._line.interactive
         self._begin_s = time.monotonic()
         self._first_done: int | None = None
+        self._state: tuple[int, int, int] | None = None
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._ticker: threading.Thread | None = None
 
     def __call__(self, done: int, total: int, reached: int) -> None:
+        with self._lock:
+            self._state = (done, total, reached)
+            self._show(done, total, reached)
+        if done >= total:
+            self._stop.set()
+        elif self._ticker is None:
+            self._ticker = threading.Thread(target=self._tick, name="sweep-progress", daemon=True)
+            self._ticker.start()
+
+    def _tick(self) -> None:
+        """Show the last state again every ``every_s`` seconds until stopped."""
+        while not self._stop.wait(self.every_s):
+            with self._lock:
+                if self._state is None or self._stop.is_set():
+                    return
+                if self._bar is not None:
+                    self._bar.refresh()
+                else:
+                    self._show(*self._state)
+
+    def _show(self, done: int, total: int, reached: int) -> None:
         rate = f"{100.0 * reached / done:.1f} %" if done else "-"
         if self._interactive:
             if self._bar is None:
                 from tqdm import tqdm
 
-                self._bar = tqdm(total=total, initial=done, desc=self.label, unit="task", file=sys.stderr)
+                stream = self._line.stream
+                self._bar = tqdm(total=total, initial=done, desc=self.label, unit="task", file=stream)
             else:
                 self._bar.update(done - self._bar.n)
             self._bar.set_postfix_str(f"success {rate}", refresh=False)
@@ -139,6 +173,10 @@ class _ProgressDisplay:
         self._line.show(text, last=done == total)
 
     def close(self) -> None:
+        """Stop the repeating line and close the bar."""
+        self._stop.set()
+        if self._ticker is not None:
+            self._ticker.join()
         if self._bar is not None:
             self._bar.close()
 
@@ -176,7 +214,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         warm_up_kernels(episodes, [YARDSTICK_PLANNER])
         for sweep in sweeps:
             folder = args.out / sweep.name if len(sweeps) > 1 else args.out
-            display = _ProgressDisplay(sweep.name)
+            display = ProgressDisplay(sweep.name)
             try:
                 worlds_line = ProgressLine()
 
