@@ -38,6 +38,12 @@ def add_run_command(subparsers: argparse._SubParsersAction) -> None:
     )
     run.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
     run.add_argument("--out", type=Path, default=Path("results"), help="output folder (default ./results)")
+    run.add_argument(
+        "--workers",
+        type=int,
+        default=1,
+        help="run the scenarios in N worker processes, results as with one (default %(default)s)",
+    )
     add_set_option(run)
     add_video_options(run, "also write an MP4 and a PNG per scenario")
     run.set_defaults(handler=cmd_run)
@@ -156,7 +162,14 @@ def cmd_run(args: argparse.Namespace) -> int:
         from functools import partial
 
         observers = partial(video.observers, on_progress=VideoProgress())
-    entries = run_batch(args.scenarios, args.out, progress=_progress, observers=observers, overrides=args.set)
+    entries = run_batch(
+        args.scenarios,
+        args.out,
+        progress=_progress,
+        observers=observers,
+        overrides=args.set,
+        workers=args.workers,
+    )
     print(format_run_table(entries))
     print(results_line(entries, args.out, args.video))
     ran = sum(entry.result is not None for entry in entries)
