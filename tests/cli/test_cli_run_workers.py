@@ -41,7 +41,7 @@ def test_workers_give_the_results_of_one(tmp_path: Path, capsys: pytest.CaptureF
     (folder / "room.xml").write_text(ROOM_XML)
     for name, body in SCENARIOS.items():
         (folder / f"{name}.yaml").write_text(f"name: {name}\nscene: room.xml\n{body}limits: {{time: 20}}\n")
-    codes = [main(["run", str(folder), "--out", str(tmp_path / f"w{n}"), "--workers", str(n)]) for n in (1, 2)]
+    codes = [main(["run", str(folder), "--out", str(tmp_path / f"w{n}"), f"--workers={n}"]) for n in (1, 2)]
     assert codes == [2, 2]  # the bad scenario makes both exit 2
     one, two = _results(tmp_path / "w1"), _results(tmp_path / "w2")
     assert len(one) == 1 + 2 * 3  # the summary, a result and a trajectory per scenario that ran
