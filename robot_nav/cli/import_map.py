@@ -38,6 +38,12 @@ def add_import_map_command(subparsers: argparse._SubParsersAction) -> None:
     command.add_argument("--out", type=Path, required=True, help="the MJCF file to write")
     for name, kind, text in OPTIONS:
         command.add_argument(f"--{name.replace('_', '-')}", type=kind, default=None, help=text)
+    command.add_argument(
+        "--unmapped",
+        action="store_true",
+        help="put the walls in geom group 3: the lidar sees them and the robot hits them, "
+        "but they are never on the map (as a sweep's unmapped boxes)",
+    )
     command.set_defaults(handler=cmd_import_map)
 
 
@@ -51,6 +57,8 @@ def cmd_import_map(args: argparse.Namespace) -> int:
         for name, _, _ in OPTIONS
         if getattr(args, name) is not None
     }
+    if args.unmapped:
+        changes["unmapped"] = True
     imported = import_ros_map(
         args.map, MapImportParams(**changes), header=(f"From {args.map.name} by robot-nav import-map.",)
     )
@@ -60,5 +68,6 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     print(
         f"{args.out}: {imported.box_count} wall boxes over {spec.width_m:.1f} x {spec.height_m:.1f} m "
         f"({spec.cols} x {spec.rows} cells of {spec.resolution_m:g} m)"
+        + (", unmapped: seen by the lidar, never on the map" if args.unmapped else "")
     )
     return EXIT_OK

@@ -59,6 +59,7 @@ from scipy import ndimage
 from robot_nav.config.params import declarations, hints, param, value_problem
 from robot_nav.errors import ParameterError
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
+from robot_nav.grid.rasterize import UNMAPPED_GROUP
 from robot_nav.grid.ros_map import RosMap, read_ros_map
 from robot_nav.worlds.mjcf import Floor, number, numbers, world_xml
 from robot_nav.worlds.params import FLOOR_MATERIALS
@@ -109,6 +110,9 @@ class MapImportParams:
     )
     wall_height_m: float = param(1.2, yaml="wall_height", unit="m", gt=0.2, doc="wall boxes' height")
     floor_material: str = param("concrete_floor", choices=FLOOR_MATERIALS, doc="the floor's material")
+    unmapped: bool = param(
+        False, doc="put the wall boxes in geom group 3: seen by the lidar and collided with, never mapped"
+    )
 
     def __post_init__(self) -> None:
         for name, spec in declarations(type(self)):
@@ -264,10 +268,13 @@ class ImportedMap:
         return len(self.rectangles)
 
 
-def _box_lines(cleaned: CleanedMap, rectangles: np.ndarray, height_m: float) -> list[str]:
+def _box_lines(
+    cleaned: CleanedMap, rectangles: np.ndarray, height_m: float, unmapped: bool = False
+) -> list[str]:
     """One box line per rectangle (window cells), in the map's frame relative to its
     origin corner when the map has a yaw (the boxes then sit in the turned body) and in
-    world coordinates otherwise."""
+    world coordinates otherwise; with ``unmapped``, each in geom group
+    :data:`~robot_nav.grid.rasterize.UNMAPPED_GROUP` (left off the map)."""
     ros_map = cleaned.source
     whole = ros_map.grid.spec
     resolution_m = whole.resolution_m
@@ -280,8 +287,9 @@ def _box_lines(cleaned: CleanedMap, rectangles: np.ndarray, height_m: float) -> 
     half_x = 0.5 * (boxes[:, 3] - boxes[:, 1]) * resolution_m
     half_y = 0.5 * (boxes[:, 2] - boxes[:, 0]) * resolution_m
     half_z = number(height_m / 2.0)
+    group = f' group="{UNMAPPED_GROUP}"' if unmapped else ""
     return [
-        f'<geom size="{numbers(sx, sy)} {half_z}" pos="{numbers(x, y)} {half_z}"/>'
+        f'<geom size="{numbers(sx, sy)} {half_z}" pos="{numbers(x, y)} {half_z}"{group}/>'
         for x, y, sx, sy in zip(
             centre_x.tolist(), centre_y.tolist(), half_x.tolist(), half_y.tolist(), strict=True
         )
@@ -313,6 +321,7 @@ def import_ros_map(
     counts = cleaned.counts
     margin_text = "the whole map" if params.crop_margin_m is None else f"{number(params.crop_margin_m)} m"
     origin = numbers(spec.origin_x_m, spec.origin_y_m, ros_map.yaw_rad)
+    group_text = f", geom group {UNMAPPED_GROUP}: seen by the lidar, never mapped" if params.unmapped else ""
     summary = " ".join(
         [
             f"Imported from {ros_map.path.name} ({spec.cols} x {spec.rows} cells of",
@@ -326,14 +335,14 @@ def import_ros_map(
             f"{number(params.reachable_width_m)} m disk cannot reach filled ({counts.unreachable_cells});",
             f"cropped to columns {cleaned.window[1]}-{cleaned.window[3]} and",
             f"rows {cleaned.window[0]}-{cleaned.window[2]} (the free space plus {margin_text});",
-            f"{len(rectangles)} wall boxes {number(params.wall_height_m)} m high (class wall).",
+            f"{len(rectangles)} wall boxes {number(params.wall_height_m)} m high (class wall{group_text}).",
             "World coordinates are the map's.",
         ]
     )
     lines = [*(part for line in header for part in textwrap.wrap(line, 100)), *textwrap.wrap(summary, 100)]
     box_lines = [
         '<body name="walls" childclass="wall">',
-        *(f"  {b}" for b in _box_lines(cleaned, rectangles, params.wall_height_m)),
+        *(f"  {b}" for b in _box_lines(cleaned, rectangles, params.wall_height_m, params.unmapped)),
         "</body>",
     ]
     frame = (spec.origin_x_m, spec.origin_y_m, ros_map.yaw_rad) if turned else None
