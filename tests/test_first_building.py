@@ -1,6 +1,6 @@
-"""The README's first building: its MJCF and YAML blocks are the files in
-examples/first_building/, its commands run as printed, and the scenario reaches its goal
-(round the box off the map, which a static run drives into)."""
+"""The first building (docs/getting-started.md, linked from the README): its MJCF and YAML
+blocks are the files in examples/first_building/, its commands run as printed, and the
+scenario reaches its goal (round the box off the map, which a static run drives into)."""
 
 from __future__ import annotations
 
@@ -12,14 +12,18 @@ from pathlib import Path
 import pytest
 
 from robot_nav.cli import main
-from tests.conftest import REPO_ROOT
+from tests.docs_pages import README, REPO_ROOT, links, page
 
-README = REPO_ROOT / "README.md"
+PAGE = page("getting-started.md")
 FOLDER = "examples/first_building"
 
 
+def test_the_readme_links_the_page() -> None:
+    assert "docs/getting-started.md" in {target.partition("#")[0] for target in links(README)}
+
+
 def _section() -> str:
-    text = README.read_text()
+    text = PAGE.read_text()
     start = text.index("## A first building\n")
     return text[start : text.index("\n## ", start + 1)]
 

@@ -1,4 +1,5 @@
-"""The README's example scenarios agree with the bundled files they name."""
+"""The example scenarios of docs/scenarios.md agree with the bundled files they name;
+the README's quickstart scenario loads and reaches its goal; the README cites the paper."""
 
 from __future__ import annotations
 
@@ -8,25 +9,26 @@ from pathlib import Path
 import yaml
 
 from robot_nav.scenario import load_scenario
-from tests.conftest import REPO_ROOT
+from robot_nav.sim.runner import run_scenario
+from tests.docs_pages import README, REPO_ROOT, label, page
 
-README = REPO_ROOT / "README.md"
+SCENARIOS = page("scenarios.md")
 BUNDLED = "scenarios/apartment_kitchen_to_bedroom.yaml"
 
 
-def _block_after(phrase: str) -> str:
-    """The first yaml block whose introducing paragraph (the text since the block
-    before it) contains ``phrase``."""
+def _block_after(phrase: str, path: Path = SCENARIOS) -> str:
+    """The first yaml block of a page whose introducing paragraph (the text since the
+    block before it) contains ``phrase``."""
     previous_end = 0
-    text = README.read_text()
+    text = path.read_text()
     for match in re.finditer(r"```yaml\n(.*?)```", text, re.S):
         if phrase in text[previous_end : match.start()]:
             return match.group(1)
         previous_end = match.end()
-    raise AssertionError(f"README.md has no yaml block introduced by {phrase!r}")
+    raise AssertionError(f"{label(path)} has no yaml block introduced by {phrase!r}")
 
 
-def test_the_readme_example_is_the_bundled_file() -> None:
+def test_the_page_example_is_the_bundled_file() -> None:
     example = yaml.safe_load(_block_after(f"`{BUNDLED}`, as bundled"))
     assert example == yaml.safe_load((REPO_ROOT / BUNDLED).read_text())
 
@@ -47,6 +49,14 @@ def test_the_spelt_out_example_is_that_scenario_with_every_key(tmp_path: Path) -
     path.write_text(yaml.safe_dump(full))
     scenario = load_scenario(path)
     assert scenario.name == Path(BUNDLED).stem and scenario.world.unmapped is not None
+
+
+def test_the_readme_quickstart_scenario_loads_and_reaches_its_goal(tmp_path: Path) -> None:
+    path = tmp_path / "quickstart.yaml"  # its scene is builtin:, so it runs from anywhere
+    path.write_text(_block_after("A scenario is a YAML file", README))
+    scenario = load_scenario(path)
+    result = run_scenario(scenario)
+    assert scenario.expect == "reached" and result.outcome == "reached" and result.passed and not result.collisions
 
 
 def test_the_readme_cites_the_paper_by_its_title() -> None:
