@@ -134,5 +134,7 @@ def test_the_readme_quick_commands_run_as_printed(tmp_path: Path) -> None:
             text=True,
             timeout=RUN_S,
         )
-        assert completed.returncode == 0, f"robot-nav {' '.join(argv)}:\n{completed.stdout}\n{completed.stderr}"
+        assert completed.returncode == 0, (
+            f"robot-nav {' '.join(argv)}:\n{completed.stdout}\n{completed.stderr}"
+        )
     assert (root / "results" / "summary.json").is_file() and (root / "map.png").stat().st_size > 10_000

@@ -87,4 +87,6 @@ def test_the_example_runs_as_a_script(index: int, page: str, code: str, tmp_path
     completed = subprocess.run(
         [sys.executable, str(script)], cwd=root, env=env, capture_output=True, text=True, timeout=RUN_S
     )
-    assert completed.returncode == 0, f"{page}, block {index}:\n{code}\n{completed.stdout}\n{completed.stderr}"
+    assert completed.returncode == 0, (
+        f"{page}, block {index}:\n{code}\n{completed.stdout}\n{completed.stderr}"
+    )

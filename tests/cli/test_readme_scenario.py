@@ -56,7 +56,12 @@ def test_the_readme_quickstart_scenario_loads_and_reaches_its_goal(tmp_path: Pat
     path.write_text(_block_after("A scenario is a YAML file", README))
     scenario = load_scenario(path)
     result = run_scenario(scenario)
-    assert scenario.expect == "reached" and result.outcome == "reached" and result.passed and not result.collisions
+    assert (
+        scenario.expect == "reached"
+        and result.outcome == "reached"
+        and result.passed
+        and not result.collisions
+    )
 
 
 def test_the_readme_cites_the_paper_by_its_title() -> None:
