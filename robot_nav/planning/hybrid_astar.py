@@ -34,6 +34,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from robot_nav.config.params import param
 from robot_nav.costmap.inflation import LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterError, StartOccupied
 from robot_nav.grid.distance_transform import distance_to_mask
@@ -87,35 +88,26 @@ class HybridAStarParams:
     Raises ParameterError naming the key of a value out of range.
     """
 
-    footprint: Footprint = DEFAULT_FOOTPRINT
-    angle_quantization_bins: int = 16
-    minimum_turning_radius: float = 0.4
-    allow_reverse_expansion: bool = False
-    reverse_penalty: float = 2.1
-    non_straight_penalty: float = 1.2
-    change_penalty: float = 0.0
-    rotation_penalty: float = 5.0
-    cost_penalty: float = 2.0
-    max_iterations: int = 1_000_000
-    allow_unknown: bool = False
+    footprint: Footprint = param(
+        DEFAULT_FOOTPRINT,
+        unit="m",
+        doc="the robot's outline in its base frame (>= 3 [x, y] points round the origin)",
+    )
+    angle_quantization_bins: int = param(16, doc="the number of headings: 4, 8 or 16")
+    minimum_turning_radius: float = param(0.4, unit="m", min=0, doc="radius of the turning moves (0: none)")
+    allow_reverse_expansion: bool = param(False, doc="also drive backwards")
+    reverse_penalty: float = param(2.1, min=1, doc="a backward move's cost, times a forward one's")
+    non_straight_penalty: float = param(1.2, min=1, doc="multiplies a turning move's cost")
+    change_penalty: float = param(
+        0.0, min=0, doc="added to that factor unless the move before turned the same way"
+    )
+    rotation_penalty: float = param(
+        5.0, unit="cells", min=0, doc="cost of one turn in place to the next heading"
+    )
+    cost_penalty: float = param(2.0, min=0, doc="how strongly the costmap prices cells")
+    max_iterations: int = param(1_000_000, min=-1, doc="expansions before giving up (-1: none)")
+    allow_unknown: bool = param(False, doc="unknown cells are passable")
     count_expansions: bool = dataclasses.field(default=False, repr=False)
-
-    KEYS: ClassVar[dict[str, str]] = {
-        name: name
-        for name in (
-            "footprint",
-            "angle_quantization_bins",
-            "minimum_turning_radius",
-            "allow_reverse_expansion",
-            "reverse_penalty",
-            "non_straight_penalty",
-            "change_penalty",
-            "rotation_penalty",
-            "cost_penalty",
-            "max_iterations",
-            "allow_unknown",
-        )
-    }
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "footprint", checked_footprint(self.footprint))
