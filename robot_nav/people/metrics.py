@@ -171,10 +171,14 @@ def personal_time_s(trajectory: SocialTrajectory) -> float:
 def time_to_collision_s(
     offset_xy_m: np.ndarray, relative_velocity_mps: np.ndarray, reach_m: np.ndarray
 ) -> np.ndarray:
-    """Time until two discs touch if both keep their velocities, element-wise over
-    (..., 2) offsets (other minus robot), (..., 2) relative velocities (other minus robot)
-    and (...) sums of radii: the smallest t >= 0 with ``|offset + t velocity| = reach``;
-    0 for discs already touching, ``inf`` for discs that never meet."""
+    """Time until two discs that are apart touch if both keep their velocities,
+    element-wise over (..., 2) offsets (other minus robot), (..., 2) relative velocities
+    (other minus robot) and (...) sums of radii: the smallest t > 0 with
+    ``|offset + t velocity| = reach``. ``inf`` (no collision course) for discs that never
+    meet, and for discs already touching or overlapping (``|offset| <= reach``): that is a
+    contact (counted by :mod:`robot_nav.people.contacts`), not a forecast of one. The
+    robot's disc is its footprint's circumscribed circle, so overlapping discs need not
+    be touching bodies: a time of 0 would report a collision course where none was."""
     offset = np.asarray(offset_xy_m, dtype=np.float64)
     velocity = np.asarray(relative_velocity_mps, dtype=np.float64)
     reach = np.asarray(reach_m, dtype=np.float64)
@@ -184,9 +188,8 @@ def time_to_collision_s(
     discriminant = b * b - 4.0 * a * c
     with np.errstate(divide="ignore", invalid="ignore"):
         root = (-b - np.sqrt(np.maximum(discriminant, 0.0))) / (2.0 * a)
-    meets = (a > 0.0) & (b < 0.0) & (discriminant >= 0.0)
-    result = np.where(meets, root, np.inf)
-    return np.where(c <= 0.0, 0.0, result)
+    meets = (c > 0.0) & (a > 0.0) & (b < 0.0) & (discriminant >= 0.0)
+    return np.where(meets, root, np.inf)
 
 
 def min_time_to_collision_s(trajectory: SocialTrajectory) -> float:
@@ -194,7 +197,9 @@ def min_time_to_collision_s(trajectory: SocialTrajectory) -> float:
     each sample's states extrapolated at constant velocity (:func:`time_to_collision_s`
     of the two discs, robot and person radii), the measure SocNavBench reports (Biswas et
     al. 2022, "SocNavBench: A Grounded Simulation Testing Framework for Evaluating Social
-    Navigation"); ``inf`` when no person is ever on a collision course."""
+    Navigation"); ``inf`` (written as null: absent, not 0) when no person is ever on a
+    collision course, that is at no sample do the apart discs of the robot and a person
+    close in on a course that makes them touch."""
     if trajectory.people == 0 or len(trajectory.times_s) == 0:
         return math.inf
     offsets = trajectory.people_xy_m - trajectory.robot_xy_m[:, None, :]

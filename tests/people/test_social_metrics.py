@@ -87,11 +87,49 @@ def test_time_to_collision_of_two_discs() -> None:
     assert time_to_collision_s(np.array([3.0, 0.3]), np.array([-2.0, 0.0]), np.array(0.45)) == pytest.approx(
         expected
     )
-    # passing 0.5 m wide, moving apart, or no relative motion: never; touching: 0
+    # passing 0.5 m wide, moving apart, or no relative motion: never
     assert time_to_collision_s(np.array([3.0, 0.5]), np.array([-2.0, 0.0]), np.array(0.45)) == math.inf
     assert time_to_collision_s(np.array([3.0, 0.0]), np.array([2.0, 0.0]), np.array(0.45)) == math.inf
     assert time_to_collision_s(np.array([3.0, 0.0]), np.array([0.0, 0.0]), np.array(0.45)) == math.inf
-    assert time_to_collision_s(np.array([0.4, 0.0]), np.array([1.0, 0.0]), np.array(0.45)) == 0.0
+
+
+def test_time_to_collision_parallel_and_diverging_courses_are_none() -> None:
+    # side by side 1 m apart, both at 1 m/s along +x: no relative motion
+    robot_v, person_v = np.array([1.0, 0.0]), np.array([1.0, 0.0])
+    assert time_to_collision_s(np.array([0.0, 1.0]), person_v - robot_v, np.array(0.45)) == math.inf
+    # parallel lanes 0.6 m apart, the person coming the other way: they pass, never touch
+    assert time_to_collision_s(np.array([3.0, 0.6]), np.array([-2.0, 0.0]), np.array(0.45)) == math.inf
+    # diverging: the person ahead walks away faster than the robot follows
+    assert time_to_collision_s(np.array([1.0, 0.0]), np.array([0.5, 0.0]), np.array(0.45)) == math.inf
+    # diverging at an angle: already past the closest approach
+    assert time_to_collision_s(np.array([-1.0, 1.0]), np.array([-1.0, 0.0]), np.array(0.45)) == math.inf
+
+
+def test_time_to_collision_of_discs_already_touching_is_none() -> None:
+    # overlapping or touching discs are a contact, not a forecast: closing, still or apart
+    for velocity in ([-1.0, 0.0], [0.0, 0.0], [1.0, 0.0]):
+        for gap_m in (0.4, 0.45):
+            ttc = time_to_collision_s(np.array([gap_m, 0.0]), np.array(velocity), np.array(0.45))
+            assert ttc == math.inf
+
+
+def test_a_run_beside_a_person_with_overlapping_discs_has_no_time_to_collision() -> None:
+    """The robot (footprint 0.2 m) stands 0.4 m from a standing person (0.25 m): the discs
+    overlap (0.4 < 0.45) though no contact happened; then it drives off +x, away from
+    them. Nothing was on a collision course: written as null, not 0."""
+    trajectory = SocialTrajectory(
+        times_s=np.array([0.0, 1.0, 2.0]),
+        robot_xy_m=np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0]]),
+        robot_yaw_rad=np.zeros(3),
+        robot_velocity_mps=np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.0]]),
+        people_xy_m=np.array([[[-0.4, 0.0]], [[-0.4, 0.0]], [[-0.4, 0.0]]]),
+        people_velocity_mps=np.zeros((3, 1, 2)),
+        robot_radius_m=0.2,
+        people_radius_m=np.array([0.25]),
+    )
+    assert min_time_to_collision_s(trajectory) == math.inf
+    metrics = social_metrics(trajectory, [], (5.0, 0.0))
+    assert metrics.to_dict()["min_time_to_collision_s"] is None
 
 
 def test_min_time_to_collision_over_a_run() -> None:
@@ -255,8 +293,9 @@ def test_recorder_builds_the_trajectory_and_shapes_are_checked() -> None:
 )
 def test_time_to_collision_is_when_the_discs_touch(offset, velocity, reach) -> None:
     ttc = float(time_to_collision_s(np.array(offset), np.array(velocity), np.array(reach)))
-    if ttc == 0.0:
-        assert math.hypot(*offset) <= reach + 1e-9
+    assert ttc > 0.0
+    if math.hypot(*offset) <= reach:
+        assert ttc == math.inf  # already touching: a contact, not a forecast
     elif math.isfinite(ttc):
         at = np.array(offset) + ttc * np.array(velocity)
         assert math.hypot(*at) == pytest.approx(reach, abs=1e-6)
