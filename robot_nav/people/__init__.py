@@ -19,10 +19,12 @@ from robot_nav.people.bodies import (
     body_shapes,
 )
 from robot_nav.people.contacts import (
+    CONTACT_GAP_S,
     ROBOT_CAUSED_SPEED_MPS,
     ContactCause,
     PersonContact,
     attribute_contact,
+    continues_contact,
     count_contacts,
 )
 from robot_nav.people.crowd import Crowd, Discs
@@ -50,6 +52,7 @@ from robot_nav.people.settings import (
 from robot_nav.people.social_force import SocialForceParams
 
 __all__ = [
+    "CONTACT_GAP_S",
     "INTIMATE_ZONE_M",
     "PEOPLE_GROUP",
     "PERSONAL_ZONE_M",
@@ -81,6 +84,7 @@ __all__ = [
     "attribute_contact",
     "body_shapes",
     "check_patrol",
+    "continues_contact",
     "count_contacts",
     "people_from_dict",
     "people_space",

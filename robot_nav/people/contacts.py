@@ -8,6 +8,11 @@ centre to the person's centre exceeds :data:`ROBOT_CAUSED_SPEED_MPS` (0.05 m/s);
 person walked into it: a non-reacting person walking into a stopped robot). Only the
 robot's motion decides: when both move towards each other, the robot is to blame, as a
 scenario's ``collision`` outcome should say.
+
+One physical contact is one event: a contact with a person that begins less than
+:data:`CONTACT_GAP_S` after the robot last touched that person (through any of the
+person's geoms: a bump often touches one leg, then the other) continues that contact; it
+is neither judged again nor counted again (:func:`continues_contact`).
 """
 
 from __future__ import annotations
@@ -22,6 +27,21 @@ from robot_nav.errors import ParameterError
 ROBOT_CAUSED_SPEED_MPS = 0.05
 """A contact is robot-caused when the robot moved towards the person faster than this
 (m/s, the robot's velocity along the robot-to-person direction)."""
+
+
+CONTACT_GAP_S = 0.25
+"""Contact intervals with the same person separated by less than this (s, from the last
+step they touched to the first step they touch again) are one physical contact."""
+
+
+def continues_contact(since_last_touch_s: float | None, gap_s: float = CONTACT_GAP_S) -> bool:
+    """Whether a contact that begins ``since_last_touch_s`` after the robot last touched
+    the same person (None: never before) continues that contact rather than being a new
+    one: true when the gap is less than ``gap_s``. Raises ParameterError for a gap that
+    is not a finite number >= 0."""
+    if not (math.isfinite(gap_s) and gap_s >= 0.0):
+        raise ParameterError(f"contact gap must be a finite number >= 0 s, got {gap_s!r}")
+    return since_last_touch_s is not None and since_last_touch_s < gap_s
 
 
 class ContactCause(enum.StrEnum):

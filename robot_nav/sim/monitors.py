@@ -18,7 +18,10 @@ from robot_nav.sim.scene import ComposedScene
 
 @dataclass(frozen=True)
 class CollisionEvent:
-    """The start of a contact between a robot geom and a non-floor geom."""
+    """The start of a contact between a robot geom and a non-floor geom.
+    ``since_other_body_touched_s``: how long before this step the robot last touched the
+    other geom's body through any pair (0 for the second of two pairs with one body that
+    start at the same step; None: never before); not written by :meth:`to_dict`."""
 
     time_s: float
     x_m: float
@@ -27,6 +30,7 @@ class CollisionEvent:
     other_geom: str
     other_body: str
     penetration_m: float
+    since_other_body_touched_s: float | None = None
 
     def to_dict(self) -> dict[str, object]:
         """A JSON-ready dict."""
@@ -61,6 +65,7 @@ class CollisionMonitor:
         self._model = model
         self._position_xy = scene.robot.position_xy
         self._active: set[tuple[int, int]] = set()
+        self._last_touch_s: dict[int, float] = {}  # other body id -> last step it touched the robot
         self._cache: dict[bytes, bool] = {b"": False}
         self._data: mujoco.MjData | None = None
         self._contacts: Any = None  # mujoco's contact list wrapper for self._data
@@ -111,16 +116,22 @@ class CollisionMonitor:
             return []
         new = [pair for pair in touching if pair not in self._active]
         self._active = set(touching)
+        model = self._model
+        time_s = float(data.time)
+        last_touch = dict(self._last_touch_s)
+        for _, other_geom in touching:
+            self._last_touch_s[int(model.geom_bodyid[other_geom])] = time_s
         if not new:
             return []
         events = []
-        model = self._model
         x_m, y_m = self._position_xy(data)
         for robot_geom, other_geom in sorted(new):
             other_body = int(model.geom_bodyid[other_geom])
+            touched_s = last_touch.get(other_body)
+            last_touch[other_body] = time_s  # a second pair with the body at this step: 0 s since
             events.append(
                 CollisionEvent(
-                    time_s=float(data.time),
+                    time_s=time_s,
                     x_m=x_m,
                     y_m=y_m,
                     robot_geom=model.geom(robot_geom).name,
@@ -128,6 +139,7 @@ class CollisionMonitor:
                     other_body=model.body(other_body).name
                     or ("world" if other_body == 0 else f"body {other_body}"),
                     penetration_m=float(touching[(robot_geom, other_geom)]),
+                    since_other_body_touched_s=None if touched_s is None else time_s - touched_s,
                 )
             )
         return events

@@ -33,6 +33,7 @@ from robot_nav.people import (
     attribute_contact,
     body_shapes,
     check_patrol,
+    continues_contact,
     people_space,
     social_metrics,
 )
@@ -134,6 +135,12 @@ class EpisodePeople:
         state = self.people.step(dt_s, (x_m, y_m), velocity)
         self.world.bodies.write(data, state.positions_m, state.headings_rad)
         return state
+
+    def continues(self, event: CollisionEvent) -> bool:
+        """Whether ``event`` is a contact with a person that continues the contact the
+        robot had with them moments before (:func:`~robot_nav.people.contacts.continues_contact`):
+        not a new contact, neither judged nor kept."""
+        return event.other_body in self._names and continues_contact(event.since_other_body_touched_s)
 
     def judge(self, event: CollisionEvent, data: mujoco.MjData) -> PersonContact | None:
         """The attributed contact of a collision event with a person (None for an event

@@ -169,8 +169,11 @@ class NavigationTask:
         return math.hypot(pose.x_m - goal[0], pose.y_m - goal[1]) <= reach
 
     def _person_caused(self, event: CollisionEvent) -> bool:
-        """Whether ``event`` is a contact a person caused (judged and kept as such);
-        every other event is a collision of the robot's."""
+        """Whether ``event`` is a contact a person caused (judged and kept as such) or
+        continues a contact with a person judged moments before (one physical contact is
+        one event); every other event is a collision of the robot's."""
         assert self.people is not None
+        if self.people.continues(event):
+            return True
         contact = self.people.judge(event, self.world.data)
         return contact is not None and contact.cause is ContactCause.PERSON

@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from robot_nav.errors import ParameterError
 from robot_nav.people.contacts import (
+    CONTACT_GAP_S,
     ROBOT_CAUSED_SPEED_MPS,
     ContactCause,
     attribute_contact,
+    continues_contact,
     count_contacts,
 )
 
@@ -68,3 +72,15 @@ def test_counts_and_bad_threshold() -> None:
     assert count_contacts(events) == (1, 2)
     with pytest.raises(ParameterError, match="threshold"):
         attribute_contact(0.0, 0, "p", (0.0, 0.0), (0.0, 0.0), (1.0, 0.0), (0.0, 0.0), threshold_mps=-1.0)
+
+
+def test_a_contact_within_the_gap_of_the_last_touch_continues_it() -> None:
+    assert CONTACT_GAP_S == 0.25
+    assert continues_contact(0.05)  # one bump logged twice 50 ms apart: one contact
+    assert continues_contact(0.0)  # the second leg touched at the same step
+    assert not continues_contact(None)  # never touched before
+    assert not continues_contact(CONTACT_GAP_S)  # "less than" the gap
+    assert not continues_contact(1.0)
+    assert continues_contact(1.0, gap_s=2.0)
+    with pytest.raises(ParameterError):
+        continues_contact(0.1, gap_s=math.nan)
