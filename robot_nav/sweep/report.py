@@ -69,6 +69,37 @@ def _navigation_rows(navigation: Any) -> list[tuple[str, str]]:
     ]
 
 
+def _people_rows(people: Any) -> list[tuple[str, str]]:
+    """The social figures of a sweep among people (:class:`robot_nav.people.SocialSummary`
+    as summary.json holds it); none for a sweep without people."""
+    if not isinstance(people, dict):
+        return []
+
+    def pair(first: str, second: str, digits: int, unit: str) -> str:
+        return f"{_num(people.get(first), digits)} / {_num(people.get(second), digits)}{unit}"
+
+    contacts = (
+        f"{people.get('robot_caused_contacts', _NONE)} / {people.get('person_caused_contacts', _NONE)}"
+        f" (in {_percent(people.get('robot_contact_task_fraction'))} %"
+        f" / {_percent(people.get('person_contact_task_fraction'))} % of tasks)"
+    )
+    return [
+        ("people contacts robot / person-caused", contacts),
+        ("people min distance mean / min", pair("mean_min_distance_m", "min_min_distance_m", 2, " m")),
+        ("people intimate time mean / max", pair("mean_intimate_time_s", "max_intimate_time_s", 1, " s")),
+        ("people personal time mean / max", pair("mean_personal_time_s", "max_personal_time_s", 1, " s")),
+        (
+            "people time to collision mean / min",
+            pair("mean_min_time_to_collision_s", "min_min_time_to_collision_s", 2, " s"),
+        ),
+        (
+            "path irregularity mean / max",
+            pair("mean_path_irregularity_rad_per_m", "max_path_irregularity_rad_per_m", 2, " rad/m"),
+        ),
+        ("jerk RMS mean / max", pair("mean_jerk_rms_mps3", "max_jerk_rms_mps3", 1, " m/s³")),
+    ]
+
+
 def _outcome_names(outcomes: Mapping[str, Any]) -> list[str]:
     return [*OUTCOMES, *(name for name in outcomes if name not in OUTCOMES)]
 
@@ -127,8 +158,10 @@ def summary_table(name: str, summary: Mapping[str, Any]) -> str:
     interval as percentages (``97.5 % [94.3, 98.9]``), every outcome's count, the
     collision rate and the number of tasks with a collision, the mean SPL, the mean,
     median and 95th-percentile arrival time, episodes per second, wall time, workers,
-    backend and seed; when ``summary["expect"]`` is not None, the expectation and whether
-    it was met. Missing or None values show as ``–``.
+    backend and seed; for a sweep among people (``summary["people"]``), the robot- and
+    person-caused contacts and the means and extremes of the social metrics; when
+    ``summary["expect"]`` is not None, the expectation and whether it was met. Missing or
+    None values show as ``–``.
 
     Raises KeyError if ``summary`` lacks ``tasks`` or ``outcomes``.
     """
@@ -152,6 +185,7 @@ def summary_table(name: str, summary: Mapping[str, Any]) -> str:
         *_world_rows(summary),
         ("arrival mean / median / p95", f"{arrival_text} s"),
         *_navigation_rows(summary.get("navigation")),
+        *_people_rows(summary.get("people")),
         ("episodes/s", _num(summary.get("episodes_per_s"), 2)),
         ("wall time", f"{_num(summary.get('wall_time_s'), 1)} s"),
         ("workers", str(summary.get("workers", _NONE))),

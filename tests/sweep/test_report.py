@@ -100,6 +100,52 @@ def test_summary_table_without_expectation_or_arrivals():
     assert "– / – / – s" in table
 
 
+PEOPLE = {
+    "tasks": 200,
+    "mean_min_distance_m": 0.612,
+    "min_min_distance_m": 0.219,
+    "mean_intimate_time_s": 1.94,
+    "max_intimate_time_s": 37.1,
+    "mean_personal_time_s": 8.3,
+    "max_personal_time_s": 90.49,
+    "mean_min_time_to_collision_s": 1.234,
+    "min_min_time_to_collision_s": None,
+    "robot_caused_contacts": 3,
+    "person_caused_contacts": 7,
+    "robot_contact_task_fraction": 0.015,
+    "person_contact_task_fraction": 0.03,
+    "mean_path_irregularity_rad_per_m": 1.25,
+    "max_path_irregularity_rad_per_m": 2.84,
+    "mean_jerk_rms_mps3": 7.81,
+    "max_jerk_rms_mps3": 8.57,
+}
+
+
+def test_summary_table_of_a_crowd_sweep_carries_its_people_figures():
+    table = summary_table("office_crowd", dict(SUMMARY, people=PEOPLE))
+    lines = {line.split("|")[1].strip(): line.split("|")[2].strip() for line in table.splitlines()[2:]}
+    assert lines["people contacts robot / person-caused"] == "3 / 7 (in 1.5 % / 3.0 % of tasks)"
+    assert lines["people min distance mean / min"] == "0.61 / 0.22 m"
+    assert lines["people intimate time mean / max"] == "1.9 / 37.1 s"
+    assert lines["people personal time mean / max"] == "8.3 / 90.5 s"
+    assert lines["people time to collision mean / min"] == "1.23 / – s"  # None: absent
+    assert lines["path irregularity mean / max"] == "1.25 / 2.84 rad/m"
+    assert lines["jerk RMS mean / max"] == "7.8 / 8.6 m/s³"
+
+    # the rest of the table is the table without people, row for row
+    def cells(text: str) -> list[list[str]]:
+        return [[cell.strip() for cell in line.split("|")[1:3]] for line in text.splitlines()[2:]]
+
+    people_keys = ("people ", "irregularity", "jerk")
+    kept = [row for row in cells(table) if not any(key in row[0] for key in people_keys)]
+    assert kept == cells(summary_table("office_crowd", SUMMARY))
+
+
+def test_summary_table_without_people_has_no_people_rows():
+    table = summary_table("office_200", SUMMARY)
+    assert "people" not in table and "jerk" not in table and "irregularity" not in table
+
+
 def test_summary_table_escapes_pipes():
     table = summary_table("a|b", SUMMARY)
     assert "a\\|b" in table
