@@ -101,16 +101,21 @@ class CostmapSettings:
     def __post_init__(self) -> None:
         check(self)
 
-    def params(self, inscribed_radius_m: float) -> InflationParams:
-        """The inflation parameters for a robot of this inscribed radius. Raises
-        ParameterError (of ``inflation_radius_m``) for an inflation radius below it."""
+    def params(
+        self, inscribed_radius_m: float, circumscribed_radius_m: float | None = None
+    ) -> InflationParams:
+        """The inflation parameters for a robot of these inscribed and circumscribed radii
+        (None: a round robot's). Raises ParameterError (of ``inflation_radius_m``) for an
+        inflation radius below them."""
         given = {
             name: getattr(self, name)
             for name in ("inflation_radius_m", "cost_scaling_factor")
             if getattr(self, name) is not None
         }
         try:
-            return InflationParams(inscribed_radius_m=inscribed_radius_m, **given)
+            return InflationParams(
+                inscribed_radius_m=inscribed_radius_m, circumscribed_radius_m=circumscribed_radius_m, **given
+            )
         except ParameterError as exc:
             raise field_error(type(self), "inflation_radius_m", exc.problem) from None
 

@@ -9,6 +9,7 @@ from typing import ClassVar
 
 from robot_nav.config.params import check, param
 from robot_nav.errors import field_error
+from robot_nav.robot.footprint import Footprint, FootprintError
 
 
 @dataclass(frozen=True)
@@ -21,7 +22,10 @@ class RobotSpec:
     (or motor) actuators that drive them. The defaults are the built-in robot's names.
     ``motor_kv`` (N m s/rad at the wheel, whatever the actuator's gear) is the gain of the
     wheel-speed servo robot_nav runs on motor (torque) actuators; it is needed only for
-    those, and an error for velocity actuators.
+    those, and an error for velocity actuators. ``footprint`` (Nav2's key) is the robot's
+    outline on the floor in the base frame, [x, y] points in metres (None: the outline of
+    its collision geoms, :mod:`robot_nav.robot.footprint`); ``footprint_padding_m`` (key
+    ``footprint_padding``) grows either as Nav2's ``padFootprint`` does.
     """
 
     SECTION: ClassVar[str] = "robot"
@@ -45,6 +49,16 @@ class RobotSpec:
     motor_kv: float | None = param(
         None, unit="N m s/rad", gt=0, doc="gain of the wheel-speed servo on motor (torque) actuators only"
     )
+    footprint: tuple[tuple[float, float], ...] | None = param(
+        None,
+        unit="m",
+        meaning="x, y in metres",
+        doc="the robot's outline on the floor in its base frame, [[x, y], ...], a simple polygon "
+        "around the origin (Nav2's footprint; default: the outline of its collision geoms)",
+    )
+    footprint_padding_m: float = param(
+        0.0, yaml="footprint_padding", unit="m", doc="grows the footprint as Nav2's footprint_padding does"
+    )
 
     NAME_KEYS: ClassVar[tuple[str, ...]] = (
         "base",
@@ -56,8 +70,18 @@ class RobotSpec:
     """The fields that name a part (besides ``file``)."""
 
     def __post_init__(self) -> None:
-        """Raises ParameterError for an empty name or a motor gain that is not positive."""
+        """Raises ParameterError for an empty name, a motor gain that is not positive, or a
+        footprint that is not a simple polygon of 3 or more points around the origin (or one
+        its padding makes so)."""
         for name in self.NAME_KEYS:
             if not isinstance(getattr(self, name), str) or not getattr(self, name):
                 raise field_error(type(self), name, "expected the name of a part of the robot file")
         check(self)
+        if self.footprint is not None:
+            try:
+                Footprint.polygon(self.footprint).padded(self.footprint_padding_m)
+            except FootprintError as exc:
+                padding = (exc.key or "").startswith("robot.footprint_padding")
+                raise field_error(
+                    type(self), "footprint_padding_m" if padding else "footprint", exc.problem
+                ) from None

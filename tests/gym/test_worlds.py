@@ -18,7 +18,7 @@ from robot_nav.gym.tasks import task_number, task_place
 from robot_nav.sim.runner import run_scenario
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worlds import sweep_task
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import ROOM_XML, walled_room
 
 HALL_XML = walled_room("hall", 5.0, 1.5, '<geom name="pillar" type="box" size="0.3 0.3 0.3" pos="1 0 0.3"/>')

@@ -18,7 +18,7 @@ from robot_nav.errors import (
 )
 from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planner
 from robot_nav.planning.result import cell_path_length
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 GRID_PLANNERS = [name for name in bundled_planner_names() if name != "hybrid_astar"]
 """The bundled 2-D grid planners (hybrid_astar, in (x, y, yaw): test_hybrid_astar.py)."""
@@ -76,6 +76,7 @@ def test_every_planner_returns_a_valid_path_or_raises_no_path(occupied: np.ndarr
         assert result.search_wall_time_s >= 0.0
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=150, deadline=None)
 @given(occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))), data=st.data())
 def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
@@ -93,6 +94,7 @@ def test_optimal_methods_agree_on_length(occupied: np.ndarray, data) -> None:
         assert lengths == pytest.approx([lengths[0]] * len(lengths), rel=1e-9)
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @settings(max_examples=100, deadline=None)
 @given(
     occupied=arrays(bool, st.tuples(st.integers(2, 16), st.integers(2, 16))),
