@@ -119,8 +119,12 @@ def heading_steps(bins: int) -> tuple[tuple[int, int], ...]:
 
 def convex_hull(points: np.ndarray) -> np.ndarray:
     """The convex hull of (N, 2) points, counter-clockwise, without repeated or collinear
-    vertices (Andrew's monotone chain)."""
-    unique = sorted({(float(x), float(y)) for x, y in np.asarray(points, dtype=np.float64)})
+    vertices (Andrew's monotone chain). Coordinates are first rounded to 1e-9 (cells):
+    a rotation leaves noise of about 1e-16 in coordinates that are equal, and the chain,
+    which sorts by x first, would otherwise walk such a column of points out of order and
+    drop hull vertices."""
+    rounded = np.round(np.asarray(points, dtype=np.float64), 9) + 0.0
+    unique = sorted({(float(x), float(y)) for x, y in rounded})
     if len(unique) < 3:
         return np.array(unique, dtype=np.float64).reshape(-1, 2)
 

@@ -21,7 +21,7 @@ from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, ParameterEr
 from robot_nav.grid import CellClass, GridSpec, InflatedGrid, OccupancyGrid, inflate
 from robot_nav.planning import PlannerConfig, make_planner
 from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
-from robot_nav.planning.lattice import crossed_cells
+from robot_nav.planning.lattice import convex_hull, crossed_cells, rotated
 from robot_nav.planning.pipeline import plan_route
 from robot_nav.planning.planners import AStarPlanner
 
@@ -318,6 +318,33 @@ def test_max_iterations_stops_the_search() -> None:
     with pytest.raises(NoPathFound, match="max_iterations") as raised:
         _planner(max_iterations=50).plan(grid, (8, 10), (50, 72))
     assert raised.value.nodes_expanded == 50
+
+
+@pytest.mark.parametrize("yaw_rad", [-math.pi / 2, math.pi / 2, math.pi, 0.0])
+def test_the_hull_of_a_rotated_swept_box_has_its_four_corners(yaw_rad: float) -> None:
+    box = np.array([[1.2, 0.6], [-0.8, 0.6], [-0.8, -0.6], [1.2, -0.6]])
+    start = rotated(box, yaw_rad)
+    swept = np.vstack([start, start + np.array([math.cos(yaw_rad), math.sin(yaw_rad)])])
+    hull = convex_hull(swept)
+    assert len(hull) == 4
+    lo, hi = swept.min(axis=0), swept.max(axis=0)
+    assert np.allclose(hull.min(axis=0), lo) and np.allclose(hull.max(axis=0), hi)
+
+
+def test_a_box_driving_down_past_a_corner_cell_is_refused() -> None:
+    # found by the random-grid test: the swept hull of a box heading -pi/2 lost a corner
+    # (rotation noise), so the box drove 0.01 m into the cell beside its path
+    occupied = np.zeros((9, 7), dtype=bool)
+    occupied[0, 0] = occupied[4, 2] = True
+    spec = GridSpec(9, 7, 0.1)
+    occupancy = OccupancyGrid.from_masks(spec, occupied)
+    footprint = ((0.12, 0.06), (-0.08, 0.06), (-0.08, -0.06), (0.12, -0.06))
+    params = HybridAStarParams(footprint=footprint, angle_quantization_bins=4, minimum_turning_radius=0.0)
+    try:
+        result = HybridAStarPlanner(params).plan(inflate(occupancy, 0.0), (6, 3), (1, 2))
+    except NoPathFound:
+        return
+    _assert_footprint_free(result.poses, occupancy.occupied, spec, footprint)
 
 
 @settings(max_examples=60, deadline=None)
