@@ -93,11 +93,53 @@ def _endpoint_error(scenario: Scenario, endpoint: str, problem: str) -> Scenario
     return located(scenario.source, field_error(Scenario, _ENDPOINTS[endpoint], problem))
 
 
+_Endpoint = tuple[tuple[float, float], tuple[int, int]]
+"""A start or goal: the point the user wrote (x, y) in metres, and the (row, col) it falls in."""
+
+_STATES = {
+    CellClass.OCCUPIED: "an obstacle",
+    CellClass.INFLATED: "occupied after inflation",
+    CellClass.UNKNOWN: "unknown space",
+}
+"""What a start or goal cell the planner refused is, by its class on the inflated grid."""
+
+
+def _coordinate(value_m: float) -> str:
+    """A coordinate as the user wrote it: two decimals, more where two would round it."""
+    return f"{value_m:.2f}" if round(value_m, 2) == value_m else f"{value_m:g}"
+
+
+def _where(endpoint: str, point_m: tuple[float, float], cell: tuple[int, int]) -> str:
+    """``start (-2.25, 3.00) falls in cell (row 20, col 15)``: the point as written, and its cell."""
+    x_m, y_m = point_m
+    return f"{endpoint} ({_coordinate(x_m)}, {_coordinate(y_m)}) falls in cell (row {cell[0]}, col {cell[1]})"
+
+
+def _refused(
+    world: World, endpoint: str, point_m: tuple[float, float], cell: tuple[int, int], exc: Exception
+) -> str:
+    """Why the planner refused the start or goal at ``point_m``: the point as written, its
+    cell and the cell's class (the planner's own words where the cell is free, as when a
+    footprint overlaps an obstacle), and what to do."""
+    cell_class = world.grid.class_at(*cell)
+    state = _STATES.get(cell_class, f"where the planner refuses it: {exc}")
+    remedy = f"move the {endpoint} to free space" + (
+        " or reduce the inflation radius" if cell_class is CellClass.INFLATED else ""
+    )
+    return f"{_where(endpoint, point_m, cell)}, {state}; {remedy}"
+
+
 def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key: str) -> tuple[int, int]:
     try:
         return world.cell_of(x_m, y_m)
-    except OutOfBounds as exc:
-        raise _endpoint_error(scenario, key, str(exc)) from None
+    except OutOfBounds:
+        spec = world.grid.spec
+        x_to, y_to = spec.origin_x_m + spec.width_m, spec.origin_y_m + spec.height_m
+        problem = (
+            f"{key} ({_coordinate(x_m)}, {_coordinate(y_m)}) falls in no cell: it is outside the map, "
+            f"which spans x [{spec.origin_x_m:.2f}, {x_to:.2f}] and y [{spec.origin_y_m:.2f}, {y_to:.2f}] m"
+        )
+        raise _endpoint_error(scenario, key, problem) from None
 
 
 def _check_top_speed(scenario: Scenario, world: World) -> None:
@@ -131,16 +173,17 @@ def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
     )
 
 
-def _check_known_free(scenario: Scenario, world: World, cells: dict[str, tuple[int, int]]) -> None:
+def _check_known_free(scenario: Scenario, world: World, points: dict[str, _Endpoint]) -> None:
     """Raises ScenarioError for a start or goal inside an obstacle left off the map."""
     if world.known_grid is world.grid:
         return
-    for key, cell in cells.items():
+    for key, (point_m, cell) in points.items():
         if world.known_grid.classes[cell] == CellClass.OCCUPIED:
             raise _endpoint_error(
                 scenario,
                 key,
-                "it lies inside an obstacle left off the map (geom group 3); move it, or draw the boxes "
+                f"{_where(key, point_m, cell)}, inside an obstacle left off the map (geom group 3); "
+                "move it, or draw the boxes "
                 f"elsewhere with another {key_of(UnmappedSettings, 'seed')}",
             )
 
@@ -159,22 +202,28 @@ def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
     _check_top_speed(scenario, world)
     start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
     goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
-    _check_known_free(scenario, world, {"start": start_cell, "goal": goal_cell})
+    start_m = (scenario.start.x_m, scenario.start.y_m)
+    goal_m = (float(scenario.goal_xy_m[0]), float(scenario.goal_xy_m[1]))
+    points = {"start": (start_m, start_cell), "goal": (goal_m, goal_cell)}
+    _check_known_free(scenario, world, points)
     begin = work_clock()
     try:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
+        point_m, cell = points[key]
         footprint_m, margin_m = world.robot.geometry.footprint_radius_m, scenario.world.grid.margin_m
         raise _endpoint_error(
             scenario,
             key,
-            f"{exc} (the inflation radius is the robot's footprint {footprint_m:.3f} m plus "
-            f"{key_of(GridSettings, 'margin_m')} {margin_m:g} m)",
+            f"{_refused(world, key, point_m, cell, exc)} (the inflation radius, {world.grid.radius_m:.2f} m, "
+            f"is the robot's footprint {footprint_m:.3f} m plus {key_of(GridSettings, 'margin_m')} "
+            f"{margin_m:g} m)",
         ) from None
     except NoPathFound as exc:
+        ends = " and ".join(_where(key, *points[key]) for key in ("start", "goal"))
         failed = PlanRecord(
-            0.0, "initial", False, exc.nodes_expanded or 0, work_clock() - begin, 0.0, str(exc)
+            0.0, "initial", False, exc.nodes_expanded or 0, work_clock() - begin, 0.0, f"{ends}: {exc}"
         )
         return EpisodePlan(world, scenario, None, np.zeros((0, 2)), unreachable=failed)
     return EpisodePlan(world, scenario, path.route, path.path_m, path.planning_wall_time_s)

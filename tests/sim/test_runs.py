@@ -196,6 +196,8 @@ def test_a_start_too_near_an_obstacle_names_grid_margin(tmp_path: Path) -> None:
     scene = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
     path.write_text(f"scene: {scene}\nstart: [8.6, 3.6, 0.0]\ngoal: [10.6, 6.2]\n")
     with pytest.raises(
-        ScenarioError, match=r"key 'start': .*within the inflation radius.*plus grid\.margin 0\.1 m"
+        ScenarioError,
+        match=r"key 'start': start \(8\.60, 3\.60\) falls in cell \(row \d+, col \d+\), "
+        r"occupied after inflation.*plus grid\.margin 0\.1 m",
     ):
         run_scenario(load_scenario(path))
