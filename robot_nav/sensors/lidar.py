@@ -205,3 +205,10 @@ def find_lidar_site(model: mujoco.MjModel, name: str, prefix: str) -> int:
     """The id of the robot's site ``name`` (composed under ``prefix``), or -1 when the
     robot has none."""
     return int(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, prefix + name))
+
+
+def robot_site_names(model: mujoco.MjModel, prefix: str) -> list[str]:
+    """The names (without ``prefix``) of the robot's sites: the sites composed under
+    ``prefix``, in the model's order."""
+    names = (mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_SITE, site) or "" for site in range(model.nsite))
+    return [name[len(prefix) :] for name in names if name.startswith(prefix) and len(name) > len(prefix)]

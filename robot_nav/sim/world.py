@@ -29,7 +29,7 @@ from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.robot.model import Robot
 from robot_nav.runtime import set_up
-from robot_nav.sensors.lidar import Lidar, LidarParams, find_lidar_site
+from robot_nav.sensors.lidar import Lidar, LidarParams, find_lidar_site, robot_site_names
 from robot_nav.settings import CostmapSettings, WorldSettings
 from robot_nav.sim.clutter import UnmappedBox, scatter_clutter
 from robot_nav.sim.guard import ProximityGuard
@@ -233,6 +233,12 @@ def build_world_of(settings: WorldSettings, source: object) -> World:
         raise located(source, exc) from None
 
 
+def _site_listing(scene: ComposedScene) -> str:
+    """The robot's site names, comma-separated, or a word that it has none."""
+    names = robot_site_names(scene.model, ROBOT_PREFIX)
+    return ", ".join(names) if names else "none (no site on the robot has a name)"
+
+
 def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
     params = settings.lidar
     if not params.enabled:
@@ -241,6 +247,7 @@ def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
     if site < 0:
         raise SceneError(
             f"{scene.robot.path}: key '{key_of(LidarParams, 'site')}': the robot has no site named "
-            f"{params.site!r}; add one where the scanner sits, or set {key_of(LidarParams, 'enabled')}: false"
+            f"{params.site!r} (its sites: {_site_listing(scene)}); set it to one of them, add one where "
+            f"the scanner sits, or set {key_of(LidarParams, 'enabled')}: false"
         )
     return Lidar(scene.model, site, scene.robot.body_ids, params)

@@ -127,7 +127,11 @@ def test_scans_are_written_beside_the_result(tmp_path: Path) -> None:
 
 
 def test_a_robot_without_the_lidar_site_is_one_clear_error(tmp_path: Path) -> None:
-    with pytest.raises(SceneError, match="sensors.lidar.site"):
+    with pytest.raises(
+        SceneError,
+        match=r"key 'sensors\.lidar\.site': the robot has no site named 'no_such_site' "
+        r"\(its sites: base_centre, lidar\); set it to one of them",
+    ):
         run_scenario(_scenario(tmp_path, extra="sensors: {lidar: {site: no_such_site}}\n"))
     switched_off = run_scenario(_scenario(tmp_path, extra="sensors: {lidar: {enabled: false}}\n"))
     assert switched_off.outcome == "reached" and not switched_off.scans

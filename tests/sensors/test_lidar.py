@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from robot_nav.errors import ParameterError
-from robot_nav.sensors.lidar import Lidar, LidarParams, find_lidar_site
+from robot_nav.sensors.lidar import Lidar, LidarParams, find_lidar_site, robot_site_names
 
 SENSOR_X, SENSOR_Y, SENSOR_YAW = 0.5, -0.3, 0.4
 HALF_ROOM = 2.0  # inner faces of the walls at x, y = +-2
@@ -180,3 +180,10 @@ def test_noisy_scans_repeat_with_their_seed(seed: int) -> None:
 def test_bad_parameters_are_errors(values: dict) -> None:
     with pytest.raises(ParameterError):
         LidarParams(**values)
+
+
+def test_the_robots_site_names_are_its_own_without_the_prefix() -> None:
+    extra = '<site name="door_marker" pos="1 1 0"/>'
+    model = mujoco.MjModel.from_xml_string(ROOM.format(extra=extra, child='<site name="robot/camera"/>'))
+    assert robot_site_names(model, "robot/") == ["lidar", "camera"]
+    assert find_lidar_site(model, "door_marker", "robot/") == -1
