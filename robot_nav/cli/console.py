@@ -74,11 +74,27 @@ class ProgressLine:
         return True
 
 
+def _compile_tool_kernels() -> None:
+    from robot_nav.sim.warmup import warm_up_tool_kernels
+
+    warm_up_tool_kernels()
+
+
 @contextlib.contextmanager
-def compile_notice(stream: TextIO | None = None, notice: str = COMPILE_NOTICE) -> Iterator[None]:
+def compile_notice(
+    stream: TextIO | None = None,
+    notice: str = COMPILE_NOTICE,
+    also_compile: Callable[[], None] = _compile_tool_kernels,
+) -> Iterator[None]:
     """While the block runs, print ``notice`` once on ``stream`` (stderr) at the moment
     numba starts compiling one of robot_nav's kernels in this process; nothing when
-    every kernel loads from numba's cache or is compiled already."""
+    every kernel loads from numba's cache or is compiled already.
+
+    When the notice was shown and the block ends without an error, ``also_compile`` runs
+    (by default :func:`robot_nav.sim.warmup.warm_up_tool_kernels`: the kernels of the
+    commands that run no episode, such as ``import-map``), still under the notice, so
+    that the notice's "first run only" holds: a later command finds its kernels cached
+    whichever command compiled first."""
     from robot_nav.planning.kernels import compile_listener
 
     shown = False
@@ -93,6 +109,8 @@ def compile_notice(stream: TextIO | None = None, notice: str = COMPILE_NOTICE) -
 
     with compile_listener(announce):
         yield
+        if shown:
+            also_compile()
 
 
 def user_cache_dir() -> Path:

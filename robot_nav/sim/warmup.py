@@ -18,6 +18,8 @@ from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 
+import numpy as np
+
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import NoPathFound
 from robot_nav.geometry import Pose2D
@@ -95,6 +97,17 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
                 # a sweep row's difficulty, and the distance fields of path-filtered tasks
                 path_difficulty(ObstacleField.of(world.known_grid), plan.world_points(world.grid.spec))
         distance_field(world.known_grid.traversable, start, world.grid.spec.resolution_m)
+
+
+def warm_up_tool_kernels() -> None:
+    """Compile (or load from numba's cache) in this process the kernels of the commands
+    that run no episode: ``import-map``'s cover of the walls with boxes
+    (:func:`~robot_nav.worlds.rectangles.cover_with_rectangles`), on a 2 x 2 mask. A first
+    run that compiles the episode's kernels calls this too, so that those commands find
+    theirs in the cache afterwards. Raises nothing of its own."""
+    from robot_nav.worlds.rectangles import cover_with_rectangles
+
+    cover_with_rectangles(np.ones((2, 2), dtype=bool))
 
 
 def _within_speed(world: World, controller: ControllerConfig) -> ControllerConfig:

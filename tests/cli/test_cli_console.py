@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import io
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numba
@@ -74,7 +76,7 @@ def _function_in_module(module: str):  # type: ignore[no-untyped-def]
 
 def test_compile_notice_once_and_only_for_a_robot_nav_compile() -> None:
     stream = io.StringIO()
-    with compile_notice(stream):
+    with compile_notice(stream, also_compile=lambda: None):
         _function_in_module("elsewhere.module")(1)
         assert stream.getvalue() == ""  # not ours
         ours = _function_in_module("robot_nav.compile_probe")
@@ -85,6 +87,49 @@ def test_compile_notice_once_and_only_for_a_robot_nav_compile() -> None:
     assert stream.getvalue() == COMPILE_NOTICE + "\n"
     _function_in_module("robot_nav.compile_probe")(4)  # after the block: nothing heard
     assert stream.getvalue() == COMPILE_NOTICE + "\n"
+
+
+def test_a_block_that_compiled_then_compiles_the_tool_kernels_too() -> None:
+    calls: list[str] = []
+    with compile_notice(io.StringIO(), also_compile=lambda: calls.append("tools")):
+        assert calls == []
+    assert calls == []  # nothing compiled: nothing more either
+    with compile_notice(io.StringIO(), also_compile=lambda: calls.append("tools")):
+        _function_in_module("robot_nav.compile_probe")(1)
+        assert calls == []  # not before the block's own work is done
+    assert calls == ["tools"]
+    with pytest.raises(KeyError), compile_notice(io.StringIO(), also_compile=lambda: calls.append("tools")):
+        _function_in_module("robot_nav.compile_probe")(1)
+        raise KeyError("the command failed")
+    assert calls == ["tools"]  # a failed command is not held up
+
+
+TOOL_WARM_UP_PROBE = """
+import numpy as np
+from robot_nav.runtime import set_up
+from robot_nav.sim.warmup import warm_up_tool_kernels
+from robot_nav.worlds.rectangles import _anchored_rectangles, cover_with_rectangles
+
+set_up()
+warm_up_tool_kernels()
+warmed = list(_anchored_rectangles.signatures)
+walls = np.zeros((6, 9), dtype=np.uint8)  # not bool, and sliced: converted as import-map's are
+walls[0, :], walls[:, 0], walls[2:5, 4] = 1, 1, 1
+assert len(cover_with_rectangles(walls == 1)) == 3
+cover_with_rectangles(walls.T[::2, :])
+print(len(warmed), warmed == list(_anchored_rectangles.signatures))
+"""
+
+
+def test_the_tool_warm_up_gives_import_map_every_signature_it_calls() -> None:
+    # a fresh process: the signatures are what the warm-up compiled or loaded, nothing else
+    paths = [str(Path(__file__).parents[2]), os.environ.get("PYTHONPATH", "")]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(path for path in paths if path)}
+    done = subprocess.run(
+        [sys.executable, "-c", TOOL_WARM_UP_PROBE], env=env, capture_output=True, text=True, timeout=300
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["1", "True"]
 
 
 def test_compile_listener_is_silent_for_a_kernel_already_compiled() -> None:
