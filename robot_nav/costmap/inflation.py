@@ -13,6 +13,15 @@ centre of the nearest occupied cell, the grid's Euclidean distance transform
   as Nav2's ``(unsigned char)`` cast does, so at most :data:`MAX_NON_OBSTACLE` (252);
 * ``d > inflation_radius_m`` (and every cell of a map with no obstacle): :data:`FREE` (0).
 
+A robot that is not round has a circumscribed radius beyond its inscribed one
+(``circumscribed_radius_m``, :class:`robot_nav.robot.footprint.Footprint`): a cell with
+``inscribed_radius_m < d <= circumscribed_radius_m`` is "possibly in collision" (the
+footprint may or may not touch the obstacle, depending on the heading). Its cost is the
+decaying band's, at least :attr:`InflationParams.possibly_circumscribed_cost` (the cost
+at the circumscribed radius, Nav2's ``possibly_circumscribed_cost``), which is therefore
+the threshold a planner or controller tests to know whether the footprint needs a
+check. For a round robot the two radii are one and the threshold is :data:`INSCRIBED`.
+
 Only occupied cells inflate; unknown cells keep 255 but spread no cost (Nav2's layer
 also inflates from lethal cells only). Distances are compared with a tolerance of
 ``1e-9`` cell so a radius of exactly k cells includes the cells k cells away.
@@ -71,6 +80,9 @@ class InflationParams:
     inscribed_radius_m: float = param(unit="m", min=0, doc="the robot's inscribed radius")
     inflation_radius_m: float = param(0.6, unit="m", min=0, doc="how far cost spreads from an obstacle")
     cost_scaling_factor: float = param(5.0, unit="1/m", min=0, doc="how fast the cost decays")
+    circumscribed_radius_m: float | None = None
+    """The robot's circumscribed radius (None: that of a round robot, the inscribed one);
+    the robot's, not the scenario's, so no key."""
 
     def __post_init__(self) -> None:
         check(self)
@@ -81,6 +93,31 @@ class InflationParams:
                 f"{self.inflation_radius_m} m must be at least the inscribed radius "
                 f"({self.inscribed_radius_m} m)",
             )
+        circumscribed_m = self.circumscribed_radius_m
+        if circumscribed_m is not None and not (
+            math.isfinite(circumscribed_m)
+            and self.inscribed_radius_m <= circumscribed_m <= self.inflation_radius_m
+        ):
+            raise field_error(
+                type(self),
+                "circumscribed_radius_m",
+                f"{circumscribed_m} m must lie between the inscribed radius ({self.inscribed_radius_m} m) "
+                f"and inflation_radius_m ({self.inflation_radius_m} m)",
+            )
+
+    @property
+    def circumscribed_m(self) -> float:
+        """The circumscribed radius: ``circumscribed_radius_m``, or for a round robot the
+        inscribed radius."""
+        circumscribed = self.circumscribed_radius_m
+        return self.inscribed_radius_m if circumscribed is None else circumscribed
+
+    @property
+    def possibly_circumscribed_cost(self) -> int:
+        """The cost at the circumscribed radius (Nav2's ``possibly_circumscribed_cost``):
+        a cell costing less is farther than that from every obstacle, so no heading of the
+        footprint there touches one; :data:`INSCRIBED` for a round robot."""
+        return int(inflation_cost(np.array([self.circumscribed_m]), self, 1.0)[0])
 
 
 @dataclass(frozen=True, eq=False)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from robot_nav.grid.rasterize import HeightBand, RasterParams, rasterize_model
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SCENES = sorted((REPO_ROOT / "assets" / "scenes").glob("*.xml"))
 SCENES = [s for s in SCENES if s.name != "common.xml"]
@@ -54,6 +54,7 @@ def ray_grid(model, data, xs: np.ndarray, ys: np.ndarray, band: HeightBand) -> n
     return occupied
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.parametrize("scene", SCENES, ids=[s.stem for s in SCENES])
 def test_rasteriser_matches_ray_casting_on_asset_scenes(scene: Path) -> None:
     model, data = _compiled(scene)

@@ -17,7 +17,7 @@ from robot_nav.planning import PlannerConfig, bundled_planner_names, make_planne
 from robot_nav.planning.pipeline import plan_route
 from robot_nav.planning.planners import step_penalty
 from robot_nav.planning.result import cell_path_cost
-from tests.conftest import grid_from_mask, grid_from_rows
+from tests.helpers import grid_from_mask, grid_from_rows
 
 GRID_PLANNERS = [name for name in bundled_planner_names() if name != "hybrid_astar"]
 """The bundled 2-D grid planners (hybrid_astar, in (x, y, yaw): test_hybrid_astar.py)."""
@@ -63,6 +63,7 @@ def _cases() -> list[tuple[InflatedGrid, tuple[int, int], tuple[int, int]]]:
     return cases
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 @pytest.mark.parametrize("name", GRID_PLANNERS)
 def test_cost_weight_zero_plans_exactly_as_without_costs(name: str) -> None:
     compared = 0

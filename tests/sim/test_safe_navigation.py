@@ -20,7 +20,7 @@ from robot_nav.sim.first_plan import EpisodePlan, plan_episode
 from robot_nav.sim.world import build_world
 from robot_nav.sweep.sampling import TaskSampler
 from robot_nav.sweep.settings import TaskParams
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.sweep.scenes import walled_room
 
 CORRIDOR = walled_room(
@@ -28,6 +28,7 @@ CORRIDOR = walled_room(
 )
 
 
+@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_followed_paths_keep_off_inscribed_cells_and_report_their_clearance() -> None:
     world = build_world(WorldSettings((REPO_ROOT / "assets" / "scenes" / "apartment.xml").resolve()))
     tasks = TaskSampler(world.grid, TaskParams(count=12, seed=11, min_distance_m=3.0)).tasks()

@@ -18,7 +18,7 @@ from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import finish_ranges
 from robot_nav.sim.monitors import StabilityMonitor, _health
 from robot_nav.sim.world import build_world
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.oracles.guard import robot_travel_m
 from tests.oracles.lidar import numpy_ranges
 from tests.oracles.path import numpy_advance

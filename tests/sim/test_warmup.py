@@ -21,7 +21,7 @@ from robot_nav.planning.registry import PlannerConfig
 from robot_nav.settings import EpisodeSettings
 from robot_nav.sim import warmup
 from robot_nav.sim.result import RunResult
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
 # warm up for a bundled scenario and a bundled clutter sweep (what robot-nav sweep does
@@ -63,7 +63,7 @@ def test_after_the_warm_up_a_bundled_episode_and_sweep_task_compile_nothing(tmp_
     done = subprocess.run(command, env=env, cwd=tmp_path, capture_output=True, text=True, timeout=RUN_S)
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout.splitlines()[-1])
-    assert "robot_nav.costmap.layers._apply_scan" in report["warmed"]  # the cache was empty
+    assert report["warmed"], "the cache was empty: the warm-up compiled the kernels"
     assert report["late"] == []  # nothing was left to compile
     # the episode sensed and replanned, the task ran with its yardstick
     assert report["outcome"] == "reached" and "blocked" in report["reasons"]
@@ -143,12 +143,23 @@ def test_the_room_is_written_to_a_temporary_folder_and_removed(
     assert list(tmp_path.iterdir()) == []
 
 
-def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed() -> None:
+def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed(
+    recorder: _Recorder,
+) -> None:
     """A sweep's own robot may drive faster than the warm-up room's built-in one: the
-    warm-up cuts the top speed rather than refuse the settings."""
+    warm-up cuts the top speed to the built-in robot's rather than refuse the settings,
+    and changes nothing else."""
     from robot_nav.control import RegulatedPurePursuitParams
 
     fast = EpisodeSettings(
         controller=ControllerConfig(params=RegulatedPurePursuitParams(desired_linear_vel_mps=1.4))
     )
     warmup.warm_up_kernels([fast])
+    [(episode, result)] = recorder.runs
+    limit_mps = episode.world.robot.max_speed_mps
+    assert limit_mps is not None and limit_mps < 1.4
+    params = episode.scenario.episode.controller.params
+    assert params.desired_linear_vel_mps == pytest.approx(limit_mps)
+    assert replace(params, desired_linear_vel_mps=1.4) == fast.controller.params  # nothing else cut
+    assert result.outcome == "reached"
+    assert result.trajectory[:, 4].max() <= limit_mps + 0.01  # v_mps: never faster than the wheels

@@ -15,7 +15,7 @@ from robot_nav.sim.result import without_wall_clock
 from robot_nav.sweep.backends import LocalBackend
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import find_sweeps, load_sweep
-from tests.conftest import REPO_ROOT
+from tests.helpers import REPO_ROOT
 
 SWEEPS = find_sweeps([REPO_ROOT / "scenarios" / "sweeps"])
 REFERENCE_DIR = REPO_ROOT / "tests" / "data" / "sweep_rows"
@@ -28,6 +28,7 @@ def _kept(row: dict) -> dict:
     return kept
 
 
+@pytest.mark.slow  # the first tasks of every bundled sweep: minutes
 @pytest.mark.parametrize("path", SWEEPS, ids=[p.stem for p in SWEEPS])
 def test_the_first_rows_of_every_bundled_sweep_are_unchanged(path: Path, tmp_path: Path) -> None:
     reference = [json.loads(line) for line in (REFERENCE_DIR / f"{path.stem}.jsonl").read_text().splitlines()]
