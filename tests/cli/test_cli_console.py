@@ -21,6 +21,7 @@ from robot_nav.cli.console import (
 )
 from robot_nav.planning import kernels
 from robot_nav.planning.search import search_kernel
+from tests.timeouts import RUN_S
 
 
 class _Terminal(io.StringIO):
@@ -126,7 +127,7 @@ def test_the_tool_warm_up_gives_import_map_every_signature_it_calls() -> None:
     paths = [str(Path(__file__).parents[2]), os.environ.get("PYTHONPATH", "")]
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(path for path in paths if path)}
     done = subprocess.run(
-        [sys.executable, "-c", TOOL_WARM_UP_PROBE], env=env, capture_output=True, text=True, timeout=300
+        [sys.executable, "-c", TOOL_WARM_UP_PROBE], env=env, capture_output=True, text=True, timeout=RUN_S
     )
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == ["1", "True"]
