@@ -221,3 +221,98 @@ def collision_horizon(
         return max_time_s, 0.0
     distance_m = min(carrot_m, max(linear * max_time_s, min_check_dist_m))
     return distance_m / linear, distance_m
+
+
+@dataclass(frozen=True)
+class PathCollision:
+    """Where a footprint following a path first collides: the pose (its heading that of
+    the segment driven, or on the way there turning in place at a vertex) and the index
+    of the path segment (points ``segment`` to ``segment + 1``) it was on or turning to."""
+
+    segment: int
+    pose: Pose2D
+
+
+@numba.njit(cache=True)
+def _path_first_collision(  # type: ignore[no-untyped-def]
+    cost,
+    origin_x_m,
+    origin_y_m,
+    resolution_m,
+    outline_x_m,
+    outline_y_m,
+    xs_m,
+    ys_m,
+    turn_step_rad,
+    unknown_collides,
+):
+    """The first pose along the polyline (xs_m, ys_m) whose footprint collides: each
+    segment driven at its own heading, sampled every half cell from its start to its
+    end, and at every vertex the turn in place from the heading before to the next, in
+    steps of ``turn_step_rad``. Returns (segment, x, y, yaw), segment -1 when none does."""
+    count = len(outline_x_m)
+    px = np.empty(count)
+    py = np.empty(count)
+    spacing_m = 0.5 * resolution_m
+    heading = math.nan
+    for segment in range(len(xs_m) - 1):
+        x0, y0 = xs_m[segment], ys_m[segment]
+        dx, dy = xs_m[segment + 1] - x0, ys_m[segment + 1] - y0
+        length_m = math.hypot(dx, dy)
+        if length_m <= 1e-9:
+            continue
+        target = math.atan2(dy, dx)
+        turns = 0
+        turn_rad = 0.0
+        if not math.isnan(heading):
+            turn_rad = math.atan2(math.sin(target - heading), math.cos(target - heading))
+            turns = math.ceil(abs(turn_rad) / turn_step_rad)
+        samples = max(1, math.ceil(length_m / spacing_m))
+        for k in range(turns + samples + 1):
+            if k < turns:
+                yaw = heading + turn_rad * k / turns
+                x, y = x0, y0
+            else:
+                yaw = target
+                fraction = (k - turns) / samples
+                x, y = x0 + fraction * dx, y0 + fraction * dy
+            cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
+            for i in range(count):
+                px[i] = x + outline_x_m[i] * cos_yaw - outline_y_m[i] * sin_yaw
+                py[i] = y + outline_x_m[i] * sin_yaw + outline_y_m[i] * cos_yaw
+            if _outline_collides(cost, origin_x_m, origin_y_m, resolution_m, px, py, unknown_collides):
+                return segment, x, y, yaw
+        heading = target
+    return -1, 0.0, 0.0, 0.0
+
+
+def path_collision(
+    costmap: Costmap, points_m: np.ndarray, footprint: Footprint, unknown_collides: bool = True
+) -> PathCollision | None:
+    """The first pose at which ``footprint``, following the polyline ``points_m`` (N, 2)
+    at the path's heading, collides in ``costmap`` as :func:`footprint_collides` tests it
+    (the controller's test): every segment driven at its own heading, sampled every half
+    cell, and at every vertex the turn in place from one segment's heading to the next,
+    in steps that move the footprint's farthest point at most a cell. The heading at the
+    start is the first segment's (the turn onto it is the controller's). None: the
+    footprint can follow the whole path. A path of one point checks nothing."""
+    points = np.ascontiguousarray(np.asarray(points_m, dtype=np.float64).reshape(-1, 2))
+    spec = costmap.spec
+    outline = footprint.vertices_m()
+    radius_m = max(footprint.circumscribed_radius_m, spec.resolution_m)
+    turn_step_rad = 2.0 * math.asin(min(1.0, spec.resolution_m / 2.0 / radius_m))
+    segment, x_m, y_m, yaw_rad = _path_first_collision(
+        costmap.cost,
+        float(spec.origin_x_m),
+        float(spec.origin_y_m),
+        float(spec.resolution_m),
+        np.ascontiguousarray(outline[:, 0]),
+        np.ascontiguousarray(outline[:, 1]),
+        np.ascontiguousarray(points[:, 0]),
+        np.ascontiguousarray(points[:, 1]),
+        float(turn_step_rad),
+        bool(unknown_collides),
+    )
+    if segment < 0:
+        return None
+    return PathCollision(int(segment), Pose2D(float(x_m), float(y_m), float(yaw_rad)))

@@ -41,11 +41,10 @@ class ReferenceAgent:
             costmap = people_layer.costmap if people_layer is not None else world.live_costmap.costmap
         self.plan = plan
         self.controller: Controller = make_controller(settings.controller, costmap)
-        if scenario.world.robot.footprint is not None and isinstance(
-            self.controller, RegulatedPurePursuitController
-        ):
-            # opt-in for now: a footprint the scenario gives is what the controller checks
-            self.controller.use_footprint(world.robot.geometry.footprint)
+        footprint = world.robot.geometry.footprint
+        if not footprint.is_circle and isinstance(self.controller, RegulatedPurePursuitController):
+            # a robot that is not round: the controller (and so the recoveries) check its outline
+            self.controller.use_footprint(footprint)
         self.navigator = Navigator(
             settings.navigation,
             global_planner(world, settings),

@@ -29,12 +29,14 @@ from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
 from robot_nav.navigation.global_planner import GlobalPlanner
 from robot_nav.navigation.navigator import PlanRecord
+from robot_nav.planning.hybrid_astar import HybridAStarPlanner
 from robot_nav.planning.pipeline import PlannedRoute
+from robot_nav.planning.registry import PlannerConfig
 from robot_nav.robot.model import Robot
 from robot_nav.settings import EpisodeSettings, GridSettings, Scenario, UnmappedSettings
 from robot_nav.sim.guard import ProximityGuard
 from robot_nav.sim.scene import ComposedScene
-from robot_nav.sim.world import World
+from robot_nav.sim.world import World, planning_radii
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,14 +165,25 @@ def _check_top_speed(scenario: Scenario, world: World) -> None:
 
 def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
     """The episode settings' global planner (method, node optimisation, smoother),
-    searching with the world's planner for that configuration."""
+    searching with the world's planner for that configuration; for a robot that is not
+    round, its paths checked for the robot's footprint and repaired with the world's
+    ``hybrid_astar`` (:class:`~robot_nav.navigation.global_planner.GlobalPlanner`)."""
+    footprint = world.robot.geometry.footprint
+    round_robot = footprint.is_circle
     return GlobalPlanner(
         settings.planner,
         settings.smooth,
         settings.shortcut_max_cost,
         settings.smoother,
         world.planner(settings.planner),
+        footprint=None if round_robot else footprint,
+        repair=None if round_robot else world.planner(REPAIR_PLANNER),
     )
+
+
+REPAIR_PLANNER = PlannerConfig(HybridAStarPlanner.name)
+"""The planner that plans again, for the robot's footprint, where a robot that is not
+round cannot follow the scenario planner's path."""
 
 
 def _check_known_free(scenario: Scenario, world: World, points: dict[str, _Endpoint]) -> None:
@@ -212,12 +225,14 @@ def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
     except (StartOccupied, GoalOccupied) as exc:
         key = "start" if isinstance(exc, StartOccupied) else "goal"
         point_m, cell = points[key]
-        footprint_m, margin_m = world.robot.geometry.footprint_radius_m, scenario.world.grid.margin_m
+        radii = planning_radii(world.robot, scenario.world.robot.footprint_padding_m)
+        footprint_m, margin_m = radii.inscribed_m, scenario.world.grid.margin_m
+        which = "footprint" if radii.round else "footprint's inscribed radius"
         raise _endpoint_error(
             scenario,
             key,
             f"{_refused(world, key, point_m, cell, exc)} (the inflation radius, {world.grid.radius_m:.2f} m, "
-            f"is the robot's footprint {footprint_m:.3f} m plus {key_of(GridSettings, 'margin_m')} "
+            f"is the robot's {which} {footprint_m:.3f} m plus {key_of(GridSettings, 'margin_m')} "
             f"{margin_m:g} m)",
         ) from None
     except NoPathFound as exc:

@@ -17,6 +17,7 @@ import mujoco
 from robot_nav.config.reader import key_of, located
 from robot_nav.control.base import VelocityCommand
 from robot_nav.costmap import Costmap, inflation_costmap
+from robot_nav.costmap.inflation import InflationParams
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
 from robot_nav.errors import ParameterError, SceneError, field_error
@@ -25,6 +26,7 @@ from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
 from robot_nav.kernel_clock import work_clock
 from robot_nav.people import PeopleBodies, body_shapes
+from robot_nav.planning.hybrid_astar import DEFAULT_FOOTPRINT, HybridAStarParams
 from robot_nav.planning.planners import Planner
 from robot_nav.planning.registry import PlannerConfig, make_planner
 from robot_nav.robot.model import Robot
@@ -44,9 +46,11 @@ class World:
     """Everything before an episode's first step that does not depend on its task.
 
     ``data`` is the one MjData every episode of this world steps; ``grid`` is the scene
-    rasterised without the robot and inflated by the footprint radius plus the margin;
-    ``costmap`` its Nav2-style inflation costs (inscribed radius: the footprint radius
-    plus one cell). ``live_costmap`` layers the obstacles a sensor sees over them (reset
+    rasterised without the robot and inflated by the footprint's inscribed radius plus
+    the margin (a round robot's one radius; :func:`planning_radii`); ``costmap`` its
+    Nav2-style inflation costs (INSCRIBED within the inscribed radius plus one cell, and
+    for a robot that is not round the "possibly in collision" cost within the
+    circumscribed radius plus one cell). ``live_costmap`` layers the obstacles a sensor sees over them (reset
     with the world) and ``lidar`` is the robot's scanner (None when switched off).
     ``boxes`` are the unmapped clutter boxes in the scene (group 3, off ``grid``) and
     ``known_grid`` the map with every unmapped geom on it, boxes included, inflated like
@@ -117,8 +121,17 @@ class World:
         buffers, sized to the world's grid, serve every plan and replan. Raises
         UnknownName or ParameterError for a bad config."""
         if config not in self._planners:
-            self._planners[config] = make_planner(config)
+            self._planners[config] = make_planner(self._robots_own(config))
         return self._planners[config]
+
+    def _robots_own(self, config: PlannerConfig) -> PlannerConfig:
+        """``config`` with the robot's footprint where it is ``hybrid_astar``'s and the
+        scenario left its ``footprint`` at the default square."""
+        params = config.params
+        if not isinstance(params, HybridAStarParams) or params.footprint != DEFAULT_FOOTPRINT:
+            return config
+        outline = self.robot.geometry.footprint.vertices_m()
+        return config.with_params(footprint=tuple((float(x), float(y)) for x, y in outline))
 
     def cell_of(self, x_m: float, y_m: float) -> Cell:
         """The grid cell under a world point. Raises OutOfBounds off the grid."""
@@ -168,33 +181,14 @@ def build_world(settings: WorldSettings) -> World:
     except SceneError as exc:
         raise SceneError(f"{settings.scene}: {exc}") from None
     rasterize_wall_time_s = work_clock() - raster_begin
-    grid = inflate(occupancy, geometry.footprint_radius_m + settings.grid.margin_m)
+    radii = planning_radii(scene.robot, settings.robot.footprint_padding_m)
+    grid = inflate(occupancy, radii.inscribed_m + settings.grid.margin_m)
     clutter = scatter_clutter(settings, scene, data, geometry.height_band, occupancy, grid, add_people)
     scene, data, model = clutter.scene, clutter.data, clutter.scene.model
     people = None
     if settings.people is not None and not settings.people.empty:
         people = world_people(settings.people, model, data, scene.robot.body_ids, settings.grid.resolution_m)
-    # a cell is occupied when its centre is inside an obstacle, so a centre distance can
-    # exceed the distance to the obstacle's surface by up to a cell: the inscribed radius
-    # (centre distances at which the footprint may touch) is the footprint plus one cell
-    inscribed_radius_m = geometry.footprint_radius_m + settings.grid.resolution_m
-    circumscribed_radius_m = None
-    if settings.robot.footprint is not None:  # opt-in for now: Nav2's radii of the given footprint
-        inscribed_radius_m = geometry.footprint.inscribed_radius_m + settings.grid.resolution_m
-        circumscribed_radius_m = geometry.footprint.circumscribed_radius_m + settings.grid.resolution_m
-    try:
-        inflation = settings.costmap.params(inscribed_radius_m, circumscribed_radius_m)
-    except ParameterError:
-        radius, reach_m, outline_m = "inscribed", inscribed_radius_m, geometry.footprint_radius_m
-        if circumscribed_radius_m is not None:
-            radius, reach_m = "circumscribed", circumscribed_radius_m
-            outline_m = geometry.footprint.circumscribed_radius_m
-        raise field_error(
-            CostmapSettings,
-            "inflation_radius_m",
-            f"must be at least the robot's {radius} radius {reach_m:.3f} m "
-            f"(footprint {outline_m:.3f} m plus one cell)",
-        ) from None
+    inflation = _inflation(settings, radii)
     costmap = inflation_costmap(grid, inflation)
     timestep = float(model.opt.timestep)
     steps_per_tick = max(1, round(1.0 / (settings.control_rate_hz * timestep)))
@@ -222,6 +216,57 @@ def build_world(settings: WorldSettings) -> World:
         people=people,
         people_layer=people_layer,
     )
+
+
+@dataclass(frozen=True)
+class PlanningRadii:
+    """The robot's two radii the maps are built from (metres, the footprint's outline, no
+    cell added): ``inscribed_m`` inflates the planning grid (plus ``grid.margin``) and
+    bounds the costmap's INSCRIBED cells; ``circumscribed_m`` (None for a round robot)
+    bounds its "possibly in collision" cells."""
+
+    inscribed_m: float
+    circumscribed_m: float | None
+
+    @property
+    def round(self) -> bool:
+        """Whether the robot is round (one radius)."""
+        return self.circumscribed_m is None
+
+
+def planning_radii(robot: Robot, padding_m: float = 0.0) -> PlanningRadii:
+    """The radii of ``robot``'s footprint (``geometry.footprint``: the given one or its
+    base's outline, padded by ``padding_m``). A round footprint gives one radius, the
+    farthest collision point's distance (``footprint_radius_m``) plus the padding, as a
+    disc robot always had; a polygon gives Nav2's inscribed and circumscribed radii."""
+    geometry = robot.geometry
+    footprint = geometry.footprint
+    if footprint.is_circle:
+        return PlanningRadii(geometry.footprint_radius_m + padding_m, None)
+    return PlanningRadii(footprint.inscribed_radius_m, footprint.circumscribed_radius_m)
+
+
+def _inflation(settings: WorldSettings, radii: PlanningRadii) -> InflationParams:
+    """The costmap's inflation parameters for a robot of ``radii``. A cell is occupied
+    when its centre is inside an obstacle, so a centre distance can exceed the distance to
+    the obstacle's surface by up to a cell: each radius (centre distances at which the
+    footprint may touch) is the footprint's plus one cell. Raises ParameterError naming
+    ``costmap.inflation_radius`` when it is below the largest of them."""
+    cell_m = settings.grid.resolution_m
+    inscribed_m = radii.inscribed_m + cell_m
+    circumscribed_m = None if radii.circumscribed_m is None else radii.circumscribed_m + cell_m
+    try:
+        return settings.costmap.params(inscribed_m, circumscribed_m)
+    except ParameterError:
+        radius, reach_m, outline_m = "inscribed", inscribed_m, radii.inscribed_m
+        if radii.circumscribed_m is not None and circumscribed_m is not None:
+            radius, reach_m, outline_m = "circumscribed", circumscribed_m, radii.circumscribed_m
+        raise field_error(
+            CostmapSettings,
+            "inflation_radius_m",
+            f"must be at least the robot's {radius} radius {reach_m:.3f} m "
+            f"(footprint {outline_m:.3f} m plus one cell)",
+        ) from None
 
 
 def _people_bodies(model: mujoco.MjModel, settings: WorldSettings) -> frozenset[int]:
