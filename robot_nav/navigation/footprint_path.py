@@ -111,9 +111,9 @@ def footprint_smoothed(
 ) -> np.ndarray:
     """``points_m`` (a polyline ``footprint`` can follow) with its corners rounded by
     :func:`~robot_nav.planning.smoothing.smooth_corners`, except those whose arc the
-    footprint cannot follow: the vertex nearest each collision is kept (the polyline
-    split there) and the parts smoothed again, until the footprint follows the whole
-    path; ``points_m`` itself when a collision is nearest a vertex already kept."""
+    footprint cannot follow: the corner nearest each collision not kept yet is kept (the
+    polyline split there) and the parts smoothed again, until the footprint follows the
+    whole path; ``points_m`` itself, every corner kept, at worst."""
     points = _deduplicated(points_m)
     kept = [0, len(points) - 1]
     while True:
@@ -122,7 +122,8 @@ def footprint_smoothed(
         if hit is None:
             return smoothed
         distances = np.hypot(points[:, 0] - hit.pose.x_m, points[:, 1] - hit.pose.y_m)
+        distances[kept] = np.inf
         vertex = int(np.argmin(distances))
-        if vertex in kept:
+        if not np.isfinite(distances[vertex]):
             return points
         kept = sorted([*kept, vertex])

@@ -18,10 +18,11 @@ from robot_nav.costmap.inflation import Costmap
 from robot_nav.errors import NoPathFound
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import GridSpec, InflatedGrid, OccupancyGrid, inflate
+from robot_nav.navigation.footprint_path import footprint_smoothed
 from robot_nav.navigation.global_planner import GlobalPlanner
 from robot_nav.planning.hybrid_astar import HybridAStarParams, HybridAStarPlanner
 from robot_nav.planning.registry import PlannerConfig
-from robot_nav.planning.smoothing import SmootherParams
+from robot_nav.planning.smoothing import SmootherParams, smooth_corners
 from robot_nav.robot.footprint import Footprint
 
 CELL_M = 0.05
@@ -185,10 +186,7 @@ def test_what_the_planner_returns_the_controller_accepts(seed: int) -> None:
     occupied[2:10, 2:10] = False
     occupied[50:58, 50:58] = False
     grid, costmap = _maps(occupied)
-    try:
-        path = _planner().plan(grid, costmap, (5, 5), (54, 54))
-    except NoPathFound:
-        return  # refused: nothing the controller is given
+    path = _planner().plan(grid, costmap, (8, 8), (51, 51))  # every seed's pillars leave a way
     assert _controller_accepts(costmap, path.path_m)
 
 
@@ -196,3 +194,39 @@ def test_without_a_footprint_nothing_is_checked() -> None:
     grid, costmap = _maps(_bent_shaft())
     path = GlobalPlanner(PlannerConfig(), True, None, None).plan(grid, costmap, (30, 10), (50, 32))
     assert path_collision(costmap, path.path_m, FOOTPRINT) is not None  # a round robot's path
+
+
+def test_smoothing_keeps_the_corner_whose_arc_the_footprint_cannot_follow() -> None:
+    occupied = np.zeros((70, 70), dtype=bool)
+    occupied[[0, -1], :] = True
+    occupied[:, [0, -1]] = True
+    occupied[29, 21] = True  # a 5 cm post inside the first corner's arc
+    grid, costmap = _maps(occupied)
+    corners = np.array([[0.5, 1.25], [1.25, 1.25], [1.25, 2.8], [2.8, 2.8]])
+    params = SmootherParams(max_turn_radius_m=0.6)
+    assert path_collision(costmap, corners, FOOTPRINT) is None
+    assert path_collision(costmap, smooth_corners(grid, corners, params).points_m, FOOTPRINT) is not None
+    smoothed = footprint_smoothed(grid, costmap, corners, params, FOOTPRINT)
+    assert path_collision(costmap, smoothed, FOOTPRINT) is None
+    assert np.array_equal(smoothed[:2], corners[:2])  # the first corner kept as planned
+    assert len(smoothed) > len(corners)  # the second rounded
+    assert not (np.abs(smoothed - corners[2]).sum(axis=1) < 1e-9).any()
+    assert _controller_accepts(costmap, smoothed)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_hybrid_astar_paths_stay_followable_after_post_processing(seed: int) -> None:
+    rng = np.random.default_rng(100 + seed)
+    occupied = np.zeros((60, 60), dtype=bool)
+    occupied[[0, -1], :] = True
+    occupied[:, [0, -1]] = True
+    for _ in range(10):
+        row, col = rng.integers(12, 48, size=2)
+        occupied[row - 1 : row + 2, col - 1 : col + 2] = True
+    occupied[2:10, 2:10] = False
+    occupied[50:58, 50:58] = False
+    grid, costmap = _maps(occupied)
+    hybrid = PlannerConfig.of("hybrid_astar", footprint=BOX)
+    path = _planner(hybrid).plan(grid, costmap, (8, 8), (51, 51))  # every seed's posts leave a way
+    assert path.route.plan.method == "hybrid_astar"
+    assert _controller_accepts(costmap, path.path_m)
