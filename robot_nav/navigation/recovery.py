@@ -4,7 +4,7 @@ Each behaviour is started at a sim time and pose, then asked for a command at ev
 control tick until it says it is done (it returns None). None of them drives into a
 cell the live costmap calls lethal or inscribed: spinning sweeps nothing for a round
 robot, and backing up stops short of such a cell. Given the robot's footprint (a robot
-whose scenario gives ``robot.footprint``), spinning and backing up instead stop where the
+that is not round), spinning and backing up instead stop where the
 footprint, turned or moved on by :data:`CHECK_CELLS` cells, would overlap a lethal or
 unknown cell (:func:`~robot_nav.control.footprint_check.arc_collision`).
 """
