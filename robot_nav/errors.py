@@ -100,7 +100,11 @@ class ParameterError(RobotNavError, ValueError):
     the item of a list of them), and ``problem`` says what is wrong and how to fix it: the
     configuration boundary (:mod:`robot_nav.config`) turns them into the line of the file
     and key the value came from. ``key``, the older way for a plugin's params to say it,
-    is the key within its section."""
+    is the key within its section. ``section`` is where ``owner`` is read when the class
+    does not say (a plugin's params). ``mentions`` are the other parameters the problem
+    names, written ``Owner.field`` (``Owner`` alone: its section) in it, which the
+    boundary writes as their keys; ``parts`` are the field errors of a problem with
+    several (one line naming each key)."""
 
     def __init__(
         self,
@@ -111,6 +115,9 @@ class ParameterError(RobotNavError, ValueError):
         field: str | None = None,
         index: int | None = None,
         problem: str | None = None,
+        section: str | None = None,
+        mentions: tuple[Mention, ...] = (),
+        parts: tuple[ParameterError, ...] = (),
     ) -> None:
         super().__init__(message)
         self.key = key
@@ -118,12 +125,49 @@ class ParameterError(RobotNavError, ValueError):
         self.field = field
         self.index = index
         self.problem = message if problem is None else problem
+        self.section = section
+        self.mentions = tuple(mentions)
+        self.parts = tuple(parts)
 
 
-def field_error(owner: type, field: str, problem: str, index: int | None = None) -> ParameterError:
+Mention = tuple[type, str | None]
+"""A parameter a problem names: its settings class and field (None: the class's section)."""
+
+
+def mention(owner: type, field: str | None = None) -> str:
+    """How a problem's text names another parameter (``GridSettings.margin_m``) or, without
+    ``field``, a settings class's section (``RobotSpec``); give ``(owner, field)`` in the
+    error's ``mentions`` too, so the boundary writes it as its key."""
+    return owner.__name__ if field is None else f"{owner.__name__}.{field}"
+
+
+def field_error(
+    owner: type,
+    field: str,
+    problem: str,
+    index: int | None = None,
+    *,
+    section: str | None = None,
+    mentions: tuple[Mention, ...] = (),
+) -> ParameterError:
     """The ParameterError of ``owner``'s ``field`` (item ``index`` of a list of them):
-    ``Owner.field: problem``, the boundary naming the file and key instead."""
+    ``Owner.field: problem``, the boundary naming the file and key instead (``section``:
+    where ``owner`` is read when the class does not say; ``mentions``: see
+    :class:`ParameterError`)."""
     where = f"{owner.__name__}[{index}]" if index is not None else owner.__name__
     return ParameterError(
-        f"{where}.{field}: {problem}", owner=owner, field=field, index=index, problem=problem
+        f"{where}.{field}: {problem}",
+        owner=owner,
+        field=field,
+        index=index,
+        problem=problem,
+        section=section,
+        mentions=mentions,
     )
+
+
+def fields_error(owner: type, problem: str, parts: tuple[ParameterError, ...]) -> ParameterError:
+    """One ParameterError for several fields of ``owner`` at once: ``problem: `` and each
+    part's ``Owner.field: problem``, joined by ``; `` (the boundary names each key)."""
+    details = "; ".join(str(part) for part in parts)
+    return ParameterError(f"{problem}: {details}", owner=owner, problem=problem, parts=parts)

@@ -19,7 +19,15 @@ from robot_nav.config.params import (
     yaml_key,
     yaml_keys,
 )
-from robot_nav.config.reader import DocumentReader, error_key, join_key, key_of, located, problem_of
+from robot_nav.config.reader import (
+    DocumentReader,
+    error_key,
+    join_key,
+    key_of,
+    located,
+    problem_of,
+    reported,
+)
 
 __all__ = [
     "DocumentReader",
@@ -34,6 +42,7 @@ __all__ = [
     "located",
     "param",
     "problem_of",
+    "reported",
     "value_problem",
     "yaml_key",
     "yaml_keys",

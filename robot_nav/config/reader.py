@@ -11,19 +11,20 @@ the file, the key and the fix.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import math
 import re
 import types
 import typing
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from enum import Enum
 from pathlib import Path
 from typing import Any
 
 from robot_nav.assets import BUILTIN_PREFIX, builtin_path
 from robot_nav.config.params import Param, declaration, declarations, hints, section_of, yaml_key, yaml_keys
-from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error
+from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error, mention
 
 DID_YOU_MEAN_CUTOFF = 0.6
 """How close (difflib's ratio) an unknown key must be to a known one to be suggested."""
@@ -39,7 +40,7 @@ def error_key(exc: ParameterError, section: str | None = None) -> str | None:
     ``SECTION``), the item index, and the YAML key of its field; the older ``key`` of a
     plugin's error within ``section``; None where it names neither."""
     if exc.owner is not None and exc.field is not None:
-        where = section if section is not None else section_of(exc.owner)
+        where = section if section is not None else (exc.section or section_of(exc.owner))
         if exc.index is not None:
             where = f"{where}[{exc.index}]"
         return join_key(where, yaml_key(exc.owner, exc.field))
@@ -56,25 +57,52 @@ def key_of(owner: type, field: str, index: int | None = None) -> str:
 
 
 def problem_of(exc: ParameterError) -> str:
-    """What a ParameterError says is wrong, in the document's words: the field names of its
-    owner that it mentions replaced by their YAML keys (``max_turn_radius_m`` ->
-    ``max_turn_radius``); its whole message where it names no field."""
+    """What a ParameterError says is wrong, in the document's words: the parameters it
+    mentions (``GridSettings.margin_m``) written as their keys (``grid.margin``), and the
+    field names of its owner that it mentions replaced by their YAML keys
+    (``max_turn_radius_m`` -> ``max_turn_radius``); its whole message where it names no
+    field."""
     if exc.owner is None:
         return str(exc)
     text = exc.problem
+    for owner, field in sorted(exc.mentions, key=lambda item: -len(mention(*item))):
+        key = key_of(owner, field) if field is not None else (section_of(owner) or owner.__name__)
+        text = re.sub(rf"\b{re.escape(mention(owner, field))}\b", key, text)
     for key, name in yaml_keys(exc.owner).items():
         if key != name:
             text = re.sub(rf"\b{re.escape(name)}\b", key, text)
     return text
 
 
-def located(source: object, exc: ParameterError, section: str | None = None) -> ScenarioError:
-    """The one-line ScenarioError of ``exc`` for the document ``source`` (a path or a
-    name): ``SOURCE: key 'KEY': problem``, or ``SOURCE: message`` where it names no key."""
+def located(
+    source: object, exc: ParameterError, section: str | None = None, kind: type[Exception] = ScenarioError
+) -> Exception:
+    """The one-line error (a ``kind``, ScenarioError by default) of ``exc`` for the
+    document ``source`` (a path or a name): ``SOURCE: key 'KEY': problem``; for an error
+    of several fields ``SOURCE: problem: key 'KEY': problem; ...``; ``SOURCE: message``
+    where it names no key."""
+    if exc.parts:
+        details = "; ".join(f"key '{error_key(part, section)}': {problem_of(part)}" for part in exc.parts)
+        return kind(f"{source}: {problem_of(exc)}: {details}")
     key = error_key(exc, section)
     if key is None:
-        return ScenarioError(f"{source}: {exc}")
-    return ScenarioError(f"{source}: key '{key}': {problem_of(exc)}")
+        return kind(f"{source}: {exc}")
+    return kind(f"{source}: key '{key}': {problem_of(exc)}")
+
+
+@contextlib.contextmanager
+def reported(
+    source: object, kind: type[Exception] = ScenarioError, section: str | None = None
+) -> Iterator[None]:
+    """The configuration boundary of a set-up from the document ``source`` (a path or a
+    name): a ParameterError naming a parameter raised inside becomes its :func:`located`
+    line, a ``kind``; one that names none passes unchanged."""
+    try:
+        yield
+    except ParameterError as exc:
+        if error_key(exc, section) is None and not exc.parts:
+            raise
+        raise located(source, exc, section, kind) from None
 
 
 class DocumentReader:

@@ -13,16 +13,17 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from robot_nav.config.reader import key_of, located
+from robot_nav.config.reader import reported
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import (
     GoalOccupied,
+    Mention,
     NoPathFound,
     OutOfBounds,
     ParameterError,
-    ScenarioError,
     StartOccupied,
     field_error,
+    mention,
 )
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
@@ -88,9 +89,9 @@ _ENDPOINTS = {"start": "start", "goal": "goal_xy_m"}
 """The task's endpoints: name -> the Scenario field holding it."""
 
 
-def _endpoint_error(scenario: Scenario, endpoint: str, problem: str) -> ScenarioError:
-    """The error of the scenario's start or goal, naming its file and key."""
-    return located(scenario.source, field_error(Scenario, _ENDPOINTS[endpoint], problem))
+def _endpoint_error(endpoint: str, problem: str, mentions: tuple[Mention, ...] = ()) -> ParameterError:
+    """The error of the scenario's start or goal (:func:`plan_episode` names its file and key)."""
+    return field_error(Scenario, _ENDPOINTS[endpoint], problem, mentions=mentions)
 
 
 _Endpoint = tuple[tuple[float, float], tuple[int, int]]
@@ -129,7 +130,7 @@ def _refused(
     return f"{_where(endpoint, point_m, cell)}, {state}; {remedy}"
 
 
-def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key: str) -> tuple[int, int]:
+def _endpoint_cell(world: World, x_m: float, y_m: float, key: str) -> tuple[int, int]:
     try:
         return world.cell_of(x_m, y_m)
     except OutOfBounds:
@@ -139,11 +140,11 @@ def _endpoint_cell(scenario: Scenario, world: World, x_m: float, y_m: float, key
             f"{key} ({_coordinate(x_m)}, {_coordinate(y_m)}) falls in no cell: it is outside the map, "
             f"which spans x [{spec.origin_x_m:.2f}, {x_to:.2f}] and y [{spec.origin_y_m:.2f}, {y_to:.2f}] m"
         )
-        raise _endpoint_error(scenario, key, problem) from None
+        raise _endpoint_error(key, problem) from None
 
 
 def _check_top_speed(scenario: Scenario, world: World) -> None:
-    """Raises ScenarioError when the controller's top speed is more than the robot's
+    """Raises ParameterError when the controller's top speed is more than the robot's
     wheels can give on their control range (it would be clipped without a word)."""
     wanted = top_speed(scenario.episode.controller)
     top_speed_mps, robot = world.robot.max_speed_mps, world.robot
@@ -156,9 +157,7 @@ def _check_top_speed(scenario: Scenario, world: World) -> None:
             f"from the actuators' ctrlrange in {robot.path.name}); lower it or widen the ctrlrange"
         )
         params_type = type(scenario.episode.controller.resolved().params)
-        raise located(
-            scenario.source, field_error(params_type, wanted.field_name, problem), ControllerConfig.SECTION
-        )
+        raise field_error(params_type, wanted.field_name, problem, section=ControllerConfig.SECTION)
 
 
 def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
@@ -173,18 +172,18 @@ def global_planner(world: World, settings: EpisodeSettings) -> GlobalPlanner:
     )
 
 
-def _check_known_free(scenario: Scenario, world: World, points: dict[str, _Endpoint]) -> None:
-    """Raises ScenarioError for a start or goal inside an obstacle left off the map."""
+def _check_known_free(world: World, points: dict[str, _Endpoint]) -> None:
+    """Raises ParameterError for a start or goal inside an obstacle left off the map."""
     if world.known_grid is world.grid:
         return
     for key, (point_m, cell) in points.items():
         if world.known_grid.classes[cell] == CellClass.OCCUPIED:
             raise _endpoint_error(
-                scenario,
                 key,
                 f"{_where(key, point_m, cell)}, inside an obstacle left off the map (geom group 3); "
                 "move it, or draw the boxes "
-                f"elsewhere with another {key_of(UnmappedSettings, 'seed')}",
+                f"elsewhere with another {mention(UnmappedSettings, 'seed')}",
+                ((UnmappedSettings, "seed"),),
             )
 
 
@@ -194,18 +193,25 @@ def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
 
     Raises ParameterError when the scenario asks for another world than ``world``, and
     ScenarioError for a start or goal off the map or inside an (inflated) obstacle, or a
-    controller top speed beyond the robot's wheels. An unreachable goal is not an error:
-    ``route`` is None and ``unreachable`` says why.
+    controller top speed beyond the robot's wheels, each naming the scenario's file and
+    key (the configuration boundary of an episode's set-up). An unreachable goal is not
+    an error: ``route`` is None and ``unreachable`` says why.
     """
+    with reported(scenario.source):
+        return _plan_episode(world, scenario)
+
+
+def _plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
+    """:func:`plan_episode`, its errors naming the parameters (not yet the file and keys)."""
     if scenario.world != world.settings:
         raise ParameterError(f"scenario {scenario.name!r} needs world {scenario.world}, not {world.settings}")
     _check_top_speed(scenario, world)
-    start_cell = _endpoint_cell(scenario, world, scenario.start.x_m, scenario.start.y_m, "start")
-    goal_cell = _endpoint_cell(scenario, world, *scenario.goal_xy_m, "goal")
+    start_cell = _endpoint_cell(world, scenario.start.x_m, scenario.start.y_m, "start")
+    goal_cell = _endpoint_cell(world, *scenario.goal_xy_m, "goal")
     start_m = (scenario.start.x_m, scenario.start.y_m)
     goal_m = (float(scenario.goal_xy_m[0]), float(scenario.goal_xy_m[1]))
     points = {"start": (start_m, start_cell), "goal": (goal_m, goal_cell)}
-    _check_known_free(scenario, world, points)
+    _check_known_free(world, points)
     begin = work_clock()
     try:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)
@@ -214,11 +220,11 @@ def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
         point_m, cell = points[key]
         footprint_m, margin_m = world.robot.geometry.footprint_radius_m, scenario.world.grid.margin_m
         raise _endpoint_error(
-            scenario,
             key,
             f"{_refused(world, key, point_m, cell, exc)} (the inflation radius, {world.grid.radius_m:.2f} m, "
-            f"is the robot's footprint {footprint_m:.3f} m plus {key_of(GridSettings, 'margin_m')} "
+            f"is the robot's footprint {footprint_m:.3f} m plus {mention(GridSettings, 'margin_m')} "
             f"{margin_m:g} m)",
+            ((GridSettings, "margin_m"),),
         ) from None
     except NoPathFound as exc:
         ends = " and ".join(_where(key, *points[key]) for key in ("start", "goal"))
