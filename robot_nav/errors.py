@@ -166,8 +166,13 @@ def field_error(
     )
 
 
-def fields_error(owner: type, problem: str, parts: tuple[ParameterError, ...]) -> ParameterError:
+def fields_error(
+    owner: type, problem: str, parts: tuple[ParameterError, ...], mentions: tuple[Mention, ...] = ()
+) -> ParameterError:
     """One ParameterError for several fields of ``owner`` at once: ``problem: `` and each
-    part's ``Owner.field: problem``, joined by ``; `` (the boundary names each key)."""
+    part's ``Owner.field: problem``, joined by ``; `` (the boundary names each key;
+    ``mentions``: see :class:`ParameterError`)."""
     details = "; ".join(str(part) for part in parts)
-    return ParameterError(f"{problem}: {details}", owner=owner, problem=problem, parts=parts)
+    return ParameterError(
+        f"{problem}: {details}", owner=owner, problem=problem, mentions=mentions, parts=parts
+    )

@@ -46,11 +46,14 @@ STANDING_MIN = math.cos(math.radians(1.0))
 
 
 class FootprintError(ParameterError):
-    """A footprint is not a polygon robot_nav can use: one line, ``key: problem``."""
+    """A footprint is not a polygon robot_nav can use: one line, ``field: problem``,
+    ``field`` the robot spec's field the footprint came from (``footprint`` or
+    ``footprint_padding_m``; ``index``: the point), which the robot spec's checks turn
+    into its own field's error."""
 
-    def __init__(self, key: str, problem: str) -> None:
-        super().__init__(f"{key}: {problem}", key)
-        self.problem = problem
+    def __init__(self, field: str, problem: str, index: int | None = None) -> None:
+        where = f"{field}[{index}]" if index is not None else field
+        super().__init__(f"{where}: {problem}", field=field, index=index, problem=problem)
 
 
 @dataclass(frozen=True)
@@ -67,27 +70,27 @@ class Footprint:
         """Raises FootprintError for neither a polygon nor a positive radius, or both."""
         if bool(self.points_m) == (self.radius_m > 0.0):
             raise FootprintError(
-                "robot.footprint", "a footprint is a polygon or a circle of positive radius, one of them"
+                "footprint", "a footprint is a polygon or a circle of positive radius, one of them"
             )
 
     @classmethod
-    def polygon(cls, points_m: Sequence[Sequence[float]], key: str = "robot.footprint") -> Footprint:
+    def polygon(cls, points_m: Sequence[Sequence[float]], field: str = "footprint") -> Footprint:
         """The polygon of ``points_m`` ([x, y] pairs).
 
-        Raises FootprintError, one line naming ``key``, for fewer than 3 points, a point
+        Raises FootprintError, one line naming ``field``, for fewer than 3 points, a point
         that is not two finite numbers, a polygon that is not simple (two edges cross or
         touch, or a point repeats) or one that leaves the origin outside or on its edge.
         """
-        points = _as_points(points_m, key)
-        check_polygon(points, key)
+        points = _as_points(points_m, field)
+        check_polygon(points, field)
         return cls(points_m=points)
 
     @classmethod
-    def circle(cls, radius_m: float, key: str = "robot.footprint") -> Footprint:
+    def circle(cls, radius_m: float, field: str = "footprint") -> Footprint:
         """The circle of ``radius_m`` about the origin. Raises FootprintError (naming
-        ``key``) unless the radius is positive and finite."""
+        ``field``) unless the radius is positive and finite."""
         if not (math.isfinite(radius_m) and radius_m > 0.0):
-            raise FootprintError(key, f"a round footprint needs a positive radius, got {radius_m}")
+            raise FootprintError(field, f"a round footprint needs a positive radius, got {radius_m}")
         return cls(radius_m=float(radius_m))
 
     @property
@@ -106,19 +109,19 @@ class Footprint:
         radius)."""
         return self.radius_m if self.is_circle else _min_max_distances(self.points_m)[1]
 
-    def padded(self, padding_m: float, key: str = "robot.footprint_padding") -> Footprint:
+    def padded(self, padding_m: float, field: str = "footprint_padding_m") -> Footprint:
         """This footprint grown by ``padding_m`` as Nav2's ``padFootprint`` does (see the
-        module docstring); 0 gives it back. Raises FootprintError (naming ``key``) for a
+        module docstring); 0 gives it back. Raises FootprintError (naming ``field``) for a
         padding that is not finite or one so negative the footprint no longer holds the
         origin."""
         if not math.isfinite(padding_m):
-            raise FootprintError(key, f"expected a finite length in metres, got {padding_m}")
+            raise FootprintError(field, f"expected a finite length in metres, got {padding_m}")
         if padding_m == 0.0:
             return self
         if self.is_circle:
-            return Footprint.circle(self.radius_m + padding_m, key)
+            return Footprint.circle(self.radius_m + padding_m, field)
         grown = tuple((x + _sign0(x) * padding_m, y + _sign0(y) * padding_m) for x, y in self.points_m)
-        return Footprint.polygon(grown, key)
+        return Footprint.polygon(grown, field)
 
     def vertices_m(self) -> np.ndarray:
         """The outline's vertices as an (N, 2) array: the polygon's, or for a circle
@@ -142,47 +145,45 @@ def _sign0(value: float) -> float:
     return float(value > 0.0) - float(value < 0.0)
 
 
-def _as_points(points_m: Sequence[Sequence[float]], key: str) -> tuple[tuple[float, float], ...]:
-    """The points as a tuple of (x, y) floats. Raises FootprintError naming ``key``."""
+def _as_points(points_m: Sequence[Sequence[float]], field: str) -> tuple[tuple[float, float], ...]:
+    """The points as a tuple of (x, y) floats. Raises FootprintError naming ``field``."""
     try:
         pairs = [tuple(point) for point in points_m]
     except TypeError:
-        raise FootprintError(key, f"expected a list of [x, y] points, got {points_m!r}") from None
+        raise FootprintError(field, f"expected a list of [x, y] points, got {points_m!r}") from None
     points = []
     for index, pair in enumerate(pairs):
         if len(pair) != 2 or not all(
             isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
             for value in pair
         ):
-            raise FootprintError(
-                f"{key}[{index}]", f"expected [x, y], two finite numbers in metres, got {pair!r}"
-            )
+            raise FootprintError(field, f"expected [x, y], two finite numbers in metres, got {pair!r}", index)
         points.append((float(pair[0]), float(pair[1])))
     return tuple(points)
 
 
-def check_polygon(points: Sequence[tuple[float, float]], key: str) -> None:
-    """Raise FootprintError naming ``key`` unless ``points`` make a simple polygon of at
+def check_polygon(points: Sequence[tuple[float, float]], field: str) -> None:
+    """Raise FootprintError naming ``field`` unless ``points`` make a simple polygon of at
     least 3 points holding the origin strictly inside."""
     if len(points) < 3:
-        raise FootprintError(key, f"a footprint polygon needs at least 3 points, got {len(points)}")
+        raise FootprintError(field, f"a footprint polygon needs at least 3 points, got {len(points)}")
     count = len(points)
     edges = [(points[i], points[(i + 1) % count]) for i in range(count)]
     for i, (start, end) in enumerate(edges):
         if math.dist(start, end) <= TOLERANCE_M:
             raise FootprintError(
-                key, f"points {i} and {(i + 1) % count} are the same point; not a simple polygon"
+                field, f"points {i} and {(i + 1) % count} are the same point; not a simple polygon"
             )
         for j in range(i + 1, count):
             adjacent = j == i + 1 or (i == 0 and j == count - 1)
             if _edges_meet(edges[i], edges[j], adjacent):
                 raise FootprintError(
-                    key,
+                    field,
                     f"edges {i}-{(i + 1) % count} and {j}-{(j + 1) % count} cross or touch; "
                     "not a simple polygon (list the points in order around the robot)",
                 )
     if _min_max_distances(tuple(points))[0] <= TOLERANCE_M or not _holds_origin(points):
-        raise FootprintError(key, "the robot's origin (0, 0) must lie inside the footprint polygon")
+        raise FootprintError(field, "the robot's origin (0, 0) must lie inside the footprint polygon")
 
 
 def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
@@ -293,10 +294,10 @@ def outline_footprint(geoms: Sequence[GeomOutline]) -> Footprint:
     module docstring): a circle of the farthest point's distance when the geom of the
     largest plan area is round on the axis, else the convex hull of every point.
 
-    Raises FootprintError (key ``robot.footprint``) when there is no geom or the hull
+    Raises FootprintError (field ``footprint``) when there is no geom or the hull
     does not hold the origin (then the scenario must give the footprint)."""
     if not geoms:
-        raise FootprintError("robot.footprint", "the robot has no collision geom to outline")
+        raise FootprintError("footprint", "the robot has no collision geom to outline")
     hulls = [convex_hull(geom.points_xy_m) for geom in geoms]
     largest = max(range(len(geoms)), key=lambda index: _area(hulls[index]))
     points = np.concatenate([geom.points_xy_m for geom in geoms])
@@ -307,7 +308,7 @@ def outline_footprint(geoms: Sequence[GeomOutline]) -> Footprint:
         return Footprint.polygon([tuple(point) for point in hull.tolist()])
     except FootprintError as exc:
         raise FootprintError(
-            "robot.footprint",
+            "footprint",
             f"the outline of the robot's collision geoms will not do ({exc.problem}); give the footprint",
         ) from None
 
@@ -337,7 +338,7 @@ def robot_footprint(
     """The robot's footprint, padded by ``padding_m``: the polygon ``given_m`` (the
     scenario's ``robot.footprint``), or else the outline of its collision geoms'
     ``shapes`` (world frame, the base at ``base_xy_m`` facing ``base_yaw_rad``).
-    Raises FootprintError naming the key (see :class:`Footprint`)."""
+    Raises FootprintError naming the field (see :class:`Footprint`)."""
     if given_m is not None:
         footprint = Footprint.polygon(given_m)
     else:

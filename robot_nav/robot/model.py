@@ -24,12 +24,12 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from robot_nav.config.reader import key_of
-from robot_nav.errors import SceneError
+from robot_nav.config.reader import located
+from robot_nav.errors import Mention, ParameterError, SceneError, field_error, fields_error, mention
 from robot_nav.geometry import yaw_of
 from robot_nav.grid.rasterize import geom_shape
 from robot_nav.grid.shapes import ShapeType, surface_points
-from robot_nav.robot.footprint import robot_footprint
+from robot_nav.robot.footprint import FootprintError, robot_footprint
 from robot_nav.robot.parts import FLOOR_CLEARANCE_M, Robot, RobotGeometry, RobotReader, WheelDrive
 from robot_nav.robot.spec import RobotSpec
 
@@ -75,13 +75,22 @@ def _listing(noun: str, known: Sequence[str]) -> str:
     return ", ".join(known) if known else "none (no " + noun + " has a name)"
 
 
+def _missing(key: str, name: str, noun: str, known: Sequence[str]) -> ParameterError:
+    """The field error of a robot file without the part RobotSpec's ``key`` names."""
+    return field_error(
+        RobotSpec,
+        key,
+        f"this robot file has no {noun} named {name!r}; "
+        f"set {mention(RobotSpec, key)} in the scenario to one of: {_listing(noun, known)}",
+        mentions=((RobotSpec, key),),
+    )
+
+
 def missing_part(path: Path, key: str, name: str, noun: str, known: Sequence[str]) -> SceneError:
     """The error for a robot file without the part a ``robot.`` key names, listing the
-    names the file has for that kind of part."""
-    return SceneError(
-        f"{path}: key '{key_of(RobotSpec, key)}': this robot file has no {noun} named {name!r}; "
-        f"set {key_of(RobotSpec, key)} in the scenario to one of: {_listing(noun, known)}"
-    )
+    names the file has for that kind of part (the file and key written by the
+    configuration layer, :func:`robot_nav.config.located`)."""
+    return located(path, _missing(key, name, noun, known), kind=SceneError)
 
 
 def check_part_names(path: Path, spec: RobotSpec, known: Mapping[str, Sequence[str]]) -> None:
@@ -94,14 +103,17 @@ def check_part_names(path: Path, spec: RobotSpec, known: Mapping[str, Sequence[s
         key = missing[0]
         raise missing_part(path, key, getattr(spec, key), PART_KINDS[key], known[PART_KINDS[key]])
     if missing:
-        details = "; ".join(
-            f"key '{key_of(RobotSpec, key)}': no {PART_KINDS[key]} named {getattr(spec, key)!r} "
-            f"(set it to one of: {_listing(PART_KINDS[key], known[PART_KINDS[key]])})"
+        parts = tuple(
+            field_error(
+                RobotSpec,
+                key,
+                f"no {PART_KINDS[key]} named {getattr(spec, key)!r} "
+                f"(set it to one of: {_listing(PART_KINDS[key], known[PART_KINDS[key]])})",
+            )
             for key in missing
         )
-        raise SceneError(
-            f"{path}: {len(missing)} names under {RobotSpec.SECTION} are not in this robot file: {details}"
-        )
+        problem = f"{len(missing)} names under {mention(RobotSpec)} are not in this robot file"
+        raise located(path, fields_error(RobotSpec, problem, parts, ((RobotSpec, None),)), kind=SceneError)
 
 
 class _Binder:
@@ -111,9 +123,10 @@ class _Binder:
     def __init__(self, model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) -> None:
         self.model, self.spec, self.path, self.prefix = model, spec, path, prefix
 
-    def fail(self, key: str, problem: str) -> SceneError:
-        """A SceneError about the part ``robot.<key>`` names."""
-        return SceneError(f"{self.path}: key '{key_of(RobotSpec, key)}': {problem}")
+    def fail(self, key: str, problem: str, mentions: tuple[Mention, ...] = ()) -> SceneError:
+        """A SceneError about the part RobotSpec's ``key`` names (``mentions``: the other
+        fields ``problem`` names, see :class:`~robot_nav.errors.ParameterError`)."""
+        return located(self.path, field_error(RobotSpec, key, problem, mentions=mentions), kind=SceneError)
 
     def known_names(self) -> dict[str, list[str]]:
         """The robot's names (without the prefix) of each kind of part, by noun (``body``,
@@ -175,7 +188,9 @@ class _Binder:
             or int(model.actuator_trnid[actuator, 0]) != joint
         ):
             raise self.fail(
-                key, f"actuator {name!r} does not drive the joint of {key_of(RobotSpec, wheel_key)}"
+                key,
+                f"actuator {name!r} does not drive the joint of {mention(RobotSpec, wheel_key)}",
+                ((RobotSpec, wheel_key),),
             )
         drive = _drive_of(model, actuator)
         if drive is None:
@@ -192,8 +207,9 @@ class _Binder:
         if drive is WheelDrive.MOTOR and self.spec.motor_kv is None:
             raise self.fail(
                 "motor_kv",
-                f"the wheels have motor (torque) actuators: give {key_of(RobotSpec, 'motor_kv')}, the "
+                f"the wheels have motor (torque) actuators: give {mention(RobotSpec, 'motor_kv')}, the "
                 "wheel-speed servo gain in N m s/rad, or drive them with <velocity> actuators",
+                ((RobotSpec, "motor_kv"),),
             )
         if drive is WheelDrive.VELOCITY and self.spec.motor_kv is not None:
             raise self.fail(
@@ -401,13 +417,16 @@ def _measure(
     points = np.concatenate([surface_points(shape) for shape in shapes])
     centre = data.xpos[base]
     footprint = float(np.hypot(points[:, 0] - centre[0], points[:, 1] - centre[1]).max())
-    outline = robot_footprint(
-        shapes,
-        (float(centre[0]), float(centre[1])),
-        yaw_of(data.xquat[base]),
-        spec.footprint,
-        spec.footprint_padding_m,
-    )
+    try:
+        outline = robot_footprint(
+            shapes,
+            (float(centre[0]), float(centre[1])),
+            yaw_of(data.xquat[base]),
+            spec.footprint,
+            spec.footprint_padding_m,
+        )
+    except FootprintError as exc:  # the spec's field, which the boundary names by its key
+        raise field_error(RobotSpec, exc.field or "footprint", exc.problem) from None
     return RobotGeometry(
         wheel_radius_m, track_m, footprint, float(points[:, 2].min()), float(points[:, 2].max()), outline
     )

@@ -81,7 +81,4 @@ class RobotSpec:
             try:
                 Footprint.polygon(self.footprint).padded(self.footprint_padding_m)
             except FootprintError as exc:
-                padding = (exc.key or "").startswith("robot.footprint_padding")
-                raise field_error(
-                    type(self), "footprint_padding_m" if padding else "footprint", exc.problem
-                ) from None
+                raise field_error(type(self), exc.field or "footprint", exc.problem) from None

@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 
 import mujoco
 
-from robot_nav.config.reader import key_of, located
+from robot_nav.config.reader import located, reported
 from robot_nav.control.base import VelocityCommand
 from robot_nav.costmap import Costmap, inflation_costmap
 from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
-from robot_nav.errors import ParameterError, SceneError, field_error
+from robot_nav.errors import ParameterError, SceneError, field_error, mention
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid, inflate
 from robot_nav.grid.rasterize import RasterParams, rasterize_model
@@ -205,6 +205,8 @@ def build_world(settings: WorldSettings) -> World:
     people_layer = None
     if people is not None and settings.costmap.people_layer.enabled:
         people_layer = PeopleLayer(live, settings.costmap.people_layer)
+    with reported(scene.robot.path, SceneError):  # the site's key, said of the robot's file
+        lidar = _lidar(scene, settings)
     return World(
         settings=settings,
         scene=scene,
@@ -218,7 +220,7 @@ def build_world(settings: WorldSettings) -> World:
         rasterize_wall_time_s=rasterize_wall_time_s,
         build_wall_time_s=work_clock() - begin,
         live_costmap=live,
-        lidar=_lidar(scene, settings),
+        lidar=lidar,
         people=people,
         people_layer=people_layer,
     )
@@ -248,14 +250,18 @@ def _site_listing(scene: ComposedScene) -> str:
 
 
 def _lidar(scene: ComposedScene, settings: WorldSettings) -> Lidar | None:
+    """The robot's lidar (None when it is off). Raises ParameterError naming
+    ``LidarParams.site`` when the robot has no site of that name, listing its sites."""
     params = settings.lidar
     if not params.enabled:
         return None
     site = find_lidar_site(scene.model, params.site, ROBOT_PREFIX)
     if site < 0:
-        raise SceneError(
-            f"{scene.robot.path}: key '{key_of(LidarParams, 'site')}': the robot has no site named "
-            f"{params.site!r} (its sites: {_site_listing(scene)}); set it to one of them, add one where "
-            f"the scanner sits, or set {key_of(LidarParams, 'enabled')}: false"
+        raise field_error(
+            LidarParams,
+            "site",
+            f"the robot has no site named {params.site!r} (its sites: {_site_listing(scene)}); set it to "
+            f"one of them, add one where the scanner sits, or set {mention(LidarParams, 'enabled')}: false",
+            mentions=((LidarParams, "enabled"),),
         )
     return Lidar(scene.model, site, scene.robot.body_ids, params)

@@ -146,11 +146,11 @@ def test_bad_footprint_is_one_error_naming_the_key(points: list, problem: str) -
     with pytest.raises(FootprintError) as raised:
         Footprint.polygon(points)
     message = str(raised.value)
-    assert message.startswith("robot.footprint") and problem in message and "\n" not in message
+    assert message.startswith("footprint") and problem in message and "\n" not in message
 
 
 def test_padding_that_loses_the_origin_names_the_padding_key() -> None:
-    with pytest.raises(FootprintError, match=r"^robot\.footprint_padding: .*origin"):
+    with pytest.raises(FootprintError, match=r"^footprint_padding_m: .*origin"):
         # a base long ahead of its axle: shrunk by 0.15 m, its rear edge passes the origin
         Footprint.polygon([[0.5, 0.2], [-0.1, 0.2], [-0.1, -0.2], [0.5, -0.2]]).padded(-0.15)
 
@@ -192,7 +192,7 @@ def test_scenario_reads_footprint_and_padding(tmp_path: Path) -> None:
 
 def test_outline_that_leaves_the_origin_outside_asks_for_the_footprint() -> None:
     ahead = GeomOutline(np.array([[0.1, -0.1], [0.5, -0.1], [0.5, 0.1], [0.1, 0.1]]), round_on_axis=False)
-    with pytest.raises(FootprintError, match=r"^robot\.footprint: the outline .* give the footprint$"):
+    with pytest.raises(FootprintError, match=r"^footprint: the outline .* give the footprint$"):
         outline_footprint([ahead])
 
 
