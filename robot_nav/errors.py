@@ -166,6 +166,12 @@ def field_error(
     )
 
 
+def section_error(owner: type, problem: str, mentions: tuple[Mention, ...] = ()) -> ParameterError:
+    """The ParameterError of ``owner``'s settings as a whole (the boundary names its
+    section's key): ``Owner: problem``."""
+    return ParameterError(f"{owner.__name__}: {problem}", owner=owner, problem=problem, mentions=mentions)
+
+
 def fields_error(
     owner: type, problem: str, parts: tuple[ParameterError, ...], mentions: tuple[Mention, ...] = ()
 ) -> ParameterError:

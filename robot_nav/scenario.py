@@ -56,17 +56,16 @@ from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from robot_nav.config.documents import apply_overrides, load_document
 from robot_nav.config.params import keys_within, yaml_keys
 from robot_nav.config.reader import DID_YOU_MEAN_CUTOFF, DocumentReader
 from robot_nav.control.registry import ControllerConfig, controller_entry
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
-from robot_nav.errors import PluginError, ScenarioError, UnknownName
+from robot_nav.errors import PluginError, ScenarioError, UnknownName, field_error, mention
 from robot_nav.geometry import Pose2D
 from robot_nav.navigation.params import NavigationParams
-from robot_nav.people.settings import people_from_dict
+from robot_nav.people.settings import CrowdParams, people_from_dict
 from robot_nav.planning.registry import DEFAULT_PLANNER, PlannerConfig, planner_entry
 from robot_nav.planning.smoothing import SmootherParams
 from robot_nav.robot.spec import RobotSpec
@@ -256,7 +255,8 @@ def scenario_from_dict(doc: Any, source: Path | None = None, overrides: Sequence
     world, episode = read_settings(reader, doc)
     crowd_seed = _crowd_seed(reader, doc.get("crowd_seed"))
     if crowd_seed is not None and (world.people is None or world.people.crowd is None):
-        raise reader.fail("crowd_seed", "the scenario has no crowd (people.crowd) to seed; remove the key")
+        problem = f"the scenario has no crowd ({mention(CrowdParams)}) to seed; remove the key"
+        raise reader.located(field_error(Scenario, "crowd_seed", problem, mentions=((CrowdParams, None),)))
     values = {
         "name": read_name(reader, doc, source, "scenario"),
         **task,
@@ -279,58 +279,6 @@ def _crowd_seed(reader: DocumentReader, raw: Any) -> int | tuple[int, ...] | Non
             raise reader.fail("crowd_seed", "expected a seed or [seed, spawn key...], got []")
         return tuple(reader.whole(value, "crowd_seed", 0) for value in raw)
     return reader.whole(raw, "crowd_seed", 0)
-
-
-def apply_overrides(doc: Any, overrides: Sequence[str], label: str) -> Any:
-    """The parsed document with each ``KEY=VALUE`` of ``overrides`` set (a dotted KEY
-    reaches into mappings, creating those missing; VALUE is read as YAML), as editing the
-    file ``label`` would. Raises ScenarioError for an override that is not KEY=VALUE or
-    that reaches through a key whose value is no mapping."""
-    if not overrides:
-        return doc
-    document = dict(doc) if isinstance(doc, dict) else {}
-    for override in overrides:
-        dotted, equals, text = override.partition("=")
-        keys = dotted.strip().split(".")
-        if not equals or not all(keys):
-            raise ScenarioError(
-                f"--set {override!r}: expected KEY=VALUE with a dotted KEY, "
-                "e.g. controller.desired_linear_vel=0.8"
-            )
-        try:
-            value = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            raise ScenarioError(f"--set {override!r}: the value is not valid YAML ({exc})") from None
-        holder = document
-        for depth, key in enumerate(keys[:-1]):
-            inner = holder.get(key)
-            if inner is None:
-                inner = {}
-            elif not isinstance(inner, dict):
-                reached = ".".join(keys[: depth + 1])
-                raise ScenarioError(
-                    f"{label}: --set {override!r}: key '{reached}' holds {inner!r}, not a mapping"
-                )
-            holder[key] = inner = dict(inner)
-            holder = inner
-        holder[keys[-1]] = value
-    return document
-
-
-def load_document(path: str | Path) -> tuple[Path, Any]:
-    """Read a YAML file: its absolute path and parsed content. Raises ScenarioError."""
-    path = Path(path).resolve()
-    try:
-        return path, yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: file not found") from None
-    except IsADirectoryError:
-        raise ScenarioError(f"{path}: is a folder, not a YAML file") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" line {mark.line + 1}, column {mark.column + 1}:" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ScenarioError(f"{path}:{where} not valid YAML: {problem}") from None
 
 
 def load_scenario(path: str | Path, overrides: Sequence[str] = ()) -> Scenario:

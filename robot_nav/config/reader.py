@@ -46,6 +46,8 @@ def error_key(exc: ParameterError, section: str | None = None) -> str | None:
         return join_key(where, yaml_key(exc.owner, exc.field))
     if exc.key:
         return exc.key if "." in exc.key else join_key(section, exc.key)
+    if exc.owner is not None and not exc.parts:  # the owner's settings as a whole: its section
+        return (section if section is not None else (exc.section or section_of(exc.owner))) or None
     return None
 
 
@@ -108,24 +110,36 @@ def reported(
 class DocumentReader:
     """Typed access to a parsed YAML document that names the file and key in every error.
 
-    ``fail`` makes the error of a key (default: a ScenarioError ``LABEL: key 'KEY':
-    problem``); ``folder`` is where relative file paths start."""
+    ``fail`` makes the error of a key (default: a ``kind``, ScenarioError unless told,
+    ``LABEL: key 'KEY': problem``); ``folder`` is where relative file paths start."""
 
     def __init__(
         self,
         path: Path | None,
         fail: Callable[[str, str], Exception] | None = None,
         default_label: str = "<scenario>",
+        kind: type[Exception] = ScenarioError,
     ) -> None:
         self.label = str(path) if path is not None else default_label
         self.folder = path.parent if path is not None else Path.cwd()
         self._fail = fail
+        self.kind = kind
 
     def fail(self, key: str, problem: str) -> Exception:
         """The error for ``key``."""
         if self._fail is not None:
             return self._fail(key, problem)
-        return ScenarioError(f"{self.label}: key '{key}': {problem}")
+        return self.kind(f"{self.label}: key '{key}': {problem}")
+
+    def problem(self, problem: str) -> Exception:
+        """The error of the document as a whole: ``LABEL: problem``."""
+        return self.kind(f"{self.label}: {problem}")
+
+    def located(self, exc: ParameterError, section: str | None = None) -> Exception:
+        """The error of the key a ParameterError names (within ``section``; the
+        section itself where it names no field), in the document's words
+        (:func:`problem_of`)."""
+        return self.fail(error_key(exc, section) or section or "", problem_of(exc))
 
     def mapping(
         self, value: Any, key: str, allowed: Sequence[str] | Mapping[str, str] | set[str]

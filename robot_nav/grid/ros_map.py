@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from robot_nav.config.reader import DocumentReader
 from robot_nav.errors import MapFormatError
 from robot_nav.grid.images import ThresholdParams, grid_from_shades, read_grey_image
 from robot_nav.grid.occupancy import GridSpec, OccupancyGrid
@@ -23,48 +24,43 @@ from robot_nav.grid.occupancy import GridSpec, OccupancyGrid
 _KNOWN_KEYS = frozenset({"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"})
 
 
-def _number(path: Path, doc: dict[str, Any], key: str, default: float | None = None) -> float:
+def _reader(path: Path) -> DocumentReader:
+    """The reader of a map_server YAML file: its errors are MapFormatErrors naming the
+    file and the key."""
+    return DocumentReader(path, kind=MapFormatError)
+
+
+def _number(reader: DocumentReader, doc: dict[str, Any], key: str, default: float | None = None) -> float:
     if key not in doc:
         if default is None:
-            raise MapFormatError(f"{path}: missing key '{key}'")
+            raise reader.fail(key, "missing; it is required")
         return default
-    value = doc[key]
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise MapFormatError(f"{path}: key '{key}' must be a number, got {value!r}")
-    return float(value)
+    return reader.number(doc[key], key)
 
 
-def _origin(path: Path, doc: dict[str, Any]) -> tuple[float, float, float]:
-    origin = doc.get("origin")
-    if (
-        not isinstance(origin, list)
-        or len(origin) != 3
-        or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in origin)
-    ):
-        raise MapFormatError(
-            f"{path}: key 'origin' must be [x, y, yaw] in metres and radians, got {origin!r}"
-        )
-    if not all(math.isfinite(float(v)) for v in origin):
-        raise MapFormatError(f"{path}: key 'origin' must be finite numbers, got {origin!r}")
-    return (float(origin[0]), float(origin[1]), float(origin[2]))
+def _origin(reader: DocumentReader, doc: dict[str, Any]) -> tuple[float, float, float]:
+    if "origin" not in doc:
+        raise reader.fail("origin", "missing; give [x, y, yaw], the lower-left pixel's pose")
+    x_m, y_m, yaw_rad = reader.vector(doc["origin"], "origin", 3, "x, y, yaw in metres and radians")
+    return (x_m, y_m, yaw_rad)
 
 
-def _threshold_params(path: Path, doc: dict[str, Any]) -> ThresholdParams:
+def _threshold_params(reader: DocumentReader, doc: dict[str, Any]) -> ThresholdParams:
     negate = doc.get("negate", 0)
     if negate not in (0, 1, True, False):
-        raise MapFormatError(f"{path}: key 'negate' must be 0 or 1, got {negate!r}")
-    occupied = _number(path, doc, "occupied_thresh", 0.65)
-    free = _number(path, doc, "free_thresh", 0.196)
+        raise reader.fail("negate", f"expected 0 or 1, got {negate!r}")
+    occupied = _number(reader, doc, "occupied_thresh", 0.65)
+    free = _number(reader, doc, "free_thresh", 0.196)
     if not 0.0 <= free <= occupied <= 1.0:
-        raise MapFormatError(
-            f"{path}: keys 'free_thresh' ({free}) and 'occupied_thresh' ({occupied}) "
-            "must satisfy 0 <= free_thresh <= occupied_thresh <= 1"
+        raise reader.fail(
+            "free_thresh",
+            f"{free} with occupied_thresh {occupied}: they must satisfy "
+            "0 <= free_thresh <= occupied_thresh <= 1",
         )
     mode = doc.get("mode", "trinary")
     if mode != "trinary":
-        raise MapFormatError(
-            f"{path}: key 'mode': {mode!r} is not supported; robot_nav reads 'trinary' maps "
-            "(free / occupied / unknown)"
+        raise reader.fail(
+            "mode", f"{mode!r} is not supported; robot_nav reads 'trinary' maps (free / occupied / unknown)"
         )
     return ThresholdParams(negate=bool(negate), occupied_thresh=occupied, free_thresh=free)
 
@@ -115,28 +111,27 @@ def read_ros_map(yaml_path: str | Path) -> RosMap:
     for anything invalid.
     """
     path = Path(yaml_path)
+    reader = _reader(path)
     try:
         doc = yaml.safe_load(path.read_text())
     except FileNotFoundError:
-        raise MapFormatError(f"{path}: file not found") from None
+        raise reader.problem("file not found") from None
     except yaml.YAMLError as exc:
-        raise MapFormatError(f"{path}: not valid YAML: {exc}".splitlines()[0]) from None
+        raise reader.problem(f"not valid YAML: {exc}".splitlines()[0]) from None
     if not isinstance(doc, dict):
-        raise MapFormatError(f"{path}: expected a YAML mapping with keys image, resolution, origin")
-    unknown = sorted(set(doc) - _KNOWN_KEYS)
-    if unknown:
-        raise MapFormatError(f"{path}: unknown key '{unknown[0]}'; known keys are {sorted(_KNOWN_KEYS)}")
-    image = doc.get("image")
-    if not isinstance(image, str) or not image:
-        raise MapFormatError(f"{path}: key 'image' must name the map image file")
-    resolution_m = _number(path, doc, "resolution")
+        raise reader.problem("expected a YAML mapping with keys image, resolution, origin")
+    reader.mapping(doc, "", _KNOWN_KEYS)
+    if "image" not in doc:
+        raise reader.fail("image", "missing; name the map image file")
+    image = reader.string(doc["image"], "image")
+    resolution_m = _number(reader, doc, "resolution")
     if resolution_m <= 0.0:
-        raise MapFormatError(f"{path}: key 'resolution' must be positive metres per pixel")
-    x_m, y_m, yaw_rad = _origin(path, doc)
-    params = _threshold_params(path, doc)
+        raise reader.fail("resolution", f"must be positive metres per pixel, got {resolution_m:g}")
+    x_m, y_m, yaw_rad = _origin(reader, doc)
+    params = _threshold_params(reader, doc)
     image_path = (path.parent / image).resolve()
     if not image_path.is_file():
-        raise MapFormatError(f"{path}: key 'image': file {image_path} not found")
+        raise reader.fail("image", f"file {image_path} not found (relative to the map's YAML file)")
     shades = read_grey_image(image_path)
     spec = GridSpec(shades.shape[0], shades.shape[1], resolution_m, x_m, y_m)
     return RosMap(path, image_path, grid_from_shades(shades, spec, params), yaw_rad, params)
@@ -152,8 +147,9 @@ def load_ros_map(yaml_path: str | Path) -> OccupancyGrid:
     """
     ros_map = read_ros_map(yaml_path)
     if abs(ros_map.yaw_rad) > 1e-12:
-        raise MapFormatError(
-            f"{ros_map.path}: key 'origin': yaw {ros_map.yaw_rad} is not supported for a grid map; "
-            "rotate the image and set yaw to 0, or import the map as a world (robot_nav.worlds.import_map)"
+        raise _reader(ros_map.path).fail(
+            "origin",
+            f"yaw {ros_map.yaw_rad} is not supported for a grid map; rotate the image and set yaw "
+            "to 0, or import the map as a world (robot_nav.worlds.import_map)",
         )
     return ros_map.grid

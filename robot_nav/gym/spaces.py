@@ -46,7 +46,7 @@ from gymnasium import spaces
 from robot_nav.config.reader import located
 from robot_nav.control.base import VelocityCommand
 from robot_nav.control.registry import top_speed
-from robot_nav.errors import ParameterError, ScenarioError, field_error
+from robot_nav.errors import ParameterError, field_error, section_error
 from robot_nav.geometry import Pose2D, wrap_angle
 from robot_nav.gym.path import PathWaypoints
 from robot_nav.robot.spec import RobotSpec
@@ -250,10 +250,10 @@ def space_layout(
     if speed_mps is None:
         wanted = top_speed(scenario.episode.controller)
         if wanted is None:
-            raise ScenarioError(
-                f"{scenario.source}: key '{RobotSpec.SECTION}': the environment's action space needs a "
-                "speed bound; give the wheel actuators a ctrlrange"
+            problem = (
+                "the environment's action space needs a speed bound; give the wheel actuators a ctrlrange"
             )
+            raise located(scenario.source, section_error(RobotSpec, problem))
         speed_mps = wanted.speed_mps
     turn_radps = 2.0 * speed_mps / robot.geometry.track_width_m
     spec = world.grid.spec

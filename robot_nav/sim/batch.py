@@ -10,7 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from robot_nav.errors import ParameterError, RobotNavError, ScenarioError
+from robot_nav.config.reader import located
+from robot_nav.errors import ParameterError, RobotNavError, field_error
 from robot_nav.records import write_json
 from robot_nav.runtime import set_up
 from robot_nav.scenario import Scenario, find_scenarios, load_scenario
@@ -118,10 +119,11 @@ def _load_all(files: Sequence[Path], overrides: Sequence[str]) -> list[Scenario 
         try:
             scenario = load_scenario(file, overrides)
             if scenario.name in names:
-                raise ScenarioError(
-                    f"{file}: key 'name': {scenario.name!r} is also the name of {names[scenario.name]}, "
+                problem = (
+                    f"{scenario.name!r} is also the name of {names[scenario.name]}, "
                     "and their result files would overwrite each other; give one another name"
                 )
+                raise located(file, field_error(Scenario, "name", problem))
             names[scenario.name] = file
             loaded.append(scenario)
         except RobotNavError as exc:

@@ -12,13 +12,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robot_nav.config.reader import key_of, located
-from robot_nav.errors import ScenarioError, field_error
+from robot_nav.config.reader import located
+from robot_nav.errors import field_error, mention, section_error
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.regions import free_region_labels
 from robot_nav.planning.distance_field import distance_field
 from robot_nav.sweep.settings import Task, TaskParams
+
+_TASK_KEYS = tuple(
+    (TaskParams, name) for name in ("min_path_ratio", "path_length_m", "min_distance_m", "clearance_m")
+)
+"""The task recipe's fields a failed draw names (the boundary writes their keys)."""
 
 MAX_DRAWS_PER_TASK = 200
 """Starts drawn for one task before giving up: a start with no goal far enough away in
@@ -109,20 +114,25 @@ class TaskSampler:
             )
         where = f"task {index}{'' if self.world is None else f' of world {self.world}'}"
         ratio, length, distance, clearance = (
-            key_of(TaskParams, name)
+            mention(TaskParams, name)
             for name in ("min_path_ratio", "path_length_m", "min_distance_m", "clearance_m")
         )
         if self.params.filters_paths:
-            raise ScenarioError(
-                f"{self.source}: key '{TaskParams.SECTION}': no start/goal pair "
-                f"{self.params.min_distance_m} m apart with the shortest path {ratio} and {length} ask for "
-                f"found in {MAX_DRAWS_PER_TASK} draws for {where}; relax them, {distance} or {clearance}"
+            raise located(
+                self.source,
+                section_error(
+                    TaskParams,
+                    f"no start/goal pair {self.params.min_distance_m} m apart with the shortest path {ratio} "
+                    f"and {length} ask for found in {MAX_DRAWS_PER_TASK} draws for {where}; relax them, "
+                    f"{distance} or {clearance}",
+                    _TASK_KEYS,
+                ),
             )
         problem = (
             f"no start/goal pair {self.params.min_distance_m} m apart found in {MAX_DRAWS_PER_TASK} draws "
             f"for {where}; the free space inside the building is too small: lower {distance} or {clearance}"
         )
-        raise ScenarioError(f"{self.source}: key '{distance}': {problem}")
+        raise located(self.source, field_error(TaskParams, "min_distance_m", problem, mentions=_TASK_KEYS))
 
     def _path_filter(self, start: int, members: np.ndarray, straight_m: np.ndarray) -> np.ndarray:
         """Which of the region's cells ``members`` (at ``straight_m`` from the start)

@@ -32,7 +32,6 @@ from typing import Any
 
 from robot_nav.benchmarks.barn_worlds import read_barn_worlds
 from robot_nav.config.params import yaml_keys
-from robot_nav.errors import ScenarioError
 from robot_nav.scenario import (
     SHARED_KEYS,
     DocumentReader,
@@ -151,8 +150,8 @@ def load_sweep(path: str | Path, overrides: Sequence[str] = ()) -> Sweep:
     ``tasks``)."""
     path, doc = load_document(path)
     if isinstance(doc, dict) and "tasks" not in doc and ("start" in doc or "goal" in doc):
-        raise ScenarioError(
-            f"{path}: key 'tasks': missing; this is a scenario file (start/goal), run it with 'robot-nav run'"
+        raise DocumentReader(Path(path)).fail(
+            "tasks", "missing; this is a scenario file (start/goal), run it with 'robot-nav run'"
         )
     return sweep_from_dict(apply_overrides(doc, overrides, str(path)), path, overrides)
 
