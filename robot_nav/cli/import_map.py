@@ -49,7 +49,8 @@ def add_import_map_command(subparsers: argparse._SubParsersAction) -> None:
 
 def cmd_import_map(args: argparse.Namespace) -> int:
     """Import, write and describe the world."""
-    from robot_nav.config import yaml_keys
+    from robot_nav.config import problem_of, yaml_key, yaml_keys
+    from robot_nav.errors import ParameterError
     from robot_nav.worlds import MapImportParams, import_ros_map
 
     changes = {
@@ -59,9 +60,12 @@ def cmd_import_map(args: argparse.Namespace) -> int:
     }
     if args.unmapped:
         changes["unmapped"] = True
-    imported = import_ros_map(
-        args.map, MapImportParams(**changes), header=(f"From {args.map.name} by robot-nav import-map.",)
-    )
+    try:
+        params = MapImportParams(**changes)
+    except ParameterError as exc:  # the option's flag, for the map it was to import
+        option = "--" + yaml_key(MapImportParams, exc.field or "").replace("_", "-")
+        raise ParameterError(f"{args.map}: option {option}: {problem_of(exc)}") from None
+    imported = import_ros_map(args.map, params, header=(f"From {args.map.name} by robot-nav import-map.",))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(imported.xml)
     spec = imported.cleaned.spec

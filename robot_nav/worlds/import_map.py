@@ -56,8 +56,8 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
-from robot_nav.config.params import declarations, hints, param, value_problem
-from robot_nav.errors import ParameterError
+from robot_nav.config.params import check, param
+from robot_nav.errors import ParameterError, field_error
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
 from robot_nav.grid.ros_map import RosMap, read_ros_map
@@ -115,14 +115,16 @@ class MapImportParams:
     )
 
     def __post_init__(self) -> None:
-        for name, spec in declarations(type(self)):
-            problem = value_problem(getattr(self, name), hints(type(self))[name], spec)
-            if name == "wall_height_m" and problem is not None:
-                problem = f"{self.wall_height_m!r} m is below a scanner's height; use at least 0.2"
-            if problem is not None:
-                raise ParameterError(
-                    f"import option '{name}': {problem}", owner=type(self), field=name, problem=problem
-                )
+        """Raises ParameterError naming the field (:func:`~robot_nav.errors.field_error`;
+        ``robot-nav import-map`` names the map file and the option) for a value its
+        declaration refuses."""
+        try:
+            check(self)
+        except ParameterError as exc:
+            if exc.field != "wall_height_m":
+                raise
+            problem = f"{self.wall_height_m!r} m is below a scanner's height; use at least 0.2"
+            raise field_error(type(self), "wall_height_m", problem) from None
 
 
 @dataclass(frozen=True)

@@ -255,8 +255,9 @@ def test_the_world_is_cropped_to_the_free_space_and_a_margin() -> None:
     ],
 )
 def test_bad_import_options_are_named(changes: dict, option: str) -> None:
-    with pytest.raises(ParameterError, match=rf"^import option '{option}': "):
+    with pytest.raises(ParameterError, match=rf"^MapImportParams\.{option}: ") as raised:
         MapImportParams(**changes)
+    assert (raised.value.owner, raised.value.field) == (MapImportParams, option)
 
 
 BUNDLED = MapImportParams(reachable_width_m=0.6)
