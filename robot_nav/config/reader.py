@@ -11,19 +11,20 @@ the file, the key and the fix.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
 import math
 import re
 import types
 import typing
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from enum import Enum
 from pathlib import Path
 from typing import Any
 
 from robot_nav.assets import BUILTIN_PREFIX, builtin_path
 from robot_nav.config.params import Param, declaration, declarations, hints, section_of, yaml_key, yaml_keys
-from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error
+from robot_nav.errors import ParameterError, ScenarioError, SceneError, field_error, mention
 
 DID_YOU_MEAN_CUTOFF = 0.6
 """How close (difflib's ratio) an unknown key must be to a known one to be suggested."""
@@ -39,12 +40,14 @@ def error_key(exc: ParameterError, section: str | None = None) -> str | None:
     ``SECTION``), the item index, and the YAML key of its field; the older ``key`` of a
     plugin's error within ``section``; None where it names neither."""
     if exc.owner is not None and exc.field is not None:
-        where = section if section is not None else section_of(exc.owner)
+        where = section if section is not None else (exc.section or section_of(exc.owner))
         if exc.index is not None:
             where = f"{where}[{exc.index}]"
         return join_key(where, yaml_key(exc.owner, exc.field))
     if exc.key:
         return exc.key if "." in exc.key else join_key(section, exc.key)
+    if exc.owner is not None and not exc.parts:  # the owner's settings as a whole: its section
+        return (section if section is not None else (exc.section or section_of(exc.owner))) or None
     return None
 
 
@@ -56,48 +59,87 @@ def key_of(owner: type, field: str, index: int | None = None) -> str:
 
 
 def problem_of(exc: ParameterError) -> str:
-    """What a ParameterError says is wrong, in the document's words: the field names of its
-    owner that it mentions replaced by their YAML keys (``max_turn_radius_m`` ->
-    ``max_turn_radius``); its whole message where it names no field."""
+    """What a ParameterError says is wrong, in the document's words: the parameters it
+    mentions (``GridSettings.margin_m``) written as their keys (``grid.margin``), and the
+    field names of its owner that it mentions replaced by their YAML keys
+    (``max_turn_radius_m`` -> ``max_turn_radius``); its whole message where it names no
+    field."""
     if exc.owner is None:
         return str(exc)
     text = exc.problem
+    for owner, field in sorted(exc.mentions, key=lambda item: -len(mention(*item))):
+        key = key_of(owner, field) if field is not None else (section_of(owner) or owner.__name__)
+        text = re.sub(rf"\b{re.escape(mention(owner, field))}\b", key, text)
     for key, name in yaml_keys(exc.owner).items():
         if key != name:
             text = re.sub(rf"\b{re.escape(name)}\b", key, text)
     return text
 
 
-def located(source: object, exc: ParameterError, section: str | None = None) -> ScenarioError:
-    """The one-line ScenarioError of ``exc`` for the document ``source`` (a path or a
-    name): ``SOURCE: key 'KEY': problem``, or ``SOURCE: message`` where it names no key."""
+def located(
+    source: object, exc: ParameterError, section: str | None = None, kind: type[Exception] = ScenarioError
+) -> Exception:
+    """The one-line error (a ``kind``, ScenarioError by default) of ``exc`` for the
+    document ``source`` (a path or a name): ``SOURCE: key 'KEY': problem``; for an error
+    of several fields ``SOURCE: problem: key 'KEY': problem; ...``; ``SOURCE: message``
+    where it names no key."""
+    if exc.parts:
+        details = "; ".join(f"key '{error_key(part, section)}': {problem_of(part)}" for part in exc.parts)
+        return kind(f"{source}: {problem_of(exc)}: {details}")
     key = error_key(exc, section)
     if key is None:
-        return ScenarioError(f"{source}: {exc}")
-    return ScenarioError(f"{source}: key '{key}': {problem_of(exc)}")
+        return kind(f"{source}: {exc}")
+    return kind(f"{source}: key '{key}': {problem_of(exc)}")
+
+
+@contextlib.contextmanager
+def reported(
+    source: object, kind: type[Exception] = ScenarioError, section: str | None = None
+) -> Iterator[None]:
+    """The configuration boundary of a set-up from the document ``source`` (a path or a
+    name): a ParameterError naming a parameter raised inside becomes its :func:`located`
+    line, a ``kind``; one that names none passes unchanged."""
+    try:
+        yield
+    except ParameterError as exc:
+        if error_key(exc, section) is None and not exc.parts:
+            raise
+        raise located(source, exc, section, kind) from None
 
 
 class DocumentReader:
     """Typed access to a parsed YAML document that names the file and key in every error.
 
-    ``fail`` makes the error of a key (default: a ScenarioError ``LABEL: key 'KEY':
-    problem``); ``folder`` is where relative file paths start."""
+    ``fail`` makes the error of a key (default: a ``kind``, ScenarioError unless told,
+    ``LABEL: key 'KEY': problem``); ``folder`` is where relative file paths start."""
 
     def __init__(
         self,
         path: Path | None,
         fail: Callable[[str, str], Exception] | None = None,
         default_label: str = "<scenario>",
+        kind: type[Exception] = ScenarioError,
     ) -> None:
         self.label = str(path) if path is not None else default_label
         self.folder = path.parent if path is not None else Path.cwd()
         self._fail = fail
+        self.kind = kind
 
     def fail(self, key: str, problem: str) -> Exception:
         """The error for ``key``."""
         if self._fail is not None:
             return self._fail(key, problem)
-        return ScenarioError(f"{self.label}: key '{key}': {problem}")
+        return self.kind(f"{self.label}: key '{key}': {problem}")
+
+    def problem(self, problem: str) -> Exception:
+        """The error of the document as a whole: ``LABEL: problem``."""
+        return self.kind(f"{self.label}: {problem}")
+
+    def located(self, exc: ParameterError, section: str | None = None) -> Exception:
+        """The error of the key a ParameterError names (within ``section``; the
+        section itself where it names no field), in the document's words
+        (:func:`problem_of`)."""
+        return self.fail(error_key(exc, section) or section or "", problem_of(exc))
 
     def mapping(
         self, value: Any, key: str, allowed: Sequence[str] | Mapping[str, str] | set[str]

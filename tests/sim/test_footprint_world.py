@@ -30,7 +30,9 @@ from tests.sweep.scenes import walled_room
 ROOM = walled_room("room", 1.5, 1.0, '<geom name="crate" type="box" size="0.2 0.2 0.3" pos="0 0 0.3"/>')
 BOX_BASE = "<geom type='box' size='0.25 0.15 0.05' pos='0 0 0.08' mass='2'/>"
 DISC_BASE = "<geom type='cylinder' size='0.2 0.05' pos='0 0 0.08' mass='2'/>"
-ROBOT_KEYS = "{file: robot.xml, base: body, left_wheel: j_l, right_wheel: j_r, left_actuator: m_l, right_actuator: m_r}"
+ROBOT_KEYS = (
+    "{file: robot.xml, base: body, left_wheel: j_l, right_wheel: j_r, left_actuator: m_l, right_actuator: m_r}"
+)
 
 
 def _scenario(folder: Path, base_geom: str):  # type: ignore[no-untyped-def]
@@ -38,7 +40,8 @@ def _scenario(folder: Path, base_geom: str):  # type: ignore[no-untyped-def]
     (folder / "robot.xml").write_text(two_wheeler(base_geom))
     path = folder / "task.yaml"
     path.write_text(
-        f"scene: room.xml\nrobot: {ROBOT_KEYS}\nlimits: {{time: 20}}\nsensors: {{lidar: {{enabled: false}}}}\nstart: [-1.0, -0.6, 0.0]\ngoal: [1.0, 0.6]\n"
+        f"scene: room.xml\nrobot: {ROBOT_KEYS}\nlimits: {{time: 20}}\n"
+        "sensors: {lidar: {enabled: false}}\nstart: [-1.0, -0.6, 0.0]\ngoal: [1.0, 0.6]\n"
     )
     return load_scenario(path)
 
@@ -97,12 +100,19 @@ def controller_accepts(costmap: Costmap, points_m: np.ndarray, footprint: Footpr
     return True
 
 
-NOT_ROUND = ["warehouse_carrier_random", "warehouse_jackal_random", "office_jackal_random", "apartment_jackal_random"]
+NOT_ROUND = [
+    "warehouse_carrier_random",
+    "warehouse_jackal_random",
+    "office_jackal_random",
+    "apartment_jackal_random",
+]
 
 
 @pytest.mark.slow  # a building's world built and three tasks planned, per sweep
 @pytest.mark.parametrize("name", NOT_ROUND)
-def test_the_first_plans_of_the_bundled_sweeps_are_paths_the_controller_accepts(name: str, tmp_path: Path) -> None:
+def test_the_first_plans_of_the_bundled_sweeps_are_paths_the_controller_accepts(
+    name: str, tmp_path: Path
+) -> None:
     sweep = load_sweep(REPO_ROOT / "scenarios" / "sweeps" / f"{name}.yaml").with_tasks(count=3)
     (prepared,), world = prepare_worlds(sweep, tmp_path)
     assert world is not None
