@@ -31,7 +31,8 @@ ROOM = walled_room("room", 1.5, 1.0, '<geom name="crate" type="box" size="0.2 0.
 BOX_BASE = "<geom type='box' size='0.25 0.15 0.05' pos='0 0 0.08' mass='2'/>"
 DISC_BASE = "<geom type='cylinder' size='0.2 0.05' pos='0 0 0.08' mass='2'/>"
 ROBOT_KEYS = (
-    "{file: robot.xml, base: body, left_wheel: j_l, right_wheel: j_r, left_actuator: m_l, right_actuator: m_r}"
+    "{file: robot.xml, base: body, left_wheel: j_l, right_wheel: j_r, "
+    "left_actuator: m_l, right_actuator: m_r}"
 )
 
 
