@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from robot_nav.config.reader import reported
+from robot_nav.control.footprint_check import footprint_collides
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import (
     GoalOccupied,
@@ -200,6 +201,22 @@ def _check_known_free(world: World, points: dict[str, _Endpoint]) -> None:
             )
 
 
+def _check_start_footprint(world: World, scenario: Scenario, start: _Endpoint) -> None:
+    """Raises ParameterError naming the start when the footprint of a robot that is not
+    round, at the start pose, overlaps an obstacle on the map (the episode would begin
+    in a collision); a round robot's is the inflated start cell's check."""
+    footprint = world.robot.geometry.footprint
+    pose = scenario.start
+    if footprint.is_circle or not footprint_collides(world.costmap, pose, footprint):
+        return
+    point_m, cell = start
+    raise _endpoint_error(
+        "start",
+        f"{_where('start', point_m, cell)}: the robot's footprint facing {pose.yaw_rad:g} rad there "
+        "overlaps an obstacle; move the start or turn it",
+    )
+
+
 def plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
     """Check the scenario's task against ``world`` and plan it on the map (the episode
     resets the world to the start pose before its first step).
@@ -225,6 +242,7 @@ def _plan_episode(world: World, scenario: Scenario) -> EpisodePlan:
     goal_m = (float(scenario.goal_xy_m[0]), float(scenario.goal_xy_m[1]))
     points = {"start": (start_m, start_cell), "goal": (goal_m, goal_cell)}
     _check_known_free(world, points)
+    _check_start_footprint(world, scenario, points["start"])
     begin = work_clock()
     try:
         path = global_planner(world, scenario.episode).plan(world.grid, world.costmap, start_cell, goal_cell)

@@ -5,6 +5,7 @@ sweeps of robots that are not round are paths the controller's footprint test ac
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from pathlib import Path
@@ -14,10 +15,12 @@ import pytest
 
 from robot_nav.control.footprint_check import footprint_collides
 from robot_nav.costmap.inflation import INSCRIBED, LETHAL, Costmap
+from robot_nav.errors import ScenarioError
 from robot_nav.geometry import Pose2D
 from robot_nav.grid import CellClass
 from robot_nav.robot.footprint import Footprint
 from robot_nav.scenario import load_scenario
+from robot_nav.settings import GridSettings
 from robot_nav.sim.agent import ReferenceAgent
 from robot_nav.sim.first_plan import plan_episode
 from robot_nav.sim.world import build_world
@@ -36,13 +39,13 @@ ROBOT_KEYS = (
 )
 
 
-def _scenario(folder: Path, base_geom: str):  # type: ignore[no-untyped-def]
+def _scenario(folder: Path, base_geom: str, start: str = "[-1.0, -0.6, 0.0]"):  # type: ignore[no-untyped-def]
     (folder / "room.xml").write_text(ROOM)
     (folder / "robot.xml").write_text(two_wheeler(base_geom))
     path = folder / "task.yaml"
     path.write_text(
         f"scene: room.xml\nrobot: {ROBOT_KEYS}\nlimits: {{time: 20}}\n"
-        "sensors: {lidar: {enabled: false}}\nstart: [-1.0, -0.6, 0.0]\ngoal: [1.0, 0.6]\n"
+        f"sensors: {{lidar: {{enabled: false}}}}\nstart: {start}\ngoal: [1.0, 0.6]\n"
     )
     return load_scenario(path)
 
@@ -78,6 +81,20 @@ def test_a_round_robot_plans_as_a_disc_of_its_radius(tmp_path: Path) -> None:
     agent = ReferenceAgent(plan_episode(world, scenario), None, scanning=True)
     assert agent.controller.footprint is None  # type: ignore[attr-defined]
     assert agent.navigator.planner.footprint is None
+
+
+def test_a_start_where_the_box_overlaps_a_wall_is_refused(tmp_path: Path) -> None:
+    # 0.16 m from the west wall's face (x -1.5): free for the 0.15 m inscribed radius plus
+    # no margin, but the 0.25 m half-length facing the wall reaches into it
+    facing_wall = _scenario(tmp_path, BOX_BASE, "[-1.3, 0.0, 3.14159]")
+    scenario = dataclasses.replace(
+        facing_wall, world=dataclasses.replace(facing_wall.world, grid=GridSettings(margin_m=0.0))
+    )
+    world = build_world(scenario.world)
+    with pytest.raises(ScenarioError, match="footprint facing 3.14159 rad there overlaps an obstacle"):
+        plan_episode(world, scenario)
+    along = dataclasses.replace(scenario, start=Pose2D(-1.3, 0.0, math.pi / 2))
+    assert plan_episode(world, along).route is not None
 
 
 def controller_accepts(costmap: Costmap, points_m: np.ndarray, footprint: Footprint) -> bool:
