@@ -99,6 +99,8 @@ class RunRecord:
     overrides: tuple[str, ...] = ()
     people: Json | None = None
     """With people: the social metrics and every contact (None without people)."""
+    barn_score: float | None = None
+    """The BARN score, where the scenario names ``barn_score`` (None: not written)."""
 
     @property
     def passed(self) -> bool:
@@ -106,7 +108,8 @@ class RunRecord:
         return self.outcome == self.expected
 
     def to_dict(self) -> Json:
-        """The result file's content (``people`` only for a run with people)."""
+        """The result file's content (``people`` only for a run with people,
+        ``barn_score`` only where the scenario names it)."""
         document = {
             "scenario": self.scenario,
             "outcome": self.outcome,
@@ -136,6 +139,8 @@ class RunRecord:
         }
         if self.people is not None:
             document["people"] = self.people
+        if self.barn_score is not None:
+            document["barn_score"] = self.barn_score
         return document
 
     @classmethod

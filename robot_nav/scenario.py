@@ -22,6 +22,7 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
              patrols: [{waypoints: [[2.0, 1.0], [8.0, 1.0]], speed: 1.0}]}  # robot_nav.people
     limits: {time: 120, control_rate: 20}  # sim seconds, Hz
     stop_on_collision: true
+    barn_score: {reference_speed: 2.0, min_factor: 2.0, max_factor: 8.0}  # the result's barn_score
     crowd_seed: [2, 0, 17]                # the crowd's seed (default people.crowd.seed)
     expect: reached                       # reached | collision | timeout | no_path
 
@@ -65,6 +66,7 @@ from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
 from robot_nav.errors import PluginError, ScenarioError, UnknownName
 from robot_nav.geometry import Pose2D
+from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.people.settings import people_from_dict
 from robot_nav.planning.registry import DEFAULT_PLANNER, PlannerConfig, planner_entry
@@ -112,6 +114,7 @@ _TOP_KEYS = (
     "people",
     "crowd_seed",
     "expect",
+    "barn_score",
 )
 SHARED_KEYS = set(_TOP_KEYS) - {"name", "start", "goal", "crowd_seed", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
@@ -198,6 +201,14 @@ def _robot(reader: DocumentReader, raw: Any) -> RobotSpec:
     return reader.params(reader.mapping(raw, "robot", yaml_keys(RobotSpec)), "robot", RobotSpec)
 
 
+def _barn_score(reader: DocumentReader, doc: Mapping[str, Any]) -> BarnScoreParams | None:
+    """``barn_score``: the BARN score's parameters (None where the document has none)."""
+    if doc.get("barn_score") is None:
+        return None
+    section = reader.mapping(doc["barn_score"], "barn_score", yaml_keys(BarnScoreParams))
+    return reader.params(section, "barn_score", BarnScoreParams)
+
+
 def read_settings(
     reader: DocumentReader, doc: dict[str, Any], scene: Path | None = None
 ) -> tuple[WorldSettings, EpisodeSettings]:
@@ -228,6 +239,7 @@ def read_settings(
             "navigation",
             NavigationParams,
         ),
+        "barn_score": _barn_score(reader, doc),
         **reader.dotted(doc, EpisodeSettings),
     }
     return reader.build(WorldSettings, "", **world), reader.build(EpisodeSettings, "", **episode)

@@ -24,6 +24,7 @@ occupied lattice points and BARN's path of each world, with BARN's licence besid
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,7 +35,7 @@ from scipy.spatial import cKDTree
 
 from robot_nav.errors import MapFormatError, ParameterError
 from robot_nav.geometry import Pose2D
-from robot_nav.metrics.difficulty import BarnScoreParams, barn_score
+from robot_nav.metrics.barn_score import BarnScoreParams, barn_score
 from robot_nav.planning.distance_field import distance_field
 
 LATTICE_M = 0.15
@@ -75,7 +76,7 @@ class BarnRules:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ParameterError(f"BARN rules: {name} must be positive, got {value!r}")
-        BarnScoreParams(self.min_factor, self.max_factor)
+        BarnScoreParams(self.min_factor, self.max_factor, self.reference_speed_mps)
 
     @property
     def goal_xy_m(self) -> tuple[float, float]:
@@ -86,12 +87,27 @@ class BarnRules:
         """The optimal time of a world whose shortest path is ``path_m`` metres long."""
         return path_m / self.reference_speed_mps
 
+    @property
+    def score_params(self) -> BarnScoreParams:
+        """The score's parameters (:class:`~robot_nav.metrics.barn_score.BarnScoreParams`)."""
+        return BarnScoreParams(self.min_factor, self.max_factor, self.reference_speed_mps)
+
+    def with_score(self, params: BarnScoreParams | None) -> BarnRules:
+        """These rules scored with ``params`` (None: as they are)."""
+        if params is None:
+            return self
+        return dataclasses.replace(
+            self,
+            reference_speed_mps=params.reference_speed_mps,
+            min_factor=params.min_factor,
+            max_factor=params.max_factor,
+        )
+
     def score(self, success: bool, path_m: float, actual_time_s: float | None) -> float:
         """BARN's score of one run: success x optimal / clip(actual, min x optimal, max x
         optimal). A failed run scores 0. Raises ParameterError for a success without a
         time or a path of no length."""
-        params = BarnScoreParams(self.min_factor, self.max_factor)
-        return barn_score(success, path_m, self.reference_speed_mps, actual_time_s, params)
+        return barn_score(success, path_m, self.reference_speed_mps, actual_time_s, self.score_params)
 
 
 @dataclass(frozen=True, eq=False)

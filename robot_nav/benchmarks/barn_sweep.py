@@ -10,7 +10,6 @@ robot moves (a fraction of a second).
 
 from __future__ import annotations
 
-import functools
 import json
 import math
 from collections.abc import Mapping, Sequence
@@ -18,7 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from robot_nav.benchmarks.barn import BarnRules, BarnWorld, load_worlds
+from robot_nav.benchmarks.barn import BarnRules, BarnWorld
 from robot_nav.benchmarks.barn_scene import write_barn_scene
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError
@@ -28,19 +27,10 @@ from robot_nav.sweep.report import markdown_table
 from robot_nav.sweep.settings import Sweep, Task
 
 
-@functools.lru_cache(maxsize=4)
-def _worlds_of(file: Path | None) -> tuple[BarnWorld, ...]:
-    return load_worlds(file)
-
-
 def barn_world(worlds: BarnWorlds, index: int) -> BarnWorld:
-    """The BARN world of sweep world ``index``. Raises MapFormatError for a bad file and
-    ParameterError for a world the file lacks."""
-    loaded = _worlds_of(worlds.file)
-    place = worlds.barn_index(index)
-    if not 0 <= place < len(loaded):
-        raise ParameterError(f"worlds.barn: there is no world {place} (0-{len(loaded) - 1})")
-    return loaded[place]
+    """The BARN world of sweep world ``index`` (:meth:`BarnWorlds.world`). Raises
+    MapFormatError for a bad file and ParameterError for a world the file lacks."""
+    return worlds.world(index)
 
 
 def barn_tasks(sweep: Sweep, worlds: BarnWorlds, index: int, settings: WorldSettings) -> tuple[Task, ...]:
@@ -91,22 +81,24 @@ def barn_report(
     sweep: Sweep, rows: Sequence[Mapping[str, Any]], rules: BarnRules | None = None
 ) -> BarnReport | None:
     """BARN's report of a sweep over BARN's worlds (None for another sweep or no rows):
-    each row's score is ``rules.score`` (BARN's: reference speed 2 m/s, clipped at 2 and
-    8 x optimal) of its world's shortest path and its arrival time."""
+    each row's score is ``rules.score`` (None: BARN's rules with the sweep's
+    ``barn_score`` parameters, by default BARN's: reference speed 2 m/s, clipped at 2 and
+    8 x optimal) of its world's shortest path (BARN's own) and its arrival time."""
     worlds = sweep.worlds
     if not isinstance(worlds, BarnWorlds) or not rows:
         return None
-    rules = rules or BarnRules()
+    rules = rules or sweep_rules(sweep)
     scores, times, failed = [], [], {}
     counts = dict.fromkeys(("reached", "collision", "timeout", "other"), 0)
     for row in rows:
         world = barn_world(worlds, int(row["world"]))
         outcome = str(row["outcome"])
         reached = outcome == Outcome.REACHED
-        scores.append(rules.score(reached, world.optimal_path_m(rules), row.get("arrival_time_s")))
         if reached:
+            scores.append(rules.score(True, world.optimal_path_m(rules), row.get("arrival_time_s")))
             times.append(float(row["arrival_time_s"]))
         else:
+            scores.append(0.0)  # a failure scores nothing (its world may have no path)
             failed.setdefault(outcome, []).append(world.index)
         counts[outcome if outcome in counts else "other"] += 1
     runs = len(rows)
@@ -120,6 +112,12 @@ def barn_report(
         mean_score=math.fsum(scores) / runs,
         failed={outcome: sorted(found) for outcome, found in sorted(failed.items())},
     )
+
+
+def sweep_rules(sweep: Sweep) -> BarnRules:
+    """BARN's rules scored with the sweep's ``barn_score`` parameters (BARN's where it
+    names none)."""
+    return BarnRules().with_score(sweep.episode.barn_score)
 
 
 def barn_report_table(name: str, report: BarnReport, rules: BarnRules | None = None) -> str:
@@ -163,4 +161,4 @@ def barn_report_text(sweep: Sweep, rows: Sequence[Mapping[str, Any]], folder: Pa
         return ""
     if folder is not None:
         (Path(folder) / BARN_REPORT_FILE).write_text(json.dumps(report.to_dict(), indent=1) + "\n")
-    return barn_report_table(sweep.name, report)
+    return barn_report_table(sweep.name, report, sweep_rules(sweep))

@@ -13,13 +13,14 @@ can name them; :mod:`robot_nav.benchmarks.barn_sweep` prepares the worlds and re
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from robot_nav.benchmarks.barn import WORLD_COUNT
+from robot_nav.benchmarks.barn import WORLD_COUNT, BarnRules, BarnWorld, load_worlds
 from robot_nav.errors import MapFormatError, ParameterError
 
 if TYPE_CHECKING:
@@ -71,10 +72,31 @@ class BarnWorlds:
         """The BARN world (its number, or its place in ``file``) of sweep world ``index``."""
         return self.first + index * self.step
 
+    def world(self, index: int) -> BarnWorld:
+        """The BARN world of sweep world ``index``. Raises MapFormatError for a bad file
+        and ParameterError for a world the file lacks."""
+        loaded = worlds_of(self.file)
+        place = self.barn_index(index)
+        if not 0 <= place < len(loaded):
+            raise ParameterError(f"worlds.barn: there is no world {place} (0-{len(loaded) - 1})")
+        return loaded[place]
+
+    def optimal_path_m(self, index: int, rules: BarnRules | None = None) -> float:
+        """The length of the shortest path BARN's score takes in sweep world ``index``
+        (:meth:`~robot_nav.benchmarks.barn.BarnWorld.optimal_path_m`: BARN's own path).
+        Raises as :meth:`world` and ParameterError for a world without a path."""
+        return self.world(index).optimal_path_m(rules)
+
     def scene_of(self, index: int, folder: Path) -> Path:
         """Where the scene of sweep world ``index`` is written in a sweep writing into
         ``folder``."""
         return folder / "worlds" / f"barn_{self.barn_index(index):03d}.xml"
+
+
+@functools.lru_cache(maxsize=4)
+def worlds_of(file: Path | None) -> tuple[BarnWorld, ...]:
+    """The worlds of ``file`` (None: the bundled 300), read once per process."""
+    return load_worlds(file)
 
 
 def world_count_of(path: Path) -> int:

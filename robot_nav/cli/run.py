@@ -131,6 +131,11 @@ def format_run_table(entries: Sequence) -> str:
         )
     passed = sum(e.passed for e in entries)
     lines.append(f"{passed}/{len(entries)} scenarios met their expectation")
+    results = [e.result for e in entries if e.result is not None]
+    scores = [r.barn_score for r in results if r.barn_score is not None]
+    if scores:
+        mean = sum(scores) / len(scores)
+        lines.append(f"BARN score: mean {mean:.4f} over the {len(scores)} that name barn_score")
     return "\n".join(lines)
 
 

@@ -1,5 +1,5 @@
-"""How hard a navigation task is: the difficulty metrics of BARN along its shortest path,
-the BARN score of a run, and the shortest-path ratio of a task.
+"""How hard a navigation task is: the difficulty metrics of BARN along its shortest path
+and the shortest-path ratio of a task.
 
 BARN (the Benchmark for Autonomous Robot Navigation; D. Perille, A. Truong, X. Xiao and
 P. Stone, "Benchmarking Metric Ground Navigation", IEEE SSRR 2020) labels each of its
@@ -41,10 +41,8 @@ an :class:`OccupancyGrid`'s non-FREE cells); a step along an axis is one cell
 * ``tortuosity``: the polyline's length over the distance between its first and last
   points.
 
-The BARN score of a run (:func:`barn_score`): success x optimal time / clip(actual time,
-2 x optimal time, 8 x optimal time), the optimal time being the shortest path's length
-over the controller's top speed; a run that takes at most twice the optimal time scores
-0.5, one that takes 8 times or more 0.125, a failure 0.
+The BARN score of a run lives in :mod:`robot_nav.metrics.barn_score` (its names stay
+importable from here).
 """
 
 from __future__ import annotations
@@ -59,6 +57,9 @@ from scipy import ndimage
 from robot_nav.errors import OutOfBounds, ParameterError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
+from robot_nav.metrics.barn_score import BarnScoreParams as BarnScoreParams
+from robot_nav.metrics.barn_score import barn_score as barn_score
+from robot_nav.metrics.barn_score import optimal_time_s as optimal_time_s
 from robot_nav.planning.metrics import sample_polyline
 
 DISPERSION_RAYS = 16
@@ -272,55 +273,3 @@ def path_difficulty(
         path_length_m=polyline_length_m(points),
         path_cells=len(cells),
     )
-
-
-@dataclass(frozen=True)
-class BarnScoreParams:
-    """The clip of the actual time: at least ``min_factor``, at most ``max_factor``
-    times the optimal time (the defaults, 2 and 8, are those of issue 18's definition)."""
-
-    min_factor: float = 2.0
-    max_factor: float = 8.0
-
-    def __post_init__(self) -> None:
-        if not 0.0 < self.min_factor <= self.max_factor:
-            raise ParameterError(
-                "BARN score factors need 0 < min_factor <= max_factor, "
-                f"got {self.min_factor} and {self.max_factor}"
-            )
-
-
-def optimal_time_s(shortest_path_m: float, top_speed_mps: float) -> float:
-    """The optimal time of a task: its shortest path's length over the top speed. Raises
-    ParameterError for a speed that is not positive or a negative length."""
-    if not top_speed_mps > 0.0:
-        raise ParameterError(f"top speed must be positive, got {top_speed_mps}")
-    if not shortest_path_m >= 0.0:
-        raise ParameterError(f"shortest path length must be >= 0, got {shortest_path_m}")
-    return shortest_path_m / top_speed_mps
-
-
-def barn_score(
-    success: bool,
-    shortest_path_m: float,
-    top_speed_mps: float,
-    actual_time_s: float | None,
-    params: BarnScoreParams | None = None,
-) -> float:
-    """The BARN score of a run: ``success`` x optimal time / clip(``actual_time_s``,
-    min x optimal, max x optimal), the optimal time from :func:`optimal_time_s`. A failed
-    run scores 0 whatever its time (``actual_time_s`` may then be None). Raises
-    ParameterError for a success without a time, a bad speed or length, or a zero
-    optimal time."""
-    params = params or BarnScoreParams()
-    if not success:
-        return 0.0
-    if actual_time_s is None or not math.isfinite(actual_time_s) or actual_time_s < 0.0:
-        raise ParameterError(f"a successful run needs its time, got {actual_time_s!r}")
-    optimal_s = optimal_time_s(shortest_path_m, top_speed_mps)
-    if optimal_s <= 0.0:
-        raise ParameterError(
-            "the BARN score needs a task with a positive optimal time (start and goal apart)"
-        )
-    clipped_s = min(max(actual_time_s, params.min_factor * optimal_s), params.max_factor * optimal_s)
-    return optimal_s / clipped_s

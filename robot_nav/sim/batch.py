@@ -4,6 +4,7 @@ the others."""
 from __future__ import annotations
 
 import concurrent.futures
+import math
 import multiprocessing
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ from robot_nav.records import write_json
 from robot_nav.runtime import set_up
 from robot_nav.scenario import Scenario, find_scenarios, load_scenario
 from robot_nav.settings import stack_description
+from robot_nav.sim.barn_score import scored
 from robot_nav.sim.episode import StepObserver, run_episode
 from robot_nav.sim.result import RunResult
 from robot_nav.sim.runner import prepare_run
@@ -59,6 +61,7 @@ class BatchEntry:
             "collisions": len(r.collisions),
             "error": r.error,
             "stack": self.stack,
+            **({"barn_score": r.barn_score} if r.barn_score is not None else {}),
         }
 
 
@@ -105,6 +108,11 @@ def run_batch(
         "overrides": list(overrides),
         "results": [e.to_dict() for e in finished],
     }
+    scores = [
+        e.result.barn_score for e in finished if e.result is not None and e.result.barn_score is not None
+    ]
+    if scores:  # the scenarios that name barn_score
+        summary["barn_score_mean"] = math.fsum(scores) / len(scores)
     write_json(out / "summary.json", summary)
     return finished
 
@@ -166,7 +174,7 @@ def _entry(file: Path, item: Scenario | str, out: Path, observers: ObserverFacto
     set_up()  # the kernel cache in a worker process (nothing after the first call)
     try:
         prepared = prepare_run(item)
-        result = run_episode(prepared, observers(out) if observers is not None else ())
+        result = scored(prepared, run_episode(prepared, observers(out) if observers is not None else ()))
         stack = stack_description(item.world, item.episode, robot_file(item.world.robot))
         return BatchEntry(file, result, None, stack)
     except RobotNavError as exc:

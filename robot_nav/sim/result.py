@@ -132,6 +132,9 @@ class RunResult:
     people: dict[str, object] | None = None
     """With people: the social metrics (:class:`robot_nav.people.SocialMetrics`) and every
     contact with a person, who caused it included (None without people)."""
+    barn_score: float | None = None
+    """The run's BARN score, where its scenario names ``barn_score``
+    (:mod:`robot_nav.sim.barn_score`; None otherwise)."""
 
     @property
     def passed(self) -> bool:
@@ -166,6 +169,7 @@ class RunResult:
             scans=len(self.scans),
             overrides=tuple(self.overrides),
             people=self.people,
+            barn_score=self.barn_score,
         )
 
     def to_dict(self) -> dict[str, object]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from robot_nav.settings import Scenario
+from robot_nav.sim.barn_score import scored
 from robot_nav.sim.episode import StepObserver, run_episode
 from robot_nav.sim.first_plan import EpisodePlan, plan_episode
 from robot_nav.sim.result import RunResult
@@ -25,5 +26,6 @@ def run_scenario(scenario: Scenario, observers: Sequence[StepObserver] = ()) -> 
     """Build the scenario's world and run its one episode. Raises SceneError or
     ScenarioError for bad inputs; every simulated outcome (including no_path and error)
     is a result. Its ``wall_time_s`` is the episode's (the world build and the first plan
-    are not in it)."""
-    return run_episode(prepare_run(scenario), observers)
+    are not in it); it carries its BARN score where the scenario names ``barn_score``."""
+    prepared = prepare_run(scenario)
+    return scored(prepared, run_episode(prepared, observers))

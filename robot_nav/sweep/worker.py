@@ -15,16 +15,21 @@ from typing import Any
 
 import numpy as np
 
-from robot_nav.control.registry import controller_registry, top_speed
-from robot_nav.errors import NoPathFound, ParameterError
-from robot_nav.metrics.difficulty import ObstacleField, barn_score, path_difficulty
+from robot_nav.benchmarks.barn_worlds import BarnWorlds
+from robot_nav.control.registry import controller_registry
+from robot_nav.errors import ParameterError
+from robot_nav.metrics.barn_score import BarnScoreParams
+from robot_nav.metrics.difficulty import ObstacleField, path_difficulty
 from robot_nav.outcomes import Outcome
-from robot_nav.planning.registry import PlannerConfig, planner_registry
+from robot_nav.planning.registry import planner_registry
 from robot_nav.planning.result import PlanResult
 from robot_nav.records import SweepRow
 from robot_nav.records import task_row as record_row
 from robot_nav.render.video import VideoSpec
 from robot_nav.settings import WorldSettings
+from robot_nav.sim.barn_score import YARDSTICK_PLANNER as YARDSTICK_PLANNER
+from robot_nav.sim.barn_score import score_of
+from robot_nav.sim.barn_score import yardstick_plan as shortest_plan
 from robot_nav.sim.episode import StepObserver, run_episode
 from robot_nav.sim.first_plan import plan_episode
 from robot_nav.sim.result import RunResult
@@ -33,10 +38,6 @@ from robot_nav.sweep.metrics import spl
 from robot_nav.sweep.settings import Sweep, Task
 from robot_nav.worlds.metrics import path_crossings
 from robot_nav.worlds.plan import FloorPlan
-
-YARDSTICK_PLANNER = PlannerConfig.of("astar", heuristic="octile")
-"""The planner whose path length is a task's ``shortest_path_m``: A* with the octile
-heuristic is optimal on the 8-connected inflated grid."""
 
 TRAJECTORY_SPACING_S = 0.25
 """A row's ``trajectory_xy`` keeps one pose per this much sim time (and the last)."""
@@ -127,19 +128,33 @@ class TaskRunner:
         result = run_episode(plan, observers)
         shortest = yardstick_plan(world, task)
         row = task_row(sweep, task, result, shortest.length_m if shortest is not None else None)
-        return row.with_keys(**task_difficulty(world, field, sweep, result, shortest, request.floor_plan))
+        keys = task_difficulty(world, field, sweep, result, shortest, request.floor_plan)
+        keys["barn_score"] = task_barn_score(sweep, task, result, shortest)
+        return row.with_keys(**keys)
 
 
 def yardstick_plan(world: World, task: Task) -> PlanResult | None:
     """The shortest 8-connected path from the task's start cell to its goal cell on the
     world's inflated grid with every unmapped obstacle on it (what a robot that knew the
     whole world could drive; None when there is none)."""
-    start = world.cell_of(task.start.x_m, task.start.y_m)
-    goal = world.cell_of(*task.goal_xy_m)
-    try:
-        return world.planner(YARDSTICK_PLANNER).plan(world.known_grid, start, goal)
-    except NoPathFound:
+    return shortest_plan(world, task.start, task.goal_xy_m)
+
+
+def task_barn_score(sweep: Sweep, task: Task, result: RunResult, shortest: PlanResult | None) -> float | None:
+    """The task's BARN score with the sweep's ``barn_score`` parameters (BARN's where it
+    names none: the optimal time over 2 m/s): against BARN's own path in a BARN world,
+    else against ``shortest`` (None without one)."""
+    params = sweep.episode.barn_score or BarnScoreParams()
+    if isinstance(sweep.worlds, BarnWorlds) and task.world is not None:
+        if result.outcome != Outcome.REACHED:
+            return 0.0  # a failure scores nothing, whatever the path
+        try:
+            return score_of(params, result, sweep.worlds.optimal_path_m(task.world))
+        except ParameterError:  # a hand-made world with no path through its lattice
+            return None
+    if shortest is None or len(shortest.cells) < 2:
         return None
+    return score_of(params, result, shortest.length_m)
 
 
 def shortest_path_m(world: World, task: Task) -> float | None:
@@ -158,10 +173,10 @@ def task_difficulty(
 ) -> dict[str, Any]:
     """The row keys that say how hard a task was and how well it was done against it:
     ``difficulty`` (BARN's metrics along the shortest path,
-    :func:`~robot_nav.metrics.difficulty.path_difficulty`), ``barn_score`` (against
-    the optimal time at the controller's top speed; None for a controller that names no
-    top speed) and, in a generated world, the ``rooms_crossed`` and ``doors_crossed`` of
-    the shortest path. Without a shortest path: None for each."""
+    :func:`~robot_nav.metrics.difficulty.path_difficulty`), ``barn_score`` (None here,
+    its place among the keys: :func:`task_barn_score` fills it in) and, in a generated
+    world, the ``rooms_crossed`` and ``doors_crossed`` of the shortest path. Without a
+    shortest path: None for each."""
     keys: dict[str, Any] = {"difficulty": None, "barn_score": None}
     if floor_plan is not None:
         keys.update(rooms_crossed=None, doors_crossed=None)
@@ -169,15 +184,6 @@ def task_difficulty(
         return keys
     path_m = shortest.world_points(world.grid.spec)
     keys["difficulty"] = path_difficulty(field, path_m).to_dict()
-    speed = top_speed(sweep.episode.controller)
-    if speed is not None:
-        reached = result.outcome == Outcome.REACHED
-        try:
-            keys["barn_score"] = barn_score(
-                reached, shortest.length_m, speed.speed_mps, result.arrival_time_s
-            )
-        except ParameterError:  # a task whose start and goal share a cell has no optimal time
-            keys["barn_score"] = None
     if floor_plan is not None:
         crossings = path_crossings(floor_plan, path_m)
         keys["rooms_crossed"] = list(crossings.space_names(floor_plan))

@@ -10,7 +10,7 @@ from robot_nav.metrics import BarnScoreParams, barn_score, optimal_time_s
 
 def test_the_optimal_time_is_the_shortest_path_at_top_speed() -> None:
     assert optimal_time_s(10.0, 0.5) == 20.0
-    with pytest.raises(ParameterError, match="top speed must be positive"):
+    with pytest.raises(ParameterError, match="speed must be positive"):
         optimal_time_s(10.0, 0.0)
     with pytest.raises(ParameterError, match="shortest path length"):
         optimal_time_s(-1.0, 0.5)
