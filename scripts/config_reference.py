@@ -18,6 +18,7 @@ from robot_nav.config.reference import Row, rows, table
 from robot_nav.control.registry import DEFAULT_CONTROLLER, controller_entry, controller_registry
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
+from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.people.settings import CrowdParams, PatrolParams, PeopleParams
 from robot_nav.people.social_force import SocialForceParams
@@ -131,6 +132,15 @@ def scenario_reference() -> str:
             "limits",
             "When an episode ends and how often it is controlled.",
             [*rows(EpisodeSettings, only="limits"), *rows(WorldSettings, only="limits")],
+        ),
+        _section(
+            "barn_score",
+            "BARN's score of a run: success x optimal time / clip(actual time, min_factor x optimal, "
+            "max_factor x optimal), the optimal time the shortest path over `reference_speed` (BARN's "
+            "own path in a BARN world, else the shortest path on the inflated grid). A scenario that "
+            "names `barn_score` gets it in its result; every sweep row carries it, with these defaults "
+            "(BARN's) where the sweep names none.",
+            rows(BarnScoreParams),
         ),
         _section("unmapped", "Boxes scattered in free space and left off the map.", rows(UnmappedSettings)),
         _section("people", "A crowd and scripted patrols.", rows(PeopleParams)),

@@ -17,3 +17,8 @@ sensors: {lidar: {rays: 720, fov: 4.71238898, range_min: 0.06, range_max: 10.0, 
 controller: {desired_linear_vel: 0.5, goal_tolerance: 1.0}
 limits: {time: 100}
 stop_on_collision: true
+# BARN's score (every row's barn_score and BARN's report): the optimal time is BARN's path
+# of the world over 2 m/s, the actual time clipped to [2, 8] x optimal. Named here, it also
+# goes into the result of a task exported with --export-task and run with robot-nav run
+# (there against the shortest path on the inflated grid: the scenario knows no BARN world).
+barn_score: {reference_speed: 2.0, min_factor: 2.0, max_factor: 8.0}

@@ -14,6 +14,7 @@ from robot_nav.benchmarks.barn_sweep import barn_report, barn_report_text
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.cli import main
 from robot_nav.errors import ParameterError, ScenarioError
+from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.sweep.backends import make_backend
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import load_sweep, sweep_from_dict
@@ -128,6 +129,8 @@ def test_the_bundled_barn_sweeps_keep_barns_rules(name: str, mapped: bool) -> No
     assert sweep.episode.time_limit_s == rules.time_limit_s
     assert sweep.episode.stop_on_collision
     assert sweep.world.robot.file.name == "jackal.xml"
+    assert sweep.episode.barn_score == BarnScoreParams()  # BARN's: 2 m/s, clipped at 2 and 8
+    assert sweep.episode.barn_score.reference_speed_mps == 2.0
 
 
 @pytest.mark.slow
