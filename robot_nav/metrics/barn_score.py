@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from robot_nav.config.params import check, param
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, field_error
 
 REFERENCE_SPEED_MPS = 2.0
 """BARN's reference speed, the Jackal's top speed (m/s)."""
@@ -54,10 +54,8 @@ class BarnScoreParams:
     def __post_init__(self) -> None:
         check(self)
         if self.min_factor > self.max_factor:
-            raise ParameterError(
-                "BARN score factors need 0 < min_factor <= max_factor, "
-                f"got {self.min_factor} and {self.max_factor}"
-            )
+            problem = f"needs 0 < min_factor <= max_factor, got {self.min_factor} and {self.max_factor}"
+            raise field_error(type(self), "min_factor", problem)
 
     def score(self, success: bool, shortest_path_m: float, actual_time_s: float | None) -> float:
         """:func:`barn_score` of a run with these parameters."""

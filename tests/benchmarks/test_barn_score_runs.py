@@ -48,6 +48,8 @@ def test_the_barn_score_section_reads_into_its_params(tmp_path: Path) -> None:
         scenario_from_dict({**doc, "barn_score": {"reference_speed": 0}}, tmp_path / "x.yaml")
     with pytest.raises(ScenarioError, match=r"key 'barn_score.top_speed': unknown key"):
         scenario_from_dict({**doc, "barn_score": {"top_speed": 2}}, tmp_path / "x.yaml")
+    with pytest.raises(ScenarioError, match=r"key 'barn_score.min_factor': needs 0 < min_factor <= max"):
+        scenario_from_dict({**doc, "barn_score": {"min_factor": 9}}, tmp_path / "x.yaml")
     with pytest.raises(ParameterError, match="min_factor <= max_factor"):
         BarnScoreParams(min_factor=9.0)
     # the score of a run: 2 m/s by default, whatever the robot's speed
