@@ -10,18 +10,26 @@ numba's own locators) that claims robot_nav's own source files only and puts the
 kernels in :func:`kernel_cache_dir`. Every other library's kernels go where numba's own
 settings (``NUMBA_CACHE_DIR``, ``__pycache__``, ...) put them, as before.
 
+A kernel of robot_nav's is fresh in the cache while its own file and the files of the
+robot_nav kernels and named inputs it uses are unchanged (:func:`kernel_source_files`):
+numba's own locators stamp a kernel with its own file only, so that a cached kernel would
+keep the old code of a kernel it calls from another file after an edit of that file.
+
 Importing this module changes nothing in numba: :func:`robot_nav.runtime.set_up` (which
 every entry point calls) registers the locator.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import os
 import sys
 import tempfile
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from types import ModuleType
+from typing import Any
 
 from numba.core import caching
 from numba.core.dispatcher import Dispatcher
@@ -76,6 +84,7 @@ class RobotNavCacheLocator(caching._SourceFileBackedLocatorMixin, caching._Cache
 
     def __init__(self, py_func: object, py_file: str, root: Path | None = None) -> None:
         self._py_file = py_file
+        self._py_func = py_func
         self._lineno = py_func.__code__.co_firstlineno  # type: ignore[attr-defined]
         base = kernel_cache_dir() if root is None else root
         self._cache_path = str(base / self.get_suitable_cache_subpath(py_file))
@@ -83,6 +92,18 @@ class RobotNavCacheLocator(caching._SourceFileBackedLocatorMixin, caching._Cache
     def get_cache_path(self) -> str:
         """The folder this kernel's index and data files go in."""
         return self._cache_path
+
+    def get_source_stamp(self) -> object:
+        """The freshness of this kernel's source: its own file's stamp, as numba's own
+        locators have it (a hash of its bytes), when it uses no kernel or named input of
+        another robot_nav file; else that and the (file, SHA-256 of its bytes) of each of
+        those files (:func:`kernel_source_files`), so that an edit of any of them makes
+        the cached kernel stale."""
+        own = super().get_source_stamp()
+        others = kernel_source_files(self._py_func)
+        if not others:
+            return own
+        return own, tuple(_file_stamp(path) for path in others)
 
     @classmethod
     def from_function(cls, py_func: object, py_file: str) -> RobotNavCacheLocator | None:
@@ -99,6 +120,64 @@ class RobotNavCacheLocator(caching._SourceFileBackedLocatorMixin, caching._Cache
                 continue
             return locator
         return None
+
+
+def kernel_source_files(py_func: Callable[..., Any]) -> tuple[str, ...]:
+    """The robot_nav source files other than ``py_func``'s own whose code numba may
+    compile into ``py_func``'s kernel, sorted: the files of the robot_nav kernels
+    (numba dispatchers) and named inputs (NamedTuple classes) among the globals of
+    ``py_func``'s module, and so on through those kernels' modules. A name imported into
+    the module counts whether or not the kernel uses it (a needless recompile at worst)."""
+    own = py_func.__code__.co_filename
+    files: set[str] = set()
+    pending = [getattr(py_func, "__globals__", {})]
+    seen_modules: set[int] = set()
+    while pending:
+        namespace = pending.pop()
+        if id(namespace) in seen_modules:
+            continue
+        seen_modules.add(id(namespace))
+        for value in list(namespace.values()):
+            path, inner = _compiled_source(value)
+            if path is None or path == own or not is_robot_nav_source(path):
+                continue
+            files.add(path)
+            if inner is not None:
+                pending.append(inner)
+    return tuple(sorted(files))
+
+
+def _compiled_source(value: object) -> tuple[str | None, dict[str, Any] | None]:
+    """(the source file, the module globals to follow) of a kernel or a NamedTuple class
+    that numba can compile into a kernel; (None, None) for anything else."""
+    if isinstance(value, Dispatcher):
+        return value.py_func.__code__.co_filename, value.py_func.__globals__
+    if isinstance(value, type) and issubclass(value, tuple) and hasattr(value, "_fields"):
+        module = sys.modules.get(value.__module__)
+        return getattr(module, "__file__", None), None
+    return None, None
+
+
+def _file_stamp(path: str) -> tuple[str, bytes]:
+    """(the file's name under the package, the SHA-256 of its bytes); a file that cannot
+    be read has an empty digest (stale against any stamp taken while it could)."""
+    try:
+        stat = os.stat(path)
+        digest = _digest(path, stat.st_mtime, stat.st_size)
+    except OSError:
+        digest = b""
+    try:
+        name = Path(path).resolve().relative_to(_PACKAGE_DIR).as_posix()
+    except (OSError, ValueError):
+        name = Path(path).name
+    return name, digest
+
+
+@functools.cache
+def _digest(path: str, mtime: float, size: int) -> bytes:
+    """The SHA-256 of a file's bytes, read again whenever its modification time or size
+    (the cache key, with the path) changes."""
+    return hashlib.sha256(Path(path).read_bytes()).digest()
 
 
 def _locator_classes() -> list[type]:

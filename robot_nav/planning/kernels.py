@@ -23,15 +23,17 @@ generation number (see :mod:`robot_nav.planning.workspace`).
 
 Speed: each kernel is compiled per heuristic and per variant (best-first or
 bidirectional) with both as constants, so the loop holds one heuristic's arithmetic and
-no dispatch; the heap operations are inlined into it; indices into the big arrays are
-unsigned, because numba adds a negative-index wrap-around to every access with a
-signed index (about 15 % of the search time here); the smaller child in a sift is chosen without
-a branch.
+no dispatch; the heap operations (:mod:`robot_nav.planning.open_list`) are inlined into
+it; indices into the big arrays are unsigned, because numba adds a negative-index
+wrap-around to every access with a signed index (about 15 % of the search time here).
 
-Compiling and inputs: see :mod:`robot_nav.planning.search` (the kernels ready to call)
-and :mod:`robot_nav.planning.search_inputs` (their named inputs). The search and the
-kernels it calls share this file: numba's disk cache notices an edit of a kernel's own
-file only.
+This module holds the heuristics and the search loop; the open lists are in
+:mod:`robot_nav.planning.open_list`, the step directions and the walk back along a found
+chain in :mod:`robot_nav.planning.search_chain`. Compiling and inputs: see
+:mod:`robot_nav.planning.search` (the kernels ready to call) and
+:mod:`robot_nav.planning.search_inputs` (their named inputs). robot_nav's cache locator
+stamps a cached kernel with those files too (:func:`robot_nav.kernel_cache.kernel_source_files`),
+so an edit of any of them recompiles the search.
 """
 
 from __future__ import annotations
@@ -43,6 +45,8 @@ import numba
 import numpy as np
 
 from robot_nav.planning.compile_events import COMPILE_EVENT, compile_listener
+from robot_nav.planning.open_list import drop_stale, heap_pop, heap_push, heap_top
+from robot_nav.planning.search_chain import STEP_COLS, STEP_ROWS, chain_length, write_chain
 from robot_nav.planning.search_inputs import SearchBuffers, SearchCosts, SearchQuery
 from robot_nav.planning.workspace import pad_mask
 
@@ -67,13 +71,7 @@ SQRT2 = math.sqrt(2.0)
 COST_EPSILON = 1e-9
 """A new g must beat the old one by more than this: sums of 1 and sqrt(2) taken in
 different orders differ in the last bits, and such a tie is not a cheaper path."""
-_DROWS = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
-_DCOLS = np.array([1, 0, -1, 0, 1, -1, 1, -1], dtype=np.int64)
 _U0 = np.uint64(0)
-_U1 = np.uint64(1)
-_U2 = np.uint64(2)
-_U3 = np.uint64(3)
-_U4 = np.uint64(4)
 
 SearchKernel = Callable[..., tuple[int, int, np.ndarray, int]]
 """A compiled kernel: the plain tuples of a :class:`SearchBuffers`, a :class:`SearchCosts`
@@ -114,133 +112,11 @@ def heuristic_value(
     return 0.0
 
 
-@numba.njit(cache=True, inline="always")
-def _heap_push(heap, base, size, key, tie, node):  # type: ignore[no-untyped-def]
-    """Insert (key, tie, node) into the heap of ``size`` entries that starts at entry
-    ``base`` of ``heap``; returns the new size. The caller checks the capacity."""
-    first = np.uint64(base)
-    position = np.uint64(size)
-    while position > _U0:
-        parent = (position - _U1) >> _U1
-        above = _U3 * (first + parent)
-        above_key = heap[above]
-        if above_key < key or (above_key == key and heap[above + _U1] <= tie):
-            break
-        here = _U3 * (first + position)
-        heap[here] = above_key
-        heap[here + _U1] = heap[above + _U1]
-        heap[here + _U2] = heap[above + _U2]
-        position = parent
-    here = _U3 * (first + position)
-    heap[here] = key
-    heap[here + _U1] = tie
-    heap[here + _U2] = node
-    return size + 1
-
-
-@numba.njit(cache=True, inline="always")
-def _heap_pop(heap, base, size):  # type: ignore[no-untyped-def]
-    """Remove the top entry of the heap of ``size`` entries at entry ``base`` (read it
-    before calling); returns the new size."""
-    size -= 1
-    if size == 0:
-        return 0
-    first = np.uint64(base)
-    count = np.uint64(size)
-    last = _U3 * (first + count)
-    key = heap[last]
-    tie = heap[last + _U1]
-    node = heap[last + _U2]
-    position = _U0
-    while True:
-        child = _U2 * position + _U1
-        if child >= count:
-            break
-        below = _U3 * (first + child)
-        if child + _U1 < count:
-            # the smaller child, chosen without a branch (a mispredicted one per level
-            # costs more than the comparison): the right one only if strictly smaller
-            left_key = heap[below]
-            right_key = heap[below + _U3]
-            right_first = (right_key < left_key) | (
-                (right_key == left_key) & (heap[below + _U4] < heap[below + _U1])
-            )
-            child += np.uint64(right_first)
-            below += _U3 * np.uint64(right_first)
-        below_key = heap[below]
-        below_tie = heap[below + _U1]
-        if key < below_key or (key == below_key and tie <= below_tie):
-            break
-        here = _U3 * (first + position)
-        heap[here] = below_key
-        heap[here + _U1] = below_tie
-        heap[here + _U2] = heap[below + _U2]
-        position = child
-    here = _U3 * (first + position)
-    heap[here] = key
-    heap[here + _U1] = tie
-    heap[here + _U2] = node
-    return size
-
-
-@numba.njit(cache=True, inline="always")
-def _heap_top(heap, base):  # type: ignore[no-untyped-def]
-    """(key, tie, node) of the top entry of the heap at entry ``base``."""
-    top = _U3 * np.uint64(base)
-    return heap[top], heap[top + _U1], np.uint64(heap[top + _U2])
-
-
-@numba.njit(cache=True, inline="always")
-def _step_back(parent_step, base, width, node):  # type: ignore[no-untyped-def]
-    """(the node before ``node`` on its chain, whether the step to it was diagonal)."""
-    direction = parent_step[base + node]
-    return node - np.uint64(_DROWS[direction] * width + _DCOLS[direction]), direction >= 4
-
-
-@numba.njit(cache=True)
-def _chain_length(parent_step, base, width, origin, end):  # type: ignore[no-untyped-def]
-    """(nodes, diagonal steps) of the chain from ``origin`` to ``end``, walking back
-    from ``end`` against the stored direction of the step that reached each node."""
-    count = 1
-    diagonal = 0
-    node = end
-    while node != origin:
-        node, was_diagonal = _step_back(parent_step, base, width, node)
-        diagonal += was_diagonal
-        count += 1
-    return count, diagonal
-
-
-@numba.njit(cache=True)
-def _write_chain(parent_step, base, width, origin, end, cells, index, stride):  # type: ignore[no-untyped-def]
-    """Write the chain's (row, col) into ``cells``: ``end`` at row ``index``, then each
-    node back towards ``origin`` at ``index + stride``, ``index + 2 * stride``, ..."""
-    row_stride = np.uint64(width)
-    node = end
-    while True:
-        cells[index, 0] = np.int64(node // row_stride) - 1
-        cells[index, 1] = np.int64(node % row_stride) - 1
-        if node == origin:
-            return
-        node, _ = _step_back(parent_step, base, width, node)
-        index += stride
-
-
-@numba.njit(cache=True, inline="always")
-def _drop_stale(heap, base, size, mark, best_g, state, open_mark):  # type: ignore[no-untyped-def]
-    """Pop stale tops off the heap at entry ``base`` (its per-cell state at ``state``)
-    so that its top key is a true lower bound; returns the new size."""
-    while size > 0:
-        _, tie, top = _heap_top(heap, base)
-        if mark[state + top] == open_mark and -tie == best_g[state + top]:
-            break
-        size = _heap_pop(heap, base, size)
-    return size
-
-
-def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
+def build_search_kernel(kind: int, bidirectional: bool) -> SearchKernel:
     """The search kernel with the heuristic ``kind`` and the variant a compile-time
-    constant each, so that only the variant's branches are left in its loops.
+    constant each, so that only the variant's branches are left in its loops; numba
+    compiles it (or loads it from its disk cache) at its first call
+    (:func:`robot_nav.planning.search.search_kernel` gives it ready to call).
 
     Each variant gets a qualified name of its own (``...search_best_first_h3``): numba
     names a compiled function's symbols after its qualified name and a per-process
@@ -310,7 +186,7 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
         h_start = heuristic_value(
             kind, start // cols, start % cols, goal // cols, goal % cols, start_goal, d1, d2
         )
-        size0 = _heap_push(heap, 0, 0, weight * h_start, 0.0, start_p)
+        size0 = heap_push(heap, 0, 0, weight * h_start, 0.0, start_p)
         size1 = 0
         if bidirectional:
             best_g[cells + goal_p] = 0.0
@@ -318,7 +194,7 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
             h_goal = heuristic_value(
                 kind, goal // cols, goal % cols, start // cols, start % cols, start_goal, d1, d2
             )
-            size1 = _heap_push(heap, second, 0, weight * h_goal, 0.0, goal_p)
+            size1 = heap_push(heap, second, 0, weight * h_goal, 0.0, goal_p)
         mu = 0.0 if start == goal else np.inf
         meet = start_p
         met = bidirectional and start == goal
@@ -330,8 +206,8 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
                 # leaves the other side's heap as it was): both keys are lower bounds
                 if size0 == 0 or size1 == 0:
                     break
-                key0 = _heap_top(heap, 0)[0]
-                key1 = _heap_top(heap, second)[0]
+                key0 = heap_top(heap, 0)[0]
+                key1 = heap_top(heap, second)[0]
                 if max(key0, key1) >= mu:
                     break
                 forward = key0 <= key1
@@ -343,11 +219,11 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
                     break
                 forward = True
                 from0 = size0 > 0
-            f_node, tie, node = _heap_top(heap, 0 if from0 else second)
+            f_node, tie, node = heap_top(heap, 0 if from0 else second)
             if from0:
-                size0 = _heap_pop(heap, 0, size0)
+                size0 = heap_pop(heap, 0, size0)
             else:
-                size1 = _heap_pop(heap, second, size1)
+                size1 = heap_pop(heap, second, size1)
             g_node = -tie
             state = _U0 if forward else cells
             if not bidirectional and (mark[node] != open_mark or g_node != best_g[node]):
@@ -367,8 +243,8 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
             target_row = target // cols
             target_col = target % cols
             for direction in range(neighbours):
-                row_step = np.uint64(_DROWS[direction] * width)  # wraps: unsigned sums still step back
-                col_step = np.uint64(_DCOLS[direction])
+                row_step = np.uint64(STEP_ROWS[direction] * width)  # wraps: unsigned sums still step back
+                col_step = np.uint64(STEP_COLS[direction])
                 neighbour = node + row_step + col_step
                 if not passable[neighbour]:
                     continue
@@ -384,7 +260,7 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
                     # the forward step neighbour -> node of the backward side enters node
                     entered = row * cols + col
                     if forward:
-                        entered += _DROWS[direction] * cols + _DCOLS[direction]
+                        entered += STEP_ROWS[direction] * cols + STEP_COLS[direction]
                     g_new += step * cost_penalty[cost[np.uint64(entered)]]
                 if mark[state + neighbour] >= open_mark and g_new >= best_g[state + neighbour] - COST_EPSILON:
                     continue
@@ -401,8 +277,8 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
                     met = True
                 h = heuristic_value(
                     kind,
-                    row + _DROWS[direction],
-                    col + _DCOLS[direction],
+                    row + STEP_ROWS[direction],
+                    col + STEP_COLS[direction],
                     target_row,
                     target_col,
                     start_goal,
@@ -415,38 +291,38 @@ def _search_source(kind: int, bidirectional: bool) -> SearchKernel:
                     if size0 == capacity:
                         status = STATUS_HEAP_FULL
                         break
-                    size0 = _heap_push(heap, 0, size0, f_new, -g_new, neighbour)
+                    size0 = heap_push(heap, 0, size0, f_new, -g_new, neighbour)
                 else:
                     if size1 == capacity:
                         status = STATUS_HEAP_FULL
                         break
-                    size1 = _heap_push(heap, second, size1, f_new, -g_new, neighbour)
+                    size1 = heap_push(heap, second, size1, f_new, -g_new, neighbour)
             if status == STATUS_HEAP_FULL:
                 break
             if bidirectional and forward:
-                size0 = _drop_stale(heap, 0, size0, mark, best_g, _U0, open_mark)
+                size0 = drop_stale(heap, 0, size0, mark, best_g, _U0, open_mark)
             elif bidirectional:
-                size1 = _drop_stale(heap, second, size1, mark, best_g, cells, open_mark)
+                size1 = drop_stale(heap, second, size1, mark, best_g, cells, open_mark)
         if status == STATUS_HEAP_FULL or not met:
             return status, expanded, np.empty((0, 2), dtype=np.int64), 0
-        forward_count, diagonal = _chain_length(parent_step, _U0, width, start_p, meet)
+        forward_count, diagonal = chain_length(parent_step, _U0, width, start_p, meet)
         backward_count = 1
         if bidirectional:
-            backward_count, backward_diagonal = _chain_length(parent_step, cells, width, goal_p, meet)
+            backward_count, backward_diagonal = chain_length(parent_step, cells, width, goal_p, meet)
             diagonal += backward_diagonal
         path = np.empty((forward_count + backward_count - 1, 2), dtype=np.int64)
-        _write_chain(parent_step, _U0, width, start_p, meet, path, forward_count - 1, -1)
+        write_chain(parent_step, _U0, width, start_p, meet, path, forward_count - 1, -1)
         if bidirectional:
-            _write_chain(parent_step, cells, width, goal_p, meet, path, forward_count - 1, 1)
+            write_chain(parent_step, cells, width, goal_p, meet, path, forward_count - 1, 1)
         return STATUS_FOUND, expanded, path, diagonal
 
     name = f"search_{'bidirectional' if bidirectional else 'best_first'}_h{kind}"
     search.__name__ = name
-    search.__qualname__ = f"_search_source.<locals>.{name}"
+    search.__qualname__ = f"build_search_kernel.<locals>.{name}"
     return numba.njit(cache=True)(search)
 
 
-_KINDS = frozenset(
+HEURISTIC_KINDS = frozenset(
     (
         HEURISTIC_ZERO,
         HEURISTIC_MANHATTAN,
@@ -456,3 +332,4 @@ _KINDS = frozenset(
         HEURISTIC_LINE_EUCLIDEAN,
     )
 )
+"""Every ``HEURISTIC_*`` code a search kernel is built for."""

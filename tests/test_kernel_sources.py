@@ -1,0 +1,43 @@
+"""A cached kernel of robot_nav's is stale once a file it takes code from changes: its own
+file, and the files of the robot_nav kernels and named inputs it uses (numba's own
+locators stamp a kernel with its own file only)."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+from robot_nav.kernel_cache import RobotNavCacheLocator, kernel_source_files
+from robot_nav.planning import kernels, open_list, search_chain, search_inputs
+from robot_nav.planning.search import search_kernel
+from robot_nav.planning.workspace import pad_mask
+
+
+def _names(files: tuple[str, ...]) -> set[str]:
+    return {Path(path).name for path in files}
+
+
+def test_the_search_takes_code_from_its_open_lists_chains_and_inputs() -> None:
+    search = search_kernel(kernels.HEURISTIC_OCTILE, False).py_func
+    files = kernel_source_files(search)
+    assert {"open_list.py", "search_chain.py", "search_inputs.py"} <= _names(files)
+    assert kernels.__file__ not in files  # its own file is numba's own stamp
+    assert list(files) == sorted(files)
+
+
+def test_a_kernel_without_other_files_keeps_numba_s_own_stamp(tmp_path: Path) -> None:
+    assert kernel_source_files(pad_mask.py_func) == ()
+    path = pad_mask.py_func.__code__.co_filename
+    locator = RobotNavCacheLocator(pad_mask.py_func, path, tmp_path)
+    assert locator.get_source_stamp() == hashlib.sha256(Path(path).read_bytes()).digest()  # numba's
+
+
+def test_the_stamp_holds_a_hash_of_every_file_the_kernel_takes_code_from(tmp_path: Path) -> None:
+    search = search_kernel(kernels.HEURISTIC_ZERO, True).py_func
+    locator = RobotNavCacheLocator(search, search.__code__.co_filename, tmp_path)
+    own, others = locator.get_source_stamp()
+    assert own == hashlib.sha256(Path(kernels.__file__).read_bytes()).digest()
+    digests = dict(others)
+    for module in (open_list, search_chain, search_inputs):
+        path = Path(module.__file__)
+        assert digests[f"planning/{path.name}"] == hashlib.sha256(path.read_bytes()).digest()
