@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
 from robot_nav.errors import ParameterError, PlanningError
-from robot_nav.people.crowd_inputs import MovingDiscs, People, Routes, WalkGrid
+from robot_nav.people.crowd_inputs import People, Routes, WalkGrid
+from robot_nav.people.discs import BUMP_DEPTH_M, Discs, TickDiscs
 from robot_nav.people.routes import PeopleSpace, RouteParams, RoutePlanner, draw_goal, draw_starts
 from robot_nav.people.settings import CrowdParams
 from robot_nav.people.social_force_step import OFF_ROUTE, crowd_step
@@ -34,42 +34,9 @@ FORGET_DISTANCE_M = 2.0
 ``NOTICE_GAP_M`` of its disc, slower than ``NOTICE_SPEED_MPS``), as a person who walked
 into something would, and forgets it again ``FORGET_DISTANCE_M`` away."""
 
-BUMP_DEPTH_M = 0.03
-"""How far inside the robot's footprint disc a person who ignores the robot stops when
-walking into it: deep enough that their legs touch it (a contact, which the episode
-judges), shallow enough that they do not shove it across the room."""
-
 GOAL_TRIES = 3
 """Goals drawn in a row for a person whose route cannot be planned (never expected
 between walkable cells) before it stands still for a tick and tries again."""
-
-
-@dataclass(frozen=True, eq=False)
-class Discs:
-    """Moving discs the crowd steers around and never overlaps (patrols, carts): centres
-    ``xy_m`` (K, 2), velocities ``velocity_mps`` (K, 2) and radii ``radius_m`` (K,), kept
-    as float64 arrays (the given ones when they are contiguous float64, so a caller may
-    update them in place between ticks). Raises ParameterError for other shapes."""
-
-    xy_m: np.ndarray
-    velocity_mps: np.ndarray
-    radius_m: np.ndarray
-
-    def __post_init__(self) -> None:
-        # the kernel reads contiguous float64 arrays (the same objects when they are)
-        for name in ("xy_m", "velocity_mps", "radius_m"):
-            object.__setattr__(self, name, np.ascontiguousarray(getattr(self, name), dtype=np.float64))
-        count = len(self.radius_m)
-        if self.xy_m.shape != (count, 2) or self.velocity_mps.shape != (count, 2):
-            raise ParameterError(
-                f"discs need (K, 2) centres and velocities and (K,) radii, got {self.xy_m.shape}, "
-                f"{self.velocity_mps.shape} and {self.radius_m.shape}"
-            )
-
-    @classmethod
-    def empty(cls) -> Discs:
-        """No discs."""
-        return cls(np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0))
 
 
 Seed = int | np.random.SeedSequence
@@ -148,8 +115,7 @@ class Crowd:
         self._events = np.zeros(count, dtype=np.int8)
         self._scratch = np.zeros((count, 2))
         robot_disc_m = self.robot_radius_m if params.reacts_to_robot else self.robot_radius_m - BUMP_DEPTH_M
-        self._discs = MovingDiscs(np.zeros((1, 2)), np.zeros((1, 2)), np.array([robot_disc_m]))
-        self._discs_tuple = tuple(self._discs)
+        self._discs = TickDiscs(robot_disc_m)
         self._aware = np.full(params.count, params.reacts_to_robot, dtype=np.bool_)
         """Who steers around the robot: everyone who reacts to it, else who noticed it."""
         self._pack_routes()
@@ -191,9 +157,9 @@ class Crowd:
                 f"crowd tick {dt_s} s is too long: at {self._top_speed_mps:.2f} m/s a person would move more "
                 f"than {self.space.inflated_radius_m:.3f} m; step the crowd more often"
             )
-        self._others(robot_xy_m, robot_velocity_mps, others)
+        discs = self._discs.write(robot_xy_m, robot_velocity_mps, others)
         happened = crowd_step(
-            float(dt_s), self._constants, self._people, self._routes_tuple, self._discs_tuple, self._grid
+            float(dt_s), self._constants, self._people, self._routes_tuple, discs, self._grid
         )
         self.time_s += float(dt_s)
         if not self.params.reacts_to_robot:
@@ -246,33 +212,6 @@ class Crowd:
         self.headings_rad[index] = self._route_heading(route)
         self._stall_s[index] = 0.0
         self._pack_routes([index])
-
-    def _others(
-        self,
-        robot_xy_m: Sequence[float] | np.ndarray,
-        robot_velocity_mps: Sequence[float] | np.ndarray,
-        others: Discs | None,
-    ) -> None:
-        """Write the moving discs of this tick into ``_discs``, (K, 2), (K, 2), (K,) float64
-        arrays: the robot first (in buffers kept between ticks), then ``others``. People
-        who ignore the robot do not steer around it, but bump into it: they stop at a
-        disc :data:`BUMP_DEPTH_M` inside its footprint, where their legs touch it, rather
-        than walk through it (a person who walks into something stops)."""
-        extra = 0 if others is None else len(others.radius_m)
-        xy, velocity, radius = self._discs
-        if len(radius) != 1 + extra:
-            xy, velocity, radius = np.zeros((1 + extra, 2)), np.zeros((1 + extra, 2)), np.zeros(1 + extra)
-            radius[0] = (
-                self.robot_radius_m if self.params.reacts_to_robot else self.robot_radius_m - BUMP_DEPTH_M
-            )
-            self._discs = MovingDiscs(xy, velocity, radius)
-            self._discs_tuple = tuple(self._discs)
-        xy[0] = robot_xy_m
-        velocity[0] = robot_velocity_mps
-        if others is not None and extra:
-            xy[1:] = others.xy_m
-            velocity[1:] = others.velocity_mps
-            radius[1:] = others.radius_m
 
     def _new_goal(self, index: int) -> tuple[np.ndarray, np.ndarray]:
         """A new goal for person ``index`` and the route to it; after :data:`GOAL_TRIES`
