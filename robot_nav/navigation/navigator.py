@@ -22,15 +22,14 @@ from robot_nav.costmap.layers import LiveCostmap
 from robot_nav.costmap.people_layer import PeopleLayer
 from robot_nav.errors import GoalOccupied, NoPathFound, OutOfBounds, StartOccupied
 from robot_nav.geometry import Pose2D
-from robot_nav.geometry.path import advance_on_path, arc_lengths, as_polyline, distance_along
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
 from robot_nav.navigation.params import NavigationParams
+from robot_nav.navigation.path_progress import PathProgress
 from robot_nav.navigation.recovery import BackUp, Recovery, start_recovery
 from robot_nav.outcomes import Outcome
-from robot_nav.planning.metrics import sample_polyline
 from robot_nav.planning.postprocess import Path
 from robot_nav.robot.footprint import Footprint
 from robot_nav.sensors.lidar import LidarScan
@@ -159,12 +158,7 @@ class Navigator:
         self._planned_version = 0
         self._last_plan_s = 0.0
         self._anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
-        self._segment = 0
-        self._along_m = 0.0
-        self._path_points = np.zeros((2, 2))
-        self._samples = np.zeros((0, 2))
-        self._sample_arc_m = np.zeros(0)
-        self._path_arc_m = np.zeros(2)
+        self._progress = PathProgress()
 
     def start(self, time_s: float, pose: Pose2D, path: GlobalPath) -> None:
         """Begin an episode along its first plan."""
@@ -188,7 +182,7 @@ class Navigator:
         (static mode ignores both)."""
         if not self.params.replanning or self.costmap is None:
             return self.controller.command(pose, measured, dt_s)
-        self._advance(pose)
+        self._progress.advance(pose, self.params.max_robot_pose_search_dist_m)
         if scan is not None:
             self.scans_taken += 1
             people_rays = None if sighting is None or self.people_layer is None else ~sighting.rays
@@ -278,17 +272,9 @@ class Navigator:
         self.path_m = path_m
         self.controller.set_path(path_m)
         self._last_plan_s = time_s
-        self._segment = 0
-        points = as_polyline(path_m)
-        if not len(points):
-            points = np.zeros((2, 2))
-        self._path_points = points
-        self._along_m = 0.0
-        self._path_arc_m = arc_lengths(points)
-        if self.costmap is None:
-            return  # static mode checks nothing along the path
-        self._samples = sample_polyline(points, self.costmap.grid.spec.resolution_m / 2.0)
-        self._sample_arc_m = arc_lengths(self._samples)
+        # static mode checks nothing along the path
+        sample_step_m = None if self.costmap is None else self.costmap.grid.spec.resolution_m / 2.0
+        self._progress.follow(path_m, sample_step_m)
 
     def _replan(self, time_s: float, pose: Pose2D, reason: str) -> bool:
         """Plan from the robot to the goal on the live costmap; follow the new path when
@@ -315,25 +301,12 @@ class Navigator:
         self._follow(time_s, path_m)
         return True
 
-    def _advance(self, pose: Pose2D) -> None:
-        """Move the robot's progress along the path being followed to where it is now."""
-        arc_m = self._path_arc_m
-        self._segment, fraction = advance_on_path(
-            self._path_points,
-            arc_m,
-            self._segment,
-            pose.x_m,
-            pose.y_m,
-            self.params.max_robot_pose_search_dist_m,
-        )
-        self._along_m = distance_along(arc_m, self._segment, fraction)
-
     def _blocked(self) -> bool:
         """Whether the rest of the path, beyond the robot's inscribed radius, crosses a
         lethal or inscribed cell of the live costmap."""
         assert self.costmap is not None
         skip_m = self.costmap.costmap.params.inscribed_radius_m
-        ahead = self._samples[self._sample_arc_m >= self._along_m + skip_m]
+        ahead = self._progress.ahead(skip_m)
         if len(ahead) == 0:
             return False
         return bool((self.costmap.costmap.costs_at_world(ahead) >= INSCRIBED).any())
