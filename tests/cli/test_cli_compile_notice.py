@@ -52,8 +52,8 @@ def test_every_search_kernel_variant_has_a_name_of_its_own() -> None:
     from robot_nav.planning import kernels
 
     names = {
-        kernels._search_source(kind, bidirectional).py_func.__qualname__
-        for kind in kernels._KINDS
+        kernels.build_search_kernel(kind, bidirectional).py_func.__qualname__
+        for kind in kernels.HEURISTIC_KINDS
         for bidirectional in (False, True)
     }
-    assert len(names) == 2 * len(kernels._KINDS)
+    assert len(names) == 2 * len(kernels.HEURISTIC_KINDS)
