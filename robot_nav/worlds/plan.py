@@ -12,7 +12,7 @@ from robot_nav.worlds.floor_plan import (
     WallAxis,
     WallSegment,
 )
-from robot_nav.worlds.plan_drawing import CUT_JITTER, TickRect, _split, draw_floor_plan
+from robot_nav.worlds.plan_drawing import CUT_JITTER, TickRect, draw_floor_plan, split_rooms
 
 __all__ = [
     "CUT_JITTER",
@@ -25,6 +25,6 @@ __all__ = [
     "TickRect",
     "WallAxis",
     "WallSegment",
-    "_split",
     "draw_floor_plan",
+    "split_rooms",
 ]

@@ -61,6 +61,16 @@ def _capacity(length: int, across: int, side: int) -> int:
     return (length // side) * (across // side)
 
 
+def split_rooms(rect: TickRect, count: int, side: int, rng: np.random.Generator) -> list[TickRect]:
+    """``rect`` cut into ``count`` rooms of at least ``side`` ticks a side by the counting
+    rule (see the module docstring): the rooms tile ``rect``. Every count up to
+    ``floor(width / side) * floor(depth / side)`` is reached. Raises PlanDrawError for a
+    count that does not fit."""
+    rooms: list[TickRect] = []
+    _split(rect, count, side, rng, rooms)
+    return rooms
+
+
 def _split(rect: TickRect, count: int, side: int, rng: np.random.Generator, out: list[TickRect]) -> None:
     """Cut ``rect`` into ``count`` rooms of at least ``side`` a side (appended to ``out``)."""
     if count == 1:
@@ -268,8 +278,7 @@ def draw_floor_plan(params: BuildingParams, rng: np.random.Generator) -> FloorPl
     if params.corridor_width_m > 0.0:
         rooms, corridor_rect = _corridor_layout(params, rng)
     else:
-        rooms = []
-        _split((0, 0, width, depth), params.room_count, side, rng, rooms)
+        rooms = split_rooms((0, 0, width, depth), params.room_count, side, rng)
     rects = [*rooms, *([corridor_rect] if corridor_rect is not None else [])]
     corridor_index = len(rooms) if corridor_rect is not None else None
     doors = _door_intervals(params, rects, corridor_index, rng)

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from robot_nav.worlds import BuildingParams, FloorPlan, SpaceKind, building_preset
 from robot_nav.worlds.building import building_rng
-from robot_nav.worlds.plan import WallAxis, _split, draw_floor_plan
+from robot_nav.worlds.plan import WallAxis, draw_floor_plan, split_rooms
 
 TOLERANCE_M = 1e-9
 
@@ -76,10 +76,15 @@ def test_every_room_count_that_fits_is_laid_out(
     params = BuildingParams(
         width_m=probe.width_m, depth_m=probe.depth_m, room_count=count, furniture_density=0.0
     )
-    rng = building_rng(seed, 0)
-    rooms: list[tuple[int, int, int, int]] = []
-    _split((0, 0, width_ticks, depth_ticks), count, params.ticks(params.min_room_side_m), rng, rooms)
+    side = params.ticks(params.min_room_side_m)
+    rooms = split_rooms((0, 0, width_ticks, depth_ticks), count, side, building_rng(seed, 0))
     assert len(rooms) == count
+    # the rooms tile the rectangle, each at least a side wide and deep
+    assert sum((x1 - x0) * (y1 - y0) for x0, y0, x1, y1 in rooms) == width_ticks * depth_ticks
+    for x0, y0, x1, y1 in rooms:
+        assert x0 >= 0 and x0 + side <= x1 <= width_ticks and y0 >= 0 and y0 + side <= y1 <= depth_ticks
+    for (ax0, ay0, ax1, ay1), (bx0, by0, bx1, by1) in itertools.combinations(rooms, 2):
+        assert min(ax1, bx1) <= max(ax0, bx0) or min(ay1, by1) <= max(ay0, by0)  # no overlap
 
 
 def test_the_office_rooms_beside_the_corridor_open_onto_it() -> None:
