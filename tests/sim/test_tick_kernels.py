@@ -1,7 +1,7 @@
 """The per-tick shortcuts (issue 20) return exactly what the code they replaced returned
 (kept as oracles in ``tests/oracles/``): the compiled path projection against the numpy
 searchsorted and projection, the guard's travel bounds from one read of the velocity
-against the robot's speed readings, the compiled stability sums against numpy's, and the
+against the robot's speed readings, the compiled stability check against numpy's sums, and the
 lidar's compiled readings against its numpy ones."""
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from robot_nav.geometry.path import advance_on_path, arc_lengths
 from robot_nav.scenario import load_scenario
 from robot_nav.sensors.lidar import finish_ranges
-from robot_nav.sim.monitors import StabilityMonitor, _health
+from robot_nav.sim.monitors import StabilityMonitor
 from robot_nav.sim.world import build_world
 from tests.helpers import REPO_ROOT
 from tests.oracles.guard import robot_travel_m
@@ -65,17 +65,19 @@ def test_the_guards_travel_bounds_are_the_robots_speed_readings() -> None:
 
 
 def test_stability_sums_fall_back_to_numpy_near_overflow() -> None:
-    numbers = np.array([0, 3, 0, 1], dtype=np.int32)
-    small = np.array([1.0, -2.0, 3.5])
-    assert _health(numbers, small, small) == (4, True)
-    for bad in (math.nan, math.inf, -math.inf, 1e301):
-        values = small.copy()
-        values[1] = bad
-        assert _health(numbers, small, values) == (4, False)
     model = mujoco.MjModel.from_xml_string(FREE_BODY)
     data = mujoco.MjData(model)
     monitor = StabilityMonitor()
+    data.qvel[:] = [1.0, -2.0, 3.5, 0.0, 0.5, -0.25]
     assert monitor.problem(data) is None
+    for bad in (math.nan, math.inf, -math.inf):
+        data.qvel[1] = bad
+        assert monitor.problem(data) == "non-finite state at t = 0.000 s"
+    data.qvel[1] = -2.0
+    assert monitor.problem(data) is None
+    data.warning[mujoco.mjtWarning.mjWARN_BADQVEL].number += 1  # a new warning is counted
+    assert (monitor.problem(data) or "").startswith("MuJoCo warning mjWARN_BADQVEL")
+    assert monitor.problem(data) is None  # once
     data.qvel[:] = 1e308  # finite, and plain by no means: numpy's sum overflows, as before
     with np.errstate(over="ignore"):
         assert monitor.problem(data) == "non-finite state at t = 0.000 s"
