@@ -87,7 +87,7 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
         scene = Path(folder) / "warm_up_room.xml"
         scene.write_text(WARM_UP_ROOM_XML)
         world = build_world(WorldSettings(scene=scene))
-        for scenario in dict.fromkeys(warm_up_scenario(world, settings) for settings in episodes):
+        for scenario in warm_up_scenarios(world, episodes):
             run_episode(plan_episode(world, scenario))
         start = world.cell_of(WARM_UP_START.x_m, WARM_UP_START.y_m)
         goal = world.cell_of(*WARM_UP_GOAL_XY_M)
@@ -118,6 +118,13 @@ def _within_speed(world: World, controller: ControllerConfig) -> ControllerConfi
         return controller
     speed_mps = min(wanted.speed_mps, limit_mps)
     return replace(controller, params=replace(controller.resolved().params, **{wanted.field_name: speed_mps}))
+
+
+def warm_up_scenarios(world: World, episodes: Iterable[EpisodeSettings]) -> list[Scenario]:
+    """The warm-up episodes' scenarios in ``world`` (the warm-up room's), one per distinct
+    :func:`warm_up_scenario` of ``episodes``, in the order first seen (settings that
+    differ only in a time limit above :data:`WARM_UP_TIME_LIMIT_S` give one)."""
+    return list(dict.fromkeys(warm_up_scenario(world, settings) for settings in episodes))
 
 
 def warm_up_scenario(world: World, settings: EpisodeSettings) -> Scenario:

@@ -18,9 +18,11 @@ from robot_nav.control.registry import ControllerConfig
 from robot_nav.errors import NoPathFound
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.planning.registry import PlannerConfig
-from robot_nav.settings import EpisodeSettings
+from robot_nav.settings import EpisodeSettings, WorldSettings
 from robot_nav.sim import warmup
-from robot_nav.sim.result import RunResult
+from robot_nav.sim.episode import run_episode
+from robot_nav.sim.first_plan import plan_episode
+from robot_nav.sim.world import World, build_world
 from tests.helpers import REPO_ROOT
 from tests.timeouts import RUN_S
 
@@ -70,30 +72,20 @@ def test_after_the_warm_up_a_bundled_episode_and_sweep_task_compile_nothing(tmp_
     assert report["row_outcome"] == "reached" and report["shortest_m"] is not None
 
 
-class _Recorder:
-    """Wraps ``warmup.run_episode``, keeping each episode and its result."""
-
-    def __init__(self) -> None:
-        self.runs: list[tuple[object, RunResult]] = []
-        self._real = warmup.run_episode
-
-    def __call__(self, episode, *args, **kwargs) -> RunResult:  # type: ignore[no-untyped-def]
-        result = self._real(episode, *args, **kwargs)
-        self.runs.append((episode, result))
-        return result
+@pytest.fixture(scope="module")
+def room(tmp_path_factory: pytest.TempPathFactory) -> World:
+    """The warm-up room's world, as :func:`warmup.warm_up_kernels` builds it."""
+    scene = tmp_path_factory.mktemp("warm_up") / "warm_up_room.xml"
+    scene.write_text(warmup.WARM_UP_ROOM_XML)
+    return build_world(WorldSettings(scene=scene))
 
 
-@pytest.fixture
-def recorder(monkeypatch: pytest.MonkeyPatch) -> _Recorder:
-    recorder = _Recorder()
-    monkeypatch.setattr(warmup, "run_episode", recorder)
-    return recorder
-
-
-def test_the_room_turns_a_corner_and_the_lidar_finds_the_crate(recorder: _Recorder) -> None:
-    warmup.warm_up_kernels([EpisodeSettings()])
-    [(episode, result)] = recorder.runs
+def test_the_room_turns_a_corner_and_the_lidar_finds_the_crate(room: World) -> None:
+    [scenario] = warmup.warm_up_scenarios(room, [EpisodeSettings()])
+    episode = plan_episode(room, scenario)
+    result = run_episode(episode)
     assert episode.world.known_grid is not episode.world.grid  # the crate is off the map
+    result = run_episode(plan_episode(room, scenario))
     assert result.outcome == "reached" and not result.collisions
     assert result.trajectory[:, 2].max() > 0.2, "round the end of the dividing wall"
     assert result.plan is not None and result.plan.smoothed_turns >= 2
@@ -103,16 +95,20 @@ def test_the_room_turns_a_corner_and_the_lidar_finds_the_crate(recorder: _Record
     assert result.sim_time_s <= warmup.WARM_UP_TIME_LIMIT_S
 
 
-def test_one_episode_per_distinct_settings_with_the_time_limit_cut(recorder: _Recorder) -> None:
+def test_one_episode_per_distinct_settings_with_the_time_limit_cut(room: World) -> None:
     default = EpisodeSettings()
     longer = replace(default, time_limit_s=600.0)  # the same warm-up episode once cut
     static = replace(default, navigation=NavigationParams(mode="static"), time_limit_s=5.0)
     pursuit = replace(default, controller=ControllerConfig("pure_pursuit"))
-    warmup.warm_up_kernels([default, longer, static, default, pursuit])
-    settings = [episode.scenario.episode for episode, _ in recorder.runs]
+    scenarios = warmup.warm_up_scenarios(room, [default, longer, static, default, pursuit])
     cut = replace(default, time_limit_s=warmup.WARM_UP_TIME_LIMIT_S)
-    assert settings == [cut, static, replace(pursuit, time_limit_s=warmup.WARM_UP_TIME_LIMIT_S)]
-    assert recorder.runs[1][1].navigation.mode == "static" and not recorder.runs[1][1].scans
+    assert [scenario.episode for scenario in scenarios] == [
+        cut,
+        static,
+        replace(pursuit, time_limit_s=warmup.WARM_UP_TIME_LIMIT_S),
+    ]
+    for scenario in scenarios:
+        assert scenario.start == warmup.WARM_UP_START and scenario.goal_xy_m == warmup.WARM_UP_GOAL_XY_M
 
 
 class _NoPath:
@@ -134,18 +130,17 @@ def test_each_planner_plans_once_and_no_path_is_no_error(monkeypatch: pytest.Mon
 
 
 def test_the_room_is_written_to_a_temporary_folder_and_removed(
-    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, recorder: _Recorder
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
-    warmup.warm_up_kernels([EpisodeSettings()])
-    [(episode, _)] = recorder.runs
-    assert episode.world.settings.scene.parent.parent == tmp_path
+    warmup.warm_up_kernels([])  # the room is still written, its map planned on
     assert list(tmp_path.iterdir()) == []
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "missing"))
+    with pytest.raises(OSError):  # it was that folder the room went to
+        warmup.warm_up_kernels([])
 
 
-def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed(
-    recorder: _Recorder,
-) -> None:
+def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_speed(room: World) -> None:
     """A sweep's own robot may drive faster than the warm-up room's built-in one: the
     warm-up cuts the top speed to the built-in robot's rather than refuse the settings,
     and changes nothing else."""
@@ -154,12 +149,12 @@ def test_a_controller_faster_than_the_builtin_robot_is_warmed_up_within_its_spee
     fast = EpisodeSettings(
         controller=ControllerConfig(params=RegulatedPurePursuitParams(desired_linear_vel_mps=1.4))
     )
-    warmup.warm_up_kernels([fast])
-    [(episode, result)] = recorder.runs
-    limit_mps = episode.world.robot.max_speed_mps
+    [scenario] = warmup.warm_up_scenarios(room, [fast])
+    limit_mps = room.robot.max_speed_mps
     assert limit_mps is not None and limit_mps < 1.4
-    params = episode.scenario.episode.controller.params
+    params = scenario.episode.controller.params
     assert params.desired_linear_vel_mps == pytest.approx(limit_mps)
     assert replace(params, desired_linear_vel_mps=1.4) == fast.controller.params  # nothing else cut
+    result = run_episode(plan_episode(room, scenario))
     assert result.outcome == "reached"
     assert result.trajectory[:, 4].max() <= limit_mps + 0.01  # v_mps: never faster than the wheels
