@@ -107,30 +107,37 @@ def test_a_block_that_compiled_then_compiles_the_tool_kernels_too() -> None:
 
 TOOL_WARM_UP_PROBE = """
 import numpy as np
+from robot_nav.planning.kernels import compile_listener
 from robot_nav.runtime import set_up
 from robot_nav.sim.warmup import warm_up_tool_kernels
-from robot_nav.worlds.rectangles import _anchored_rectangles, cover_with_rectangles
+from robot_nav.worlds.rectangles import cover_with_rectangles
 
 set_up()
-warm_up_tool_kernels()
-warmed = list(_anchored_rectangles.signatures)
+warmed, late = [], []
+with compile_listener(warmed.append):
+    warm_up_tool_kernels()
 walls = np.zeros((6, 9), dtype=np.uint8)  # not bool, and sliced: converted as import-map's are
 walls[0, :], walls[:, 0], walls[2:5, 4] = 1, 1, 1
-assert len(cover_with_rectangles(walls == 1)) == 3
-cover_with_rectangles(walls.T[::2, :])
-print(len(warmed), warmed == list(_anchored_rectangles.signatures))
+with compile_listener(late.append):
+    assert len(cover_with_rectangles(walls == 1)) == 3
+    cover_with_rectangles(walls.T[::2, :])
+print(len(warmed) > 0, late)
 """
 
 
-def test_the_tool_warm_up_gives_import_map_every_signature_it_calls() -> None:
-    # a fresh process: the signatures are what the warm-up compiled or loaded, nothing else
+def test_the_tool_warm_up_gives_import_map_every_signature_it_calls(tmp_path: Path) -> None:
+    # a fresh process and an empty cache: the warm-up compiles, import-map's calls then compile nothing
     paths = [str(Path(__file__).parents[2]), os.environ.get("PYTHONPATH", "")]
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(path for path in paths if path)}
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join(path for path in paths if path),
+        "ROBOT_NAV_CACHE_DIR": str(tmp_path / "numba_cache"),
+    }
     done = subprocess.run(
         [sys.executable, "-c", TOOL_WARM_UP_PROBE], env=env, capture_output=True, text=True, timeout=RUN_S
     )
     assert done.returncode == 0, done.stderr
-    assert done.stdout.split() == ["1", "True"]
+    assert done.stdout.split() == ["True", "[]"]
 
 
 def test_compile_listener_is_silent_for_a_kernel_already_compiled() -> None:

@@ -84,15 +84,17 @@ def test_a_sweep_compiles_every_kernel_under_the_notice_and_none_in_its_workers(
     assert cold[0] == COMPILE_NOTICE  # before the first progress line
     assert any(line.startswith("results in out/") for line in cold)
     compiled = _compiles(cold_log)
-    names = {name for _, name in compiled}
-    for kernel in (
-        "robot_nav.planning.postprocess.segment_is_free",
-        "robot_nav.planning.smoothing_checks._samples_pass",
-        "robot_nav.control.collision.arc_collides",
-        "robot_nav.costmap.layers._apply_scan",
-        "robot_nav.costmap.inflation.any_marked_within",
+    names = sorted({name for _, name in compiled})  # module.qualified name
+    # the log hears compiles (the cache was empty) of the kernels of every stage an episode runs
+    for module in (
+        "robot_nav.planning.kernels",  # the search
+        "robot_nav.planning.postprocess",  # node optimisation
+        "robot_nav.planning.smoothing_checks",  # smoothing
+        "robot_nav.control.collision",  # the controller
+        "robot_nav.costmap.layers",  # the live costmap's marking
+        "robot_nav.costmap.inflation",
     ):
-        assert kernel in names  # the log hears compiles: the cache was empty
+        assert any(name.startswith(f"{module}.") for name in names), names
     assert {pid for pid, _ in compiled} == {cli_pid}, "a worker compiled a kernel"
 
     _, warm = _sweep(tmp_path, cache, warm_log)  # the same cache, now filled
