@@ -40,7 +40,7 @@ def test_every_cached_kernel_of_robot_nav_is_in_robot_nav_s_folder() -> None:
         dispatchers += [value for value in vars(module).values() if isinstance(value, Dispatcher)]
     from robot_nav.planning import kernels
 
-    dispatchers += [kernels.build_search_kernel(kind, True) for kind in kernels.HEURISTIC_KINDS]
+    dispatchers += [kernels.build_search_kernel(kind, True) for kind in kernels.HEURISTIC_CODES]
     assert len(dispatchers) > 30
     for dispatcher in dispatchers:
         path = Path(dispatcher._cache.cache_path)

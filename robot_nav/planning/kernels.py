@@ -322,7 +322,7 @@ def build_search_kernel(kind: int, bidirectional: bool) -> SearchKernel:
     return numba.njit(cache=True)(search)
 
 
-HEURISTIC_KINDS = frozenset(
+HEURISTIC_CODES = frozenset(
     (
         HEURISTIC_ZERO,
         HEURISTIC_MANHATTAN,

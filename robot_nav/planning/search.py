@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from robot_nav.planning.kernels import HEURISTIC_KINDS, SearchKernel, build_search_kernel, pad_mask
+from robot_nav.planning.kernels import HEURISTIC_CODES, SearchKernel, build_search_kernel, pad_mask
 from robot_nav.planning.search_inputs import SearchBuffers, SearchCosts, SearchQuery
 
 
@@ -50,6 +50,6 @@ def search_kernel(heuristic_kind: int, bidirectional: bool) -> SearchKernel:
     """The search kernel compiled for one heuristic kind (a ``HEURISTIC_*`` code):
     best-first (A*, Dijkstra, the priority strategy) or bidirectional A*, ready to
     call. Raises KeyError for an unknown kind."""
-    if heuristic_kind not in HEURISTIC_KINDS:
+    if heuristic_kind not in HEURISTIC_CODES:
         raise KeyError(f"unknown heuristic kind {heuristic_kind}")
     return _warmed(build_search_kernel(heuristic_kind, bidirectional))

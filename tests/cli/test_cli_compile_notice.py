@@ -53,7 +53,7 @@ def test_every_search_kernel_variant_has_a_name_of_its_own() -> None:
 
     names = {
         kernels.build_search_kernel(kind, bidirectional).py_func.__qualname__
-        for kind in kernels.HEURISTIC_KINDS
+        for kind in kernels.HEURISTIC_CODES
         for bidirectional in (False, True)
     }
-    assert len(names) == 2 * len(kernels.HEURISTIC_KINDS)
+    assert len(names) == 2 * len(kernels.HEURISTIC_CODES)
