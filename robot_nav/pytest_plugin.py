@@ -153,9 +153,9 @@ class SweepItem(_NavigationItem):
         if run.expect_met:
             return
         summary = run.summary
-        low, high = summary["success_ci95"]
+        low, high = summary.success_ci95 or (0.0, 1.0)
         raise NavigationFailure(
-            f"{self.path}: success {100 * summary['success_rate']:.1f} % "
-            f"[{100 * low:.1f}, {100 * high:.1f}] over {summary['tasks']} tasks, "
-            f"{summary['collided_tasks']} with a collision; expected {_expectation(sweep.expect)}"
+            f"{self.path}: success {100 * (summary.success_rate or 0.0):.1f} % "
+            f"[{100 * low:.1f}, {100 * high:.1f}] over {summary.tasks} tasks, "
+            f"{summary.collided_tasks} with a collision; expected {_expectation(sweep.expect)}"
         )

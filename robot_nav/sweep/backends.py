@@ -30,7 +30,7 @@ from robot_nav.records import SweepRow
 from robot_nav.runtime import set_up
 from robot_nav.sim.world import World
 from robot_nav.sweep import BACKENDS
-from robot_nav.sweep.worker import TaskRequest, TaskRunner
+from robot_nav.sweep.worker import Plugin, TaskRequest, TaskRunner, registered_plugins
 
 
 class Backend(Protocol):
@@ -55,13 +55,15 @@ class Backend(Protocol):
 
 class SweepWorker:
     """One worker process of a sweep: set up once (:func:`robot_nav.runtime.set_up`,
-    before any kernel runs) and running tasks with one runner, which keeps the worlds it
-    built for the tasks that follow. A local pool's initialiser makes one per worker
-    process (:func:`start_pool_worker`); on Ray each is an actor."""
+    before any kernel runs), with the ``plugins`` registered in the process that started
+    it (:func:`~robot_nav.sweep.worker.registered_plugins`, registered here once), and
+    running tasks with one runner, which keeps the worlds it built for the tasks that
+    follow. A local pool's initialiser makes one per worker process
+    (:func:`start_pool_worker`); on Ray each is an actor."""
 
-    def __init__(self) -> None:
+    def __init__(self, plugins: tuple[Plugin, ...] = ()) -> None:
         set_up()
-        self._runner = TaskRunner()
+        self._runner = TaskRunner(plugins=plugins)
 
     def run(self, request: TaskRequest) -> SweepRow:
         """The row of one task (raises as :meth:`TaskRunner.run`)."""
@@ -144,18 +146,19 @@ _POOL_WORKER: SweepWorker | None = None
 :func:`start_pool_worker`, the pool's initialiser (None in any other process)."""
 
 
-def start_pool_worker() -> None:
+def start_pool_worker(plugins: tuple[Plugin, ...] = ()) -> None:
     """The initializer of every local pool worker: it makes the process's
-    :class:`SweepWorker` (which sets the process up), leaves SIGINT (Ctrl-C reaches every
-    process of the terminal's group) to the process that started the pool, which stops
-    the sweep, and it exits (status :data:`PARENT_GONE_EXIT_CODE`) as soon as that
-    process is gone, however it ended (SIGKILL included), so no worker outlives its
-    sweep. The workers' fork server exits when they and the pool's process are all gone.
+    :class:`SweepWorker` (which sets the process up and registers ``plugins``), leaves
+    SIGINT (Ctrl-C reaches every process of the terminal's group) to the process that
+    started the pool, which stops the sweep, and it exits (status
+    :data:`PARENT_GONE_EXIT_CODE`) as soon as that process is gone, however it ended
+    (SIGKILL included), so no worker outlives its sweep. The workers' fork server exits
+    when they and the pool's process are all gone.
 
     The watch is a daemon thread blocked on multiprocessing's parent sentinel (a pipe
     whose other end only the pool's process holds): it costs nothing while it waits."""
     global _POOL_WORKER
-    _POOL_WORKER = SweepWorker()
+    _POOL_WORKER = SweepWorker(plugins)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     parent = multiprocessing.parent_process()
     if parent is None:  # not started by multiprocessing
@@ -222,6 +225,8 @@ class LocalBackend(_Closing):
         self._pool: concurrent.futures.ProcessPoolExecutor | None = None
         self._futures: list[concurrent.futures.Future[Any]] = []
         """The pool's tasks of the last run, and the tasks that started its workers."""
+        self._plugins: tuple[Plugin, ...] = ()
+        """The plugins the pool's workers registered as they started."""
         self._runner = TaskRunner()
 
     def start(self) -> None:
@@ -236,9 +241,18 @@ class LocalBackend(_Closing):
         self._futures = [pool.submit(_started) for _ in range(self.workers)]
 
     def _started_pool(self) -> concurrent.futures.ProcessPoolExecutor:
+        """The pool, started with this process's plugins (started again when plugins
+        were registered since its workers started)."""
+        plugins = registered_plugins()
+        if self._pool is not None and plugins != self._plugins:
+            self.close()
         if self._pool is None:
+            self._plugins = plugins
             self._pool = concurrent.futures.ProcessPoolExecutor(
-                self.workers, mp_context=_pool_context(), initializer=start_pool_worker
+                self.workers,
+                mp_context=_pool_context(),
+                initializer=start_pool_worker,
+                initargs=(plugins,),
             )
         return self._pool
 
@@ -305,16 +319,28 @@ class RayBackend(_Closing):
                 self._ray.init(address=address, log_to_driver=False)
         self._worker_class = self._ray.remote(num_cpus=1)(SweepWorker)
         self._actors: list[Any] = []
+        self._plugins: tuple[Plugin, ...] = ()
+        """The plugins the actors registered as they were made."""
 
     def start(self) -> None:
         """Create the actors now (a no-op when they are): Ray starts their processes while
         this process prepares; :meth:`run` creates them otherwise. A Ray with fewer CPUs
         than ``workers`` gets one actor per CPU (an actor waiting for a CPU would hold its
-        tasks back)."""
+        tasks back). Each actor is made with this process's plugins (made again when
+        plugins were registered since)."""
+        plugins = registered_plugins()
+        if self._actors and plugins != self._plugins:
+            self._kill_actors()
         if not self._actors:
             cpus = int(self._ray.cluster_resources().get("CPU", self.workers))
             count = max(1, min(self.workers, cpus))
-            self._actors = [self._worker_class.remote() for _ in range(count)]
+            self._plugins = plugins
+            self._actors = [self._worker_class.remote(plugins) for _ in range(count)]
+
+    def _kill_actors(self) -> None:
+        actors, self._actors = self._actors, []
+        for actor in actors:
+            self._ray.kill(actor)
 
     def run(self, requests: Sequence[TaskRequest], world: World | None = None) -> Iterator[SweepRow]:
         """Rows of ``requests`` as they finish."""
@@ -347,11 +373,10 @@ class RayBackend(_Closing):
     def close(self) -> None:
         """Release the actors, and shut down the Ray this backend started (a cluster it
         joined keeps running)."""
-        actors, self._actors = self._actors, []
         if not self._ray.is_initialized():
+            self._actors = []
             return
-        for actor in actors:
-            self._ray.kill(actor)
+        self._kill_actors()
         if self._started_here:
             self._ray.shutdown()
 

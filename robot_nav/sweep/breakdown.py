@@ -18,6 +18,7 @@ import numpy as np
 
 from robot_nav.records import SweepRow, sweep_rows
 from robot_nav.sweep.metrics import wilson_interval
+from robot_nav.sweep.summary import GroupFigures, WorldFigures
 
 HARDER_WHEN_HIGHER = {
     "closest_obstacle_m": False,
@@ -36,17 +37,17 @@ Rows = Sequence[SweepRow | Mapping[str, Any]]
 """A sweep's rows: records, or results.jsonl lines' objects."""
 
 
-def _group_stats(rows: Sequence[SweepRow]) -> dict[str, Any]:
+def group_figures(rows: Sequence[SweepRow]) -> GroupFigures:
     """Tasks, success with its Wilson interval, mean SPL and mean BARN score of rows."""
     reached = sum(row.reached for row in rows)
     scores = [row.barn_score for row in rows if row.barn_score is not None]
-    return {
-        "tasks": len(rows),
-        "success_rate": reached / len(rows) if rows else 0.0,
-        "success_ci95": list(wilson_interval(reached, len(rows))),
-        "spl_mean": float(np.mean([row.spl for row in rows])) if rows else 0.0,
-        "barn_score_mean": float(np.mean(scores)) if scores else None,
-    }
+    return GroupFigures(
+        tasks=len(rows),
+        success_rate=reached / len(rows) if rows else 0.0,
+        success_ci95=wilson_interval(reached, len(rows)),
+        spl_mean=float(np.mean([row.spl for row in rows])) if rows else 0.0,
+        barn_score_mean=float(np.mean(scores)) if scores else None,
+    )
 
 
 def difficulty_scores(rows: Rows) -> np.ndarray:
@@ -70,7 +71,7 @@ def difficulty_scores(rows: Rows) -> np.ndarray:
     return scores
 
 
-def by_difficulty(rows: Rows) -> dict[str, Any] | None:
+def by_difficulty(rows: Rows) -> dict[str, GroupFigures] | None:
     """Success, SPL and BARN score per difficulty tercile (None without difficulty)."""
     rows = sweep_rows(rows)
     scores = difficulty_scores(rows)
@@ -79,26 +80,33 @@ def by_difficulty(rows: Rows) -> dict[str, Any] | None:
         return None
     ordered = known[np.argsort(scores[known], kind="stable")]
     thirds = np.array_split(ordered, len(TERCILES))
-    return {name: _group_stats([rows[i] for i in part]) for name, part in zip(TERCILES, thirds, strict=True)}
+    return {name: group_figures([rows[i] for i in part]) for name, part in zip(TERCILES, thirds, strict=True)}
 
 
-def by_world(rows: Rows, worlds: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
-    """Each world's description (``worlds``, from the sweep's world list) with the
-    statistics of its rows."""
+def by_world(rows: Rows, worlds: Sequence[Mapping[str, Any]]) -> tuple[WorldFigures, ...]:
+    """Each world's description (``worlds``, from the sweep's world list: ``world``, its
+    index, and the rest) with the figures of its rows."""
     grouped: dict[int, list[SweepRow]] = {}
     for row in sweep_rows(rows):
         grouped.setdefault(int(row.world or 0), []).append(row)
-    return [{**world, **_group_stats(grouped.get(int(world["world"]), []))} for world in worlds]
+    return tuple(
+        WorldFigures(
+            int(world["world"]),
+            {key: value for key, value in world.items() if key != "world"},
+            group_figures(grouped.get(int(world["world"]), [])),
+        )
+        for world in worlds
+    )
 
 
-def worst_worlds(per_world: Sequence[Mapping[str, Any]], count: int = WORST_WORLDS) -> list[int]:
+def worst_worlds(per_world: Sequence[WorldFigures], count: int = WORST_WORLDS) -> tuple[int, ...]:
     """The ``count`` worlds of lowest success (ties: lower SPL first, then lower index)
     that failed at least one task."""
-    failing = [world for world in per_world if world["tasks"] and world["success_rate"] < 1.0]
-    ranked = sorted(failing, key=lambda world: (world["success_rate"], world["spl_mean"], world["world"]))
-    return [int(world["world"]) for world in ranked[:count]]
+    failing = [w for w in per_world if w.figures.tasks and (w.figures.success_rate or 0.0) < 1.0]
+    ranked = sorted(failing, key=lambda w: (w.figures.success_rate, w.figures.spl_mean, w.world))
+    return tuple(w.world for w in ranked[:count])
 
 
 def barn_score_mean(rows: Rows) -> float | None:
     """The mean BARN score of the rows that have one (None when none has)."""
-    return _group_stats(sweep_rows(rows))["barn_score_mean"]
+    return group_figures(sweep_rows(rows)).barn_score_mean

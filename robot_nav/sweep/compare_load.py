@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import filecmp
 import json
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -17,6 +16,7 @@ from robot_nav.records import SweepRow
 from robot_nav.report.maps import MAP_FILE, SavedMap, read_map
 from robot_nav.sweep.metrics import OUTCOMES
 from robot_nav.sweep.output import SUMMARY_FILE
+from robot_nav.sweep.summary import SweepSummary, TaskRecipe
 
 RESULTS_FILE = "results.jsonl"
 """A sweep's rows (as :data:`robot_nav.sweep.runner.RESULTS_FILE`)."""
@@ -39,13 +39,13 @@ class SweepOutput:
 
     folder: Path
     label: str
-    summary: Mapping[str, Any]
+    summary: SweepSummary
     rows: tuple[SweepRow, ...]
 
     @property
     def name(self) -> str:
         """The sweep's name (the folder's name when the summary has none)."""
-        return str(self.summary.get("sweep") or self.folder.name)
+        return str(self.summary.sweep or self.folder.name)
 
     @property
     def where(self) -> str:
@@ -58,6 +58,7 @@ class SweepOutput:
         (one string, or the sorted list when rows differ)."""
         stack: dict[str, Any] = {"folder": str(self.folder), "sweep": self.name}
         stack.update({key: self.summary[key] for key in STACK_KEYS if key in self.summary and key != "sweep"})
+        # the stack's description is copied as summary.json holds it, older keys included
         configs = sorted({str(row.config) for row in self.rows if row.config is not None})
         stack["config"] = configs[0] if len(configs) == 1 else configs or None
         return stack
@@ -67,7 +68,7 @@ def _fail(output_label: str, folder: Path, problem: str) -> ScenarioError:
     return ScenarioError(f"{output_label} ({folder}): {problem}")
 
 
-def _read_summary(folder: Path, label: str) -> dict[str, Any]:
+def _read_summary(folder: Path, label: str) -> SweepSummary:
     path = folder / SUMMARY_FILE
     try:
         summary = json.loads(path.read_text())
@@ -92,7 +93,17 @@ def _read_summary(folder: Path, label: str) -> dict[str, Any]:
     count = recipe["count"]
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise _fail(label, folder, f"{SUMMARY_FILE}: task_recipe.count is {count!r}, not a task count >= 1")
-    return summary
+    try:
+        return SweepSummary.from_dict(summary)
+    except (KeyError, TypeError, ValueError, IndexError, ParameterError) as exc:
+        raise _fail(
+            label, folder, f"{SUMMARY_FILE} is not a sweep summary ({type(exc).__name__}); rerun the sweep"
+        ) from None
+
+
+def _count(summary: SweepSummary) -> int:
+    """The task count of a summary :func:`_read_summary` checked."""
+    return int(summary.task_recipe.count)  # type: ignore[union-attr, arg-type]
 
 
 def _read_rows(folder: Path, label: str, count: int) -> tuple[SweepRow, ...]:
@@ -170,7 +181,7 @@ def load_sweep_output(folder: str | Path, label: str = "A") -> SweepOutput:
             )
         raise _fail(label, path, f"has no {missing[0]}; give a sweep's output folder (robot-nav sweep --out)")
     summary = _read_summary(path, label)
-    rows = _read_rows(path, label, summary["task_recipe"]["count"])
+    rows = _read_rows(path, label, _count(summary))
     return SweepOutput(path, label, summary, rows)
 
 
@@ -190,14 +201,15 @@ def _difference(a: SweepOutput, b: SweepOutput) -> str | None:
     """What makes the tasks of ``a`` and ``b`` differ, in words, or None when they are
     the same tasks."""
     summary_a, summary_b = a.summary, b.summary
-    if not _same_scene(str(summary_a["scene"]), str(summary_b["scene"])):
-        return f"the scene is {summary_a['scene']} in A and {summary_b['scene']} in B"
-    if summary_a["seed"] != summary_b["seed"]:
-        return f"the task seed is {summary_a['seed']} in A and {summary_b['seed']} in B"
-    recipe_a, recipe_b = summary_a["task_recipe"], summary_b["task_recipe"]
-    for key, name in (("min_distance_m", "tasks.min_distance"), ("clearance_m", "tasks.clearance")):
-        if recipe_a[key] != recipe_b[key]:
-            return f"{name} is {recipe_a[key]} m in A and {recipe_b[key]} m in B"
+    if not _same_scene(str(summary_a.scene), str(summary_b.scene)):
+        return f"the scene is {summary_a.scene} in A and {summary_b.scene} in B"
+    if summary_a.seed != summary_b.seed:
+        return f"the task seed is {summary_a.seed} in A and {summary_b.seed} in B"
+    recipe_a, recipe_b = summary_a.task_recipe or TaskRecipe(), summary_b.task_recipe or TaskRecipe()
+    if recipe_a.min_distance_m != recipe_b.min_distance_m:
+        return f"tasks.min_distance is {recipe_a.min_distance_m} m in A and {recipe_b.min_distance_m} m in B"
+    if recipe_a.clearance_m != recipe_b.clearance_m:
+        return f"tasks.clearance is {recipe_a.clearance_m} m in A and {recipe_b.clearance_m} m in B"
     if len(a.rows) != len(b.rows):
         return f"A has {len(a.rows)} tasks and B {len(b.rows)}"
     differing: list[str] = []

@@ -5,17 +5,17 @@ here builds a world)."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Protocol
 
-from robot_nav.records import SweepRow, write_json
+from robot_nav.records import SweepRow
 from robot_nav.report.colours import CellMap
 from robot_nav.report.maps import MAP_FILE, SavedMap, read_map, world_map_path, write_map
 from robot_nav.sweep.breakdown import WORST_WORLDS
 from robot_nav.sweep.figures import outcomes_figure, trajectories_figure, worlds_figure
 from robot_nav.sweep.report import summary_table
+from robot_nav.sweep.summary import SweepSummary, as_summary
 
 SUMMARY_FILE = "summary.json"
 
@@ -42,14 +42,20 @@ def _saved(path: Path) -> SavedMap | None:
 
 
 def write_reports(
-    name: str, rows: Sequence[SweepRow], summary: Mapping[str, Any], folder: Path, world_count: int = 0
+    name: str,
+    rows: Sequence[SweepRow],
+    summary: SweepSummary | Mapping[str, Any],
+    folder: Path,
+    world_count: int = 0,
 ) -> None:
-    """Write summary.json, summary.md, outcomes.png and trajectories.png of sweep ``name``
-    into ``folder``. trajectories.png draws the tasks over ``map.npz`` or, over many
-    worlds (``world_count``), over the worst worlds' map files (the first worlds when
-    none failed a task); a world without its map file is left out of it (no figure when
-    none has one). Raises ParameterError for a map file that cannot be read."""
-    write_json(folder / SUMMARY_FILE, _finite(summary))
+    """Write summary.json (``summary``, or a summary.json object), summary.md,
+    outcomes.png and trajectories.png of sweep ``name`` into ``folder``. trajectories.png
+    draws the tasks over ``map.npz`` or, over many worlds (``world_count``), over the
+    worst worlds' map files (the first worlds when none failed a task); a world without
+    its map file is left out of it (no figure when none has one). Raises ParameterError
+    for a map file that cannot be read."""
+    summary = as_summary(summary)
+    (folder / SUMMARY_FILE).write_text(summary.to_json())
     (folder / "summary.md").write_text(f"# Sweep {name}\n\n{summary_table(name, summary)}\n")
     figure = folder / "trajectories.png"
     if not world_count:
@@ -57,25 +63,14 @@ def write_reports(
         if saved is not None:
             trajectories_figure(saved.grid, rows, figure, f"{name}: trajectories", saved.known_grid)
     else:
-        shown = summary.get("worst_worlds") or list(range(min(WORST_WORLDS, world_count)))
+        shown = summary.worst_worlds or range(min(WORST_WORLDS, world_count))
         panels = []
         for index in shown:
             saved = _saved(world_map_path(folder, index))
             if saved is not None:
                 tasks = [row for row in rows if row.world == index]
                 panels.append((f"world {index}", saved.grid, saved.known_grid, tasks))
-        title = "the worst worlds" if summary.get("worst_worlds") else "the first worlds (every task reached)"
+        title = "the worst worlds" if summary.worst_worlds else "the first worlds (every task reached)"
         if panels:
             worlds_figure(panels, figure, title=f"{name}: {title}")
     outcomes_figure(rows, folder / "outcomes.png", title=f"{name}: outcomes")
-
-
-def _finite(value: Any) -> Any:
-    """``value`` with non-finite floats as None (JSON has no infinity)."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {key: _finite(item) for key, item in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_finite(item) for item in value]
-    return value

@@ -28,7 +28,8 @@ from robot_nav.sweep.breakdown import barn_score_mean, by_difficulty, by_world, 
 from robot_nav.sweep.metrics import sweep_stats
 from robot_nav.sweep.output import SUMMARY_FILE, save_world_map, write_reports
 from robot_nav.sweep.settings import Sweep, Task
-from robot_nav.sweep.worker import TaskRequest, registered_plugins
+from robot_nav.sweep.summary import ArrivalTimes, NavigationFigures, SweepSummary, TaskRecipe
+from robot_nav.sweep.worker import TaskRequest
 from robot_nav.sweep.worlds import SweepWorld, WorldProgress, prepare_worlds
 
 RESULTS_FILE = "results.jsonl"
@@ -37,6 +38,7 @@ __all__ = [
     "RESULTS_FILE",
     "SUMMARY_FILE",
     "SweepRun",
+    "SweepSummary",
     "read_finished",
     "run_sweep",
     "summarise",
@@ -54,14 +56,14 @@ class SweepRun:
     sweep: Sweep
     folder: Path
     rows: list[SweepRow]
-    summary: dict[str, Any]
+    summary: SweepSummary
     videos: tuple[int, ...] = ()
     """The tasks this run recorded videos of (in ``folder/videos/``), sorted."""
 
     @property
     def expect_met(self) -> bool:
         """True when the sweep met its ``expect`` (or has none)."""
-        return bool(self.summary["expect_met"])
+        return bool(self.summary.expect_met)
 
 
 def _same_task(row: SweepRow, task: Task) -> bool:
@@ -123,18 +125,18 @@ def _write_sorted(path: Path, rows: Sequence[SweepRow]) -> None:
     partial.replace(path)
 
 
-def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> dict[str, Any]:
+def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> NavigationFigures:
     """Replanning figures of a sweep's rows: the mean replans per task, the recoveries in
     all and the tasks that needed one (``replans_mean`` None for rows without
     navigation records)."""
     navigations = [row.navigation for row in sweep_rows(rows) if isinstance(row.navigation, dict)]
     if not navigations:
-        return {"replans_mean": None, "recoveries": 0, "tasks_with_recoveries": 0}
-    return {
-        "replans_mean": sum(n["replans"] for n in navigations) / len(navigations),
-        "recoveries": sum(n["recovery_count"] for n in navigations),
-        "tasks_with_recoveries": sum(1 for n in navigations if n["recovery_count"] > 0),
-    }
+        return NavigationFigures()
+    return NavigationFigures(
+        replans_mean=sum(n["replans"] for n in navigations) / len(navigations),
+        recoveries=sum(n["recovery_count"] for n in navigations),
+        tasks_with_recoveries=sum(1 for n in navigations if n["recovery_count"] > 0),
+    )
 
 
 def summarise(
@@ -144,47 +146,54 @@ def summarise(
     wall_time_s: float,
     episodes_run: int,
     worlds: Sequence[SweepWorld] = (),
-) -> dict[str, Any]:
-    """The summary.json content of a sweep's rows (``worlds``: the sweep's worlds, for
-    a sweep over many)."""
-    stats = sweep_stats(rows).to_dict()
-    met = sweep.expect is None or sweep.expect.met(stats["success_rate"], stats["collided_tasks"])
-    breakdown: dict[str, Any] = {
-        "barn_score_mean": barn_score_mean(rows),
-        "by_difficulty": by_difficulty(rows),
-    }
+) -> SweepSummary:
+    """The summary of a sweep's rows (``worlds``: the sweep's worlds, for a sweep over
+    many)."""
+    stats = sweep_stats(rows)
+    met = sweep.expect is None or sweep.expect.met(stats.success_rate, stats.collided_tasks)
     social = [SocialMetrics.from_dict(row.people) for row in rows if isinstance(row.people, dict)]
-    if social:
-        breakdown["people"] = summarize_social(social).to_dict()
-    if sweep.worlds is not None:
-        per_world = by_world(rows, [world.to_dict() for world in worlds])
-        breakdown.update(world_count=len(per_world), worlds=per_world, worst_worlds=worst_worlds(per_world))
-    return {
-        "sweep": sweep.name,
-        "source": str(sweep.source) if sweep.source is not None else None,
-        "scene": str(sweep.world.scene),
-        "robot": str(robot_file(sweep.world.robot)),
-        "stack": stack_description(sweep.world, sweep.episode, robot_file(sweep.world.robot)),
-        "overrides": list(sweep.overrides),
-        "seed": sweep.tasks.seed,
-        "task_recipe": {
-            "count": sweep.tasks.count,
-            "min_distance_m": sweep.tasks.min_distance_m,
-            "clearance_m": sweep.tasks.clearance_m,
-            "min_path_ratio": sweep.tasks.min_path_ratio,
-            "path_length_m": list(sweep.tasks.path_length_m) if sweep.tasks.path_length_m else None,
-        },
-        **stats,
-        **breakdown,
-        "navigation": navigation_stats(rows),
-        "wall_time_s": wall_time_s,
-        "episodes_run": episodes_run,
-        "episodes_per_s": episodes_run / wall_time_s if episodes_run and wall_time_s > 0 else None,
-        "workers": backend.workers,
-        "backend": backend.name,
-        "expect": sweep.expect.to_dict() if sweep.expect is not None else None,
-        "expect_met": met,
-    }
+    per_world = by_world(rows, [world.to_dict() for world in worlds]) if sweep.worlds is not None else None
+    recipe = sweep.tasks
+    return SweepSummary(
+        sweep=sweep.name,
+        source=str(sweep.source) if sweep.source is not None else None,
+        scene=str(sweep.world.scene),
+        robot=str(robot_file(sweep.world.robot)),
+        stack=stack_description(sweep.world, sweep.episode, robot_file(sweep.world.robot)),
+        overrides=tuple(sweep.overrides),
+        seed=recipe.seed,
+        task_recipe=TaskRecipe(
+            recipe.count,
+            recipe.min_distance_m,
+            recipe.clearance_m,
+            recipe.min_path_ratio,
+            tuple(recipe.path_length_m) if recipe.path_length_m else None,  # type: ignore[arg-type]
+        ),
+        tasks=stats.tasks,
+        outcomes=dict(stats.outcomes),
+        success_rate=stats.success_rate,
+        success_ci95=stats.success_ci95,
+        collided_tasks=stats.collided_tasks,
+        collision_rate=stats.collision_rate,
+        spl_mean=stats.spl_mean,
+        arrival_time_s=ArrivalTimes(**stats.arrival_time_s),
+        path_ratio_median=stats.path_ratio_median,
+        min_clearance_m=stats.min_clearance_m,
+        barn_score_mean=barn_score_mean(rows),
+        by_difficulty=by_difficulty(rows),
+        people=summarize_social(social) if social else None,
+        world_count=len(per_world) if per_world is not None else None,
+        worlds=per_world,
+        worst_worlds=worst_worlds(per_world) if per_world is not None else None,
+        navigation=navigation_stats(rows),
+        wall_time_s=wall_time_s,
+        episodes_run=episodes_run,
+        episodes_per_s=episodes_run / wall_time_s if episodes_run and wall_time_s > 0 else None,
+        workers=backend.workers,
+        backend=backend.name,
+        expect=sweep.expect,
+        expect_met=met,
+    )
 
 
 RERUN_HINT = "give --out another folder"
@@ -251,7 +260,6 @@ def run_sweep(
     _write_sorted(results_path, [finished[i] for i in sorted(finished)])
     wanted = set(range(len(tasks)) if chosen is None else chosen)
     skipped = {i for i in finished if i in wanted} if resume else set()
-    plugins = registered_plugins()
 
     def request(prepared: SweepWorld, task: Task, spec: VideoSpec | None) -> TaskRequest:
         return TaskRequest(
@@ -259,7 +267,6 @@ def run_sweep(
             task,
             spec,
             folder / "videos",
-            plugins,
             prepared.settings if sweep.worlds is not None else None,
             prepared.floor_plan,
         )

@@ -52,16 +52,15 @@ Plugin = tuple[str, str, Any]
 
 @dataclass(frozen=True)
 class TaskRequest:
-    """What a worker needs to run one task (picklable): the sweep, the task, when this
-    task is recorded where its video goes, and the plugins registered in the process
-    that made the request (a worker process registers them too; plugins named by entry
-    point or import string need nothing: they resolve in any process)."""
+    """What a worker needs to run one task (picklable): the sweep, the task, and when
+    this task is recorded where its video goes. The plugins registered in the process
+    that runs the sweep reach a worker once, when it starts (:class:`TaskRunner`'s
+    ``plugins``), not with every task."""
 
     sweep: Sweep
     task: Task
     video: VideoSpec | None = None
     video_dir: Path | None = None
-    plugins: tuple[Plugin, ...] = ()
     world: WorldSettings | None = None
     """The settings of the task's world (None: the sweep's one world)."""
     floor_plan: FloorPlan | None = None
@@ -89,9 +88,12 @@ def install_plugins(plugins: tuple[Plugin, ...]) -> None:
 class TaskRunner:
     """Runs tasks, building each world the first time a task needs it and keeping the
     last :data:`WORLDS_KEPT` worlds built (with their obstacle fields, for the tasks'
-    difficulty)."""
+    difficulty). ``plugins`` (:func:`registered_plugins` of the process that runs the
+    sweep) are registered in this process once, as the runner is made; plugins named by
+    entry point or import string need nothing: they resolve in any process."""
 
-    def __init__(self, worlds: Sequence[World] = ()) -> None:
+    def __init__(self, worlds: Sequence[World] = (), plugins: tuple[Plugin, ...] = ()) -> None:
+        install_plugins(plugins)
         self._worlds: OrderedDict[WorldSettings, tuple[World, ObstacleField]] = OrderedDict()
         for world in worlds:
             self.keep(world)
@@ -116,7 +118,6 @@ class TaskRunner:
     def run(self, request: TaskRequest) -> SweepRow:
         """Run one task and return its result row. Raises ScenarioError for a task
         whose start or goal is not free (sampled tasks always are)."""
-        install_plugins(request.plugins)
         sweep, task = request.sweep, request.task
         settings = request.world if request.world is not None else sweep.world
         world, field = self._entry(settings)
