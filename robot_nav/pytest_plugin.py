@@ -113,15 +113,15 @@ def failure_message(path: Path, record: RunRecord) -> str:
         f"arrival {arrival}, sim time {record.sim_time_s:.2f} s",
     ]
     for event in record.collisions:
-        x_m, y_m = event["position"]
+        x_m, y_m = event.position
         lines.append(
-            f"  collision at {event['time_s']:.3f} s: {event['robot_geom']} with {event['other_geom']} "
+            f"  collision at {event.time_s:.3f} s: {event.robot_geom} with {event.other_geom} "
             f"at ({x_m:.2f}, {y_m:.2f}) m"
         )
     if record.error is not None:
         lines.append(f"  error: {record.error}")
-    if record.navigation.get("end_reason") is not None:
-        lines.append(f"  navigator: {record.navigation['end_reason']}")
+    if record.navigation.end_reason is not None:
+        lines.append(f"  navigator: {record.navigation.end_reason}")
     return "\n".join(lines)
 
 

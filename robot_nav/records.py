@@ -5,7 +5,10 @@ A :class:`RunRecord` is a finished run as its result file holds it (``robot-nav 
 :class:`SweepRow` is one line of a sweep's ``results.jsonl``: the same run's fields (taken
 from its record, so each part is serialised once) plus the task's keys (task number,
 seed, settings fingerprint, shortest path, SPL, difficulty). Both turn into JSON-ready
-dicts with ``to_dict`` and back with ``from_dict``; code reads their attributes.
+dicts with ``to_dict`` and back with ``from_dict``; code reads their attributes. Their
+parts read field by field elsewhere, collisions and navigation, are typed too
+(:mod:`robot_nav.record_parts`); a sweep's summary.json is
+:class:`robot_nav.sweep.summary.SweepSummary`.
 
 Shapes: every pose is a list ``[x_m, y_m, yaw_rad]`` (``start``, ``final_pose``), every
 point ``[x_m, y_m]``. Result files written before this module held ``final_pose`` as an
@@ -21,6 +24,13 @@ from pathlib import Path
 from typing import Any
 
 from robot_nav.errors import ParameterError
+from robot_nav.record_parts import (
+    CollisionRecord,
+    Json,
+    NavigationRecord,
+    collision_records,
+    navigation_record,
+)
 
 WALL_CLOCK_FIELDS = (
     "wall_time_s",
@@ -37,12 +47,12 @@ plan) to its end; ``rasterize_wall_time_s`` the scene's rasterisation;
 ``plan.search_wall_time_s`` the first plan's search; ``planning_wall_time_s`` a plan's
 search, post-processing and smoothing."""
 
-Json = dict[str, Any]
-"""A JSON object as :func:`json.loads` gives it."""
-
 
 def _plain(value: Any) -> Any:
-    """``value`` with its tuples as lists (what JSON writes and reads back)."""
+    """``value`` with its tuples as lists and its typed parts as their JSON objects (what
+    JSON writes and reads back)."""
+    if isinstance(value, CollisionRecord | NavigationRecord):
+        return value.to_dict()
     if isinstance(value, tuple):
         return [_plain(item) for item in value]
     return value
@@ -69,9 +79,11 @@ def write_json(path: str | Path, document: Mapping[str, Any]) -> Path:
 @dataclass(frozen=True)
 class RunRecord:
     """A finished run as its result file holds it (lengths in metres, times in seconds,
-    angles in radians). ``collisions``, ``plan``, ``controller_stops``, ``navigation``
-    and ``people`` are the JSON objects of those parts; ``path_m`` is the path the
-    controller followed, ``scans`` the number of lidar scans written beside the file."""
+    angles in radians). ``collisions`` and ``navigation`` are typed
+    (:mod:`robot_nav.record_parts`; their JSON objects are turned into them), ``plan``,
+    ``controller_stops`` and ``people`` the JSON objects of those parts; ``path_m`` is
+    the path the controller followed, ``scans`` the number of lidar scans written beside
+    the file."""
 
     scenario: str
     outcome: str | None
@@ -79,7 +91,7 @@ class RunRecord:
     arrival_time_s: float | None
     sim_time_s: float
     wall_time_s: float
-    collisions: tuple[Json, ...]
+    collisions: tuple[CollisionRecord, ...]
     plan: Json | None
     distance_travelled_m: float
     min_clearance_m: float | None
@@ -94,11 +106,15 @@ class RunRecord:
     rasterize_wall_time_s: float
     path_m: tuple[tuple[float, float], ...] = ()
     controller_stops: tuple[Json, ...] = ()
-    navigation: Json = field(default_factory=dict)
+    navigation: NavigationRecord = field(default_factory=NavigationRecord)
     scans: int = 0
     overrides: tuple[str, ...] = ()
     people: Json | None = None
     """With people: the social metrics and every contact (None without people)."""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "collisions", collision_records(self.collisions))
+        object.__setattr__(self, "navigation", navigation_record(self.navigation) or NavigationRecord())
 
     @property
     def passed(self) -> bool:
@@ -115,7 +131,7 @@ class RunRecord:
             "arrival_time_s": self.arrival_time_s,
             "sim_time_s": self.sim_time_s,
             "wall_time_s": self.wall_time_s,
-            "collisions": list(self.collisions),
+            "collisions": [collision.to_dict() for collision in self.collisions],
             "plan": self.plan,
             "distance_travelled_m": self.distance_travelled_m,
             "min_clearance_m": self.min_clearance_m,
@@ -130,7 +146,7 @@ class RunRecord:
             "rasterize_wall_time_s": self.rasterize_wall_time_s,
             "path_m": _plain(self.path_m),
             "controller_stops": list(self.controller_stops),
-            "navigation": self.navigation,
+            "navigation": self.navigation.to_dict(),
             "scans": self.scans,
             "overrides": list(self.overrides),
         }
@@ -221,7 +237,7 @@ class SweepRow:
     arrival_time_s: float | None = None
     sim_time_s: float | None = None
     wall_time_s: float | None = None
-    collisions: tuple[Json, ...] = ()
+    collisions: tuple[CollisionRecord, ...] = ()
     distance_travelled_m: float | None = None
     shortest_path_m: float | None = None
     spl: float | None = None
@@ -230,7 +246,7 @@ class SweepRow:
     plan: Json | None = None
     error: str | None = None
     controller_stops: tuple[Json, ...] = ()
-    navigation: Json | None = None
+    navigation: NavigationRecord | None = None
     final_pose: tuple[float, ...] = ()
     trajectory_xy: tuple[tuple[float, ...], ...] = ()
     world: int | None = None
@@ -241,6 +257,10 @@ class SweepRow:
     doors_crossed: tuple[Any, ...] | None = None
     key_order: tuple[str, ...] = ROW_KEYS
     extra: Json = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "collisions", collision_records(self.collisions))
+        object.__setattr__(self, "navigation", navigation_record(self.navigation))
 
     @property
     def reached(self) -> bool:

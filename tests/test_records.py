@@ -28,7 +28,16 @@ def a_record(**changes: object) -> RunRecord:
         "arrival_time_s": 9.5,
         "sim_time_s": 9.5,
         "wall_time_s": 0.8,
-        "collisions": ({"time_s": 3.0, "position": [1.0, 2.0], "robot_geom": "base", "other_geom": "wall"},),
+        "collisions": (
+            {
+                "time_s": 3.0,
+                "position": [1.0, 2.0],
+                "robot_geom": "base",
+                "other_geom": "wall",
+                "other_body": "world",
+                "penetration_m": 0.002,
+            },
+        ),
         "plan": {"method": "astar", "nodes": 120, "search_wall_time_s": 0.01, "length_m": 4.5, "turns": 2},
         "distance_travelled_m": 4.9,
         "min_clearance_m": 0.31,
@@ -42,7 +51,14 @@ def a_record(**changes: object) -> RunRecord:
         "inflation_radius_m": 0.25,
         "rasterize_wall_time_s": 0.05,
         "path_m": ((0.5, 0.5), (3.0, 1.5)),
-        "navigation": {"mode": "static", "replans": 0, "plans": [{"planning_wall_time_s": 0.01}]},
+        "navigation": {
+            "mode": "static",
+            "replans": 0,
+            "recovery_count": 0,
+            "end_reason": None,
+            "plans": [{"planning_wall_time_s": 0.01}],
+            "recoveries": [],
+        },
         "scans": 3,
         "overrides": ("limits.time=20",),
     }
@@ -83,7 +99,7 @@ def test_a_task_row_takes_the_runs_fields_from_its_record() -> None:
     )
     data = row.to_dict()
     assert tuple(data) == ROW_KEYS
-    assert data["final_pose"] == [3.0, 1.5, 0.25] and data["collisions"] == list(a_record().collisions)
+    assert data["final_pose"] == [3.0, 1.5, 0.25] and data["collisions"] == a_record().to_dict()["collisions"]
     assert data["plan"] == {"nodes": 120, "search_wall_time_s": 0.01, "length_m": 4.5}
     assert data["path_ratio"] == pytest.approx(4.9 / 4.0)
     judged = row.with_keys(world=2, difficulty={"tortuosity": 1.2}, barn_score=None)
@@ -116,3 +132,13 @@ def test_without_wall_clock_drops_the_same_fields_of_a_record_a_row_and_a_dict()
     assert stripped == without_wall_clock(record.to_dict())
     row = SweepRow.from_dict(sweep_row(1))
     assert without_wall_clock(row) == without_wall_clock(sweep_row(1))
+
+
+def test_collisions_and_navigation_read_typed_and_write_back_as_read() -> None:
+    record = RunRecord.from_dict(json.loads(json.dumps(a_record().to_dict())))
+    assert record.collisions[0].position == (1.0, 2.0) and record.collisions[0].other_body == "world"
+    assert record.navigation.mode == "static" and record.navigation.recovery_count == 0
+    short = {"time_s": 3.0, "position": [2.0, 1.0], "from_later": 1}
+    row = SweepRow.from_dict({"task": 0, "collisions": [short], "navigation": {"replans": 2}})
+    assert row.collisions[0].time_s == 3.0 and row.navigation is not None and row.navigation.replans == 2
+    assert row.to_dict() == {"task": 0, "collisions": [short], "navigation": {"replans": 2}}

@@ -75,7 +75,7 @@ def _draw_trajectories(
         starts.append(_points(row.start, 2))
         goals.append(_points(row.goal, 2))
         for event in row.collisions:
-            hits.append(_points(event.get("position"), 2))
+            hits.append(_points(event.position, 2))
         if outcome != "reached" and len(trajectory):
             end = trajectory[-1]
             ax.annotate(

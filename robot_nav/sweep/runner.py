@@ -129,13 +129,13 @@ def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> Navigation
     """Replanning figures of a sweep's rows: the mean replans per task, the recoveries in
     all and the tasks that needed one (``replans_mean`` None for rows without
     navigation records)."""
-    navigations = [row.navigation for row in sweep_rows(rows) if isinstance(row.navigation, dict)]
+    navigations = [row.navigation for row in sweep_rows(rows) if row.navigation is not None]
     if not navigations:
         return NavigationFigures()
     return NavigationFigures(
-        replans_mean=sum(n["replans"] for n in navigations) / len(navigations),
-        recoveries=sum(n["recovery_count"] for n in navigations),
-        tasks_with_recoveries=sum(1 for n in navigations if n["recovery_count"] > 0),
+        replans_mean=sum(n.replans for n in navigations) / len(navigations),
+        recoveries=sum(n.recovery_count for n in navigations),
+        tasks_with_recoveries=sum(1 for n in navigations if n.recovery_count > 0),
     )
 
 

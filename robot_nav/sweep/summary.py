@@ -339,7 +339,9 @@ _READERS: dict[str, Callable[[Any], Any]] = {
     "worlds": lambda worlds: tuple(WorldFigures.from_dict(world) for world in worlds),
     "worst_worlds": lambda worst: tuple(int(index) for index in worst),
     "navigation": NavigationFigures.from_dict,
-    "expect": lambda expect: SweepExpect(expect.get("min_success"), expect.get("max_collisions")),
+    "expect": lambda expect: SweepExpect(
+        min_success=expect.get("min_success"), max_collisions=expect.get("max_collisions")
+    ),
     "stack": dict,
 }
 """How summary.json's parts that are not plain JSON values are read."""
