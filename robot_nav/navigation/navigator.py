@@ -4,7 +4,9 @@ In ``static`` mode it hands the controller the episode's one plan and asks it fo
 command at every tick. In ``replanning`` mode, at every tick it also updates the live
 costmap with the lidar scan the episode took when one was due, replans at once when the
 rest of the path crosses a lethal or inscribed cell, replans periodically while the costmap
-changes, watches the robot's progress, and runs recovery behaviours when a replan finds
+changes (keeping the path it follows, while that is clear, when the new path goes back
+where a path was given up as blocked: a far lidar mark that comes and goes does not swing
+the robot between two routes), watches the robot's progress, and runs recovery behaviours when a replan finds
 no path or the robot makes no progress; the episode ends ``no_path`` when no path is
 found and no recovery is left.
 """
@@ -30,6 +32,7 @@ from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.path_progress import PathProgress
 from robot_nav.navigation.recovery import BackUp, Recovery, start_recovery
 from robot_nav.outcomes import Outcome
+from robot_nav.planning.metrics import sample_polyline
 from robot_nav.planning.postprocess import Path
 from robot_nav.robot.footprint import Footprint
 from robot_nav.sensors.lidar import LidarScan
@@ -40,6 +43,12 @@ Cell = tuple[int, int]
 PLAN_REASONS = ("initial", "periodic", "blocked", "recovery")
 NO_PATH = "no path"
 NO_PROGRESS = "no progress"
+MAX_ABANDONED_POINTS = 512
+"""The most points of given-up paths the navigator remembers (the latest)."""
+KEPT = "kept the current path"
+"""The ``detail`` of a periodic plan that found a path but kept the one being followed:
+the new path went back where the robot gave a path up as blocked (since its last
+recovery)."""
 YIELD = "yield"
 """The behaviour (listed with the recoveries) that backs off to let people by."""
 
@@ -159,6 +168,9 @@ class Navigator:
         self._last_plan_s = 0.0
         self._anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self._progress = PathProgress()
+        self._abandoned_m = np.zeros((0, 2))
+        """Where the paths given up as blocked since the last recovery crossed inscribed
+        or lethal cells (the latest MAX_ABANDONED_POINTS)."""
 
     def start(self, time_s: float, pose: Pose2D, path: GlobalPath) -> None:
         """Begin an episode along its first plan."""
@@ -200,8 +212,11 @@ class Navigator:
                 return self._recover(time_s, pose, NO_PATH) or STOP
         elif self.costmap.version != self._checked_version:
             self._checked_version = self.costmap.version
-            if self._blocked() and not self._replan(time_s, pose, "blocked"):
-                return self._recover(time_s, pose, NO_PATH) or STOP
+            blocking_m = self._blocking_points()
+            if len(blocking_m):
+                self._abandoned_m = np.vstack([self._abandoned_m, blocking_m])[-MAX_ABANDONED_POINTS:]
+                if not self._replan(time_s, pose, "blocked"):
+                    return self._recover(time_s, pose, NO_PATH) or STOP
         if (
             self._recovery is None
             and (self.costmap.version != self._planned_version or self._people_in_view())
@@ -297,19 +312,38 @@ class Navigator:
             self.plans.append(record)
             return False
         path_m = np.vstack([[pose.x_m, pose.y_m], path.path_m])
-        self.plans.append(plan_record(time_s, reason, GlobalPath(path.route, path_m, work_clock() - begin)))
+        record = plan_record(time_s, reason, GlobalPath(path.route, path_m, work_clock() - begin))
+        if reason == "periodic" and self._returns_to_abandoned(path_m):
+            self.plans.append(PlanRecord(**{**record.to_dict(), "detail": KEPT}))
+            return True
+        if reason == "recovery":  # the recovery cleared or waited: start afresh
+            self._abandoned_m = np.zeros((0, 2))
+        self.plans.append(record)
         self._follow(time_s, path_m)
         return True
 
-    def _blocked(self) -> bool:
-        """Whether the rest of the path, beyond the robot's inscribed radius, crosses a
-        lethal or inscribed cell of the live costmap."""
+    def _returns_to_abandoned(self, path_m: np.ndarray) -> bool:
+        """Whether ``path_m`` passes within the robot's inscribed radius of where a path
+        was given up as blocked since the last recovery, while the path the robot
+        follows is clear (Nav2 keeps its path unless the new one is clearly better or the
+        current one is blocked)."""
+        assert self.costmap is not None
+        if not len(self._abandoned_m) or len(self._blocking_points()):
+            return False
+        radius_m = self.costmap.costmap.params.inscribed_radius_m
+        samples_m = sample_polyline(path_m, self.costmap.grid.spec.resolution_m / 2.0)
+        gaps_m = samples_m[:, None, :] - self._abandoned_m[None, :, :]
+        return bool((np.einsum("ijk,ijk->ij", gaps_m, gaps_m) <= radius_m * radius_m).any())
+
+    def _blocking_points(self) -> np.ndarray:
+        """The samples (K, 2) of the rest of the path, beyond the robot's inscribed
+        radius, in lethal or inscribed cells of the live costmap (none: it is clear)."""
         assert self.costmap is not None
         skip_m = self.costmap.costmap.params.inscribed_radius_m
         ahead = self._progress.ahead(skip_m)
         if len(ahead) == 0:
-            return False
-        return bool((self.costmap.costmap.costs_at_world(ahead) >= INSCRIBED).any())
+            return ahead
+        return ahead[self.costmap.costmap.costs_at_world(ahead) >= INSCRIBED]
 
     def _no_progress(self, time_s: float, pose: Pose2D) -> bool:
         since_s, x_m, y_m = self._anchor
