@@ -1,7 +1,8 @@
 """Nav2's collision check of a controller's projected motion against a costmap: the arc a
 command drives, sampled about a cell apart, meets a lethal or inscribed cell. One
 compiled kernel (:func:`arc_collides`, asked every control tick) and its wrapper for a
-:class:`~robot_nav.costmap.Costmap` (:func:`motion_collides`)."""
+:class:`~robot_nav.costmap.Costmap` (:func:`motion_collides`); how far the arc is free
+(:func:`arc_blocked_m`, for the stopping distance, :mod:`robot_nav.control.stopping`)."""
 
 from __future__ import annotations
 
@@ -91,3 +92,66 @@ def arc_collides(  # type: ignore[no-untyped-def]
         if last >= (INSCRIBED if current_cost < INSCRIBED else LETHAL):
             return True
     return current_cost >= INSCRIBED and last >= INSCRIBED
+
+
+def arc_blocked_m(
+    costmap: Costmap, pose: Pose2D, kappa_per_m: float, max_distance_m: float, current_cost: int
+) -> float:
+    """The travel along the forward arc of curvature ``kappa_per_m`` from ``pose`` to the
+    first sample (about a cell apart, up to ``max_distance_m``) on a cell a robot on a
+    cell of ``current_cost`` may not enter (as :func:`arc_collides` has it: below
+    INSCRIBED, no inscribed, lethal or unknown cell; at INSCRIBED or more, no lethal or
+    unknown one); -1.0 when none is."""
+    spec = costmap.spec
+    return float(
+        _arc_blocked_m(
+            costmap.cost,
+            spec.origin_x_m,
+            spec.origin_y_m,
+            spec.resolution_m,
+            pose.x_m,
+            pose.y_m,
+            pose.yaw_rad,
+            kappa_per_m,
+            max_distance_m,
+            spec.resolution_m,
+            current_cost,
+        )
+    )
+
+
+@numba.njit(cache=True)
+def _arc_blocked_m(  # type: ignore[no-untyped-def]
+    cost,
+    origin_x_m,
+    origin_y_m,
+    resolution_m,
+    x_m,
+    y_m,
+    yaw_rad,
+    kappa_per_m,
+    max_distance_m,
+    step_m,
+    current_cost,
+):
+    """:func:`arc_blocked_m` on the raw (rows, cols) ``cost`` array."""
+    turn_m = abs(kappa_per_m) * max_distance_m * ARC_STEP_M_PER_RAD
+    count = max(1, math.ceil(max(max_distance_m, turn_m) / step_m))
+    rows, cols = cost.shape
+    forbidden = INSCRIBED if current_cost < INSCRIBED else LETHAL
+    for index in range(1, count + 1):
+        travel_m = index * (max_distance_m / count)
+        if abs(kappa_per_m) < 1e-9:
+            px = x_m + travel_m * math.cos(yaw_rad)
+            py = y_m + travel_m * math.sin(yaw_rad)
+        else:
+            radius = 1.0 / kappa_per_m
+            heading = yaw_rad + kappa_per_m * travel_m
+            px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
+            py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
+        col = math.floor((px - origin_x_m) / resolution_m)
+        row = math.floor((py - origin_y_m) / resolution_m)
+        value = int(cost[row, col]) if 0 <= row < rows and 0 <= col < cols else NO_INFORMATION
+        if value >= forbidden:
+            return travel_m
+    return -1.0

@@ -81,6 +81,28 @@ class RegulatedPurePursuitParams:
     max_linear_decel_mps2: float = param(
         1.5, yaml="max_linear_decel", unit="m/s^2", min=0, doc="linear deceleration limit"
     )
+    max_decel: tuple[float, float] = param(
+        (2.5, 3.2),
+        unit="m/s^2, rad/s^2",
+        gt=0,
+        meaning="linear, angular deceleration",
+        doc="the robot's braking limits (Nav2's velocity-smoother max_decel, as magnitudes): "
+        "the stopping distance bounding the speed by the free distance ahead, and the "
+        "deceleration allowed while that bound brakes",
+    )
+    use_braking_speed_limit: bool = param(
+        True,
+        doc="with use_collision_detection, bound the speed so that braking at max_decel stops "
+        "braking_margin_dist short of the first obstacle along the commanded arc, and check "
+        "the motion at least that far",
+    )
+    braking_margin_dist_m: float = param(
+        0.1,
+        yaml="braking_margin_dist",
+        unit="m",
+        min=0,
+        doc="the distance the braking speed limit keeps between the stopped robot and an obstacle",
+    )
     use_regulated_linear_velocity_scaling: bool = param(True, doc="slow down on tight curves")
     regulated_linear_scaling_min_radius_m: float = param(
         0.9,

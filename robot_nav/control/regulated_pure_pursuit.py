@@ -8,8 +8,11 @@ Per control tick: project the robot onto the path (searching at most
 interpolated on the path at the (optionally velocity-scaled) lookahead distance, rotate
 in place towards it while the heading error is large, otherwise drive the pure-pursuit arc
 at a speed regulated by curvature, by the cost under the robot and by the remaining path
-length; check the projected motion against the costmap and stop rather than drive into a
-known obstacle; finally limit accelerations against the measured velocity.
+length, and bounded by the stopping distance (:mod:`robot_nav.control.stopping`: braking
+at ``max_decel`` stops ``braking_margin_dist`` short of the first obstacle along the
+commanded arc); check the projected motion against the costmap, at least as far as the
+robot needs to stop, and stop rather than drive into a known obstacle; finally limit
+accelerations against the measured velocity.
 
 Beyond Nav2: rotation in place has hysteresis (it starts above
 ``rotate_to_heading_min_angle_rad`` and goes on until the error is below
@@ -38,6 +41,12 @@ from robot_nav.control.regulation import (
     rotation_speed,
     sharp_corner_ahead,
     should_rotate,
+)
+from robot_nav.control.stopping import (
+    angular_stopping_time_s,
+    braking_horizon_m,
+    free_distance_m,
+    stopping_speed_mps,
 )
 from robot_nav.costmap import INSCRIBED, NO_INFORMATION, Costmap
 from robot_nav.errors import ParameterError
@@ -168,11 +177,11 @@ class RegulatedPurePursuitController:
         remaining_m = remaining_length(self._cumulative_list, segment, fraction)
         for lookahead_fraction in fractions:  # the carrot distances tried, in turn
             distance_m = lookahead_m * lookahead_fraction if params.use_collision_detection else lookahead_m
-            command, rotating, carrot_m, error_rad = self._pursue(
-                pose, measured, dt_s, segment, fraction, distance_m, obstacle_m, remaining_m
+            command, rotating, carrot_m, error_rad, blocked = self._pursue(
+                pose, measured, dt_s, segment, fraction, distance_m, obstacle_m, remaining_m, cost_here
             )
-            if not params.use_collision_detection or not self._collision_ahead(
-                pose, command, carrot_m, cost_here
+            if not params.use_collision_detection or not (
+                blocked or self._collision_ahead(pose, command, carrot_m, cost_here)
             ):
                 self._rotating = rotating
                 self._last_error_rad = error_rad
@@ -210,12 +219,14 @@ class RegulatedPurePursuitController:
         lookahead_m: float,
         obstacle_m: float,
         remaining_m: float,
-    ) -> tuple[VelocityCommand, bool, float, float]:
+        cost_here: int,
+    ) -> tuple[VelocityCommand, bool, float, float, bool]:
         """The rate-limited command towards the carrot ``lookahead_m`` ahead, whether it
-        turns in place, the carrot's distance and the heading error to it.
+        turns in place, the carrot's distance, the heading error to it and whether the
+        arc is blocked (the braking limit allows no speed on it).
         ``obstacle_m`` and ``remaining_m`` are what the speed regulation needs that does
         not depend on the carrot: the obstacle distance the cost under the robot stands
-        for and the remaining path length."""
+        for and the remaining path length; ``cost_here`` the cost under the robot."""
         params = self.params
         carrot = lookahead_point(self._points, segment, fraction, pose.x_m, pose.y_m, lookahead_m)
         local_x, local_y = to_robot_frame(pose, carrot)
@@ -223,18 +234,23 @@ class RegulatedPurePursuitController:
         heading_error = math.atan2(local_y, local_x) if carrot_m > 1e-9 else 0.0
         crossed = heading_error * self._last_error_rad < 0.0
         rotating = should_rotate(heading_error, self._rotating, params, crossed)
+        decel = params.max_linear_decel_mps2
+        blocked = False
         if rotating:
             linear, angular = 0.0, rotation_speed(heading_error, params)
         else:
             kappa = curvature(local_x, local_y)
             linear = regulated_linear_speed(kappa, obstacle_m, remaining_m, params)
+            if params.use_collision_detection and params.use_braking_speed_limit:
+                braking = self._braking_speed(pose, kappa, linear, abs(measured.linear_mps) * dt_s, cost_here)
+                if braking < linear:  # the stopping distance bites: brake as hard as the robot can
+                    linear, decel = braking, max(decel, params.max_decel[0])
+                    blocked = braking <= 0.0
             angular = linear * kappa
             if abs(angular) > params.max_angular_vel_radps:
                 scale = params.max_angular_vel_radps / abs(angular)
                 linear, angular = linear * scale, angular * scale
-        linear = rate_limited(
-            linear, measured.linear_mps, params.max_linear_accel_mps2, params.max_linear_decel_mps2, dt_s
-        )
+        linear = rate_limited(linear, measured.linear_mps, params.max_linear_accel_mps2, decel, dt_s)
         angular = rate_limited(
             angular,
             measured.angular_radps,
@@ -242,7 +258,35 @@ class RegulatedPurePursuitController:
             params.max_angular_accel_radps2,
             dt_s,
         )
-        return VelocityCommand(float(linear), float(angular)), rotating, carrot_m, heading_error
+        return VelocityCommand(float(linear), float(angular)), rotating, carrot_m, heading_error, blocked
+
+    def _braking_speed(
+        self, pose: Pose2D, kappa: float, speed_mps: float, latency_m: float, cost_here: int
+    ) -> float:
+        """The fastest speed on the arc of curvature ``kappa`` from which braking at
+        ``max_decel`` stops ``braking_margin_dist`` short of the first obstacle on it
+        (:mod:`robot_nav.control.stopping`), ``latency_m`` travelled first; the search
+        looks as far as stopping from ``speed_mps`` needs, so the result is ``inf`` (no
+        bound) or below ``speed_mps``."""
+        assert self.costmap is not None
+        params = self.params
+        decel, margin_m = params.max_decel[0], params.braking_margin_dist_m
+        search_m = braking_horizon_m(speed_mps, decel, margin_m, latency_m)
+        reach_m = search_m + (self.footprint.circumscribed_radius_m if self.footprint is not None else 0.0)
+        if speed_mps <= 0.0 or self._surely_clear(pose, reach_m):
+            return math.inf
+        free_m = free_distance_m(self.costmap, pose, kappa, search_m, cost_here, self.footprint)
+        return stopping_speed_mps(free_m, decel, margin_m, latency_m)
+
+    def _grown_horizon(self, linear_mps: float, distance_m: float) -> float:
+        """``distance_m``, grown to cover the stopping distance from ``linear_mps`` plus
+        ``braking_margin_dist`` (with ``use_braking_speed_limit``)."""
+        params = self.params
+        if not params.use_braking_speed_limit:
+            return distance_m
+        return max(
+            distance_m, braking_horizon_m(abs(linear_mps), params.max_decel[0], params.braking_margin_dist_m)
+        )
 
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
@@ -280,6 +324,7 @@ class RegulatedPurePursuitController:
             return False  # turning in place sweeps nothing for a round robot
         distance_m = abs(linear) * params.max_allowed_time_to_collision_up_to_carrot_s
         distance_m = min(carrot_m, max(distance_m, params.min_collision_check_dist_m))
+        distance_m = self._grown_horizon(linear, distance_m)
         if self._surely_clear(pose, distance_m):
             return False
         horizon_s = distance_m / abs(linear)
@@ -303,6 +348,11 @@ class RegulatedPurePursuitController:
             params.max_allowed_time_to_collision_up_to_carrot_s,
             params.min_collision_check_dist_m,
         )
+        if distance_m > 0.0:  # driving: look at least as far as stopping needs
+            distance_m = self._grown_horizon(command.linear_mps, distance_m)
+            horizon_s = distance_m / abs(command.linear_mps)
+        elif params.use_braking_speed_limit:  # turning in place: as long as stopping the turn takes
+            horizon_s = max(horizon_s, angular_stopping_time_s(command.angular_radps, params.max_decel[1]))
         beyond_band_m = max(
             0.0, self.footprint.circumscribed_radius_m - self.costmap.params.inscribed_radius_m
         )
