@@ -272,8 +272,7 @@ class RegulatedPurePursuitController:
         params = self.params
         decel, margin_m = params.max_decel[0], params.braking_margin_dist_m
         search_m = braking_horizon_m(speed_mps, decel, margin_m, latency_m)
-        reach_m = search_m + (self.footprint.circumscribed_radius_m if self.footprint is not None else 0.0)
-        if speed_mps <= 0.0 or self._surely_clear(pose, reach_m):
+        if speed_mps <= 0.0 or self._surely_clear(pose, search_m + self._beyond_band_m()):
             return math.inf
         free_m = free_distance_m(self.costmap, pose, kappa, search_m, cost_here, self.footprint)
         return stopping_speed_mps(free_m, decel, margin_m, latency_m)
@@ -291,6 +290,15 @@ class RegulatedPurePursuitController:
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
         return int(self.costmap.cell_value(self.costmap.cost, pose.x_m, pose.y_m, NO_INFORMATION))
+
+    def _beyond_band_m(self) -> float:
+        """How much farther than the costmap's inscribed radius the footprint reaches from
+        the robot's centre (0 without a footprint): no inscribed cell within ``d`` of the
+        centre proves the outline clear of lethal cells along ``d - this`` of travel."""
+        assert self.costmap is not None
+        if self.footprint is None:
+            return 0.0
+        return max(0.0, self.footprint.circumscribed_radius_m - self.costmap.params.inscribed_radius_m)
 
     def _surely_clear(self, pose: Pose2D, distance_m: float) -> bool:
         """True when the costmap proves no inscribed cell within ``distance_m`` of the
@@ -353,9 +361,6 @@ class RegulatedPurePursuitController:
             horizon_s = distance_m / abs(command.linear_mps)
         elif params.use_braking_speed_limit:  # turning in place: as long as stopping the turn takes
             horizon_s = max(horizon_s, angular_stopping_time_s(command.angular_radps, params.max_decel[1]))
-        beyond_band_m = max(
-            0.0, self.footprint.circumscribed_radius_m - self.costmap.params.inscribed_radius_m
-        )
-        if self._surely_clear(pose, distance_m + beyond_band_m):
+        if self._surely_clear(pose, distance_m + self._beyond_band_m()):
             return False
         return arc_collision(self.costmap, pose, command, self.footprint, horizon_s, distance_m).collides
