@@ -43,10 +43,11 @@ from robot_nav.control.regulation import (
     should_rotate,
 )
 from robot_nav.control.stopping import (
+    BrakingArc,
     angular_stopping_time_s,
+    beyond_band_m,
     braking_horizon_m,
-    free_distance_m,
-    stopping_speed_mps,
+    braking_speed_mps,
 )
 from robot_nav.costmap import INSCRIBED, NO_INFORMATION, Costmap
 from robot_nav.errors import ParameterError
@@ -242,7 +243,11 @@ class RegulatedPurePursuitController:
             kappa = curvature(local_x, local_y)
             linear = regulated_linear_speed(kappa, obstacle_m, remaining_m, params)
             if params.use_collision_detection and params.use_braking_speed_limit:
-                braking = self._braking_speed(pose, kappa, linear, abs(measured.linear_mps) * dt_s, cost_here)
+                assert self.costmap is not None
+                arc = BrakingArc(kappa, linear, abs(measured.linear_mps) * dt_s, cost_here)
+                braking = braking_speed_mps(
+                    self.costmap, pose, arc, *self._braking, self.footprint, shortcut=not self._has_unknown
+                )
                 if braking < linear:  # the stopping distance bites: brake as hard as the robot can
                     linear, decel = braking, max(decel, params.max_decel[0])
                     blocked = braking <= 0.0
@@ -260,45 +265,20 @@ class RegulatedPurePursuitController:
         )
         return VelocityCommand(float(linear), float(angular)), rotating, carrot_m, heading_error, blocked
 
-    def _braking_speed(
-        self, pose: Pose2D, kappa: float, speed_mps: float, latency_m: float, cost_here: int
-    ) -> float:
-        """The fastest speed on the arc of curvature ``kappa`` from which braking at
-        ``max_decel`` stops ``braking_margin_dist`` short of the first obstacle on it
-        (:mod:`robot_nav.control.stopping`), ``latency_m`` travelled first; the search
-        looks as far as stopping from ``speed_mps`` needs, so the result is ``inf`` (no
-        bound) or below ``speed_mps``."""
-        assert self.costmap is not None
-        params = self.params
-        decel, margin_m = params.max_decel[0], params.braking_margin_dist_m
-        search_m = braking_horizon_m(speed_mps, decel, margin_m, latency_m)
-        if speed_mps <= 0.0 or self._surely_clear(pose, search_m + self._beyond_band_m()):
-            return math.inf
-        free_m = free_distance_m(self.costmap, pose, kappa, search_m, cost_here, self.footprint)
-        return stopping_speed_mps(free_m, decel, margin_m, latency_m)
-
     def _grown_horizon(self, linear_mps: float, distance_m: float) -> float:
         """``distance_m``, grown to cover the stopping distance from ``linear_mps`` plus
         ``braking_margin_dist`` (with ``use_braking_speed_limit``)."""
-        params = self.params
-        if not params.use_braking_speed_limit:
-            return distance_m
-        return max(
-            distance_m, braking_horizon_m(abs(linear_mps), params.max_decel[0], params.braking_margin_dist_m)
-        )
+        stop_m = braking_horizon_m(abs(linear_mps), *self._braking)
+        return max(distance_m, stop_m) if self.params.use_braking_speed_limit else distance_m
+
+    @property
+    def _braking(self) -> tuple[float, float]:
+        """The braking limit's deceleration (m/s^2) and margin (m)."""
+        return self.params.max_decel[0], self.params.braking_margin_dist_m
 
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
         return int(self.costmap.cell_value(self.costmap.cost, pose.x_m, pose.y_m, NO_INFORMATION))
-
-    def _beyond_band_m(self) -> float:
-        """How much farther than the costmap's inscribed radius the footprint reaches from
-        the robot's centre (0 without a footprint): no inscribed cell within ``d`` of the
-        centre proves the outline clear of lethal cells along ``d - this`` of travel."""
-        assert self.costmap is not None
-        if self.footprint is None:
-            return 0.0
-        return max(0.0, self.footprint.circumscribed_radius_m - self.costmap.params.inscribed_radius_m)
 
     def _surely_clear(self, pose: Pose2D, distance_m: float) -> bool:
         """True when the costmap proves no inscribed cell within ``distance_m`` of the
@@ -361,6 +341,6 @@ class RegulatedPurePursuitController:
             horizon_s = distance_m / abs(command.linear_mps)
         elif params.use_braking_speed_limit:  # turning in place: as long as stopping the turn takes
             horizon_s = max(horizon_s, angular_stopping_time_s(command.angular_radps, params.max_decel[1]))
-        if self._surely_clear(pose, distance_m + self._beyond_band_m()):
+        if self._surely_clear(pose, distance_m + beyond_band_m(self.costmap, self.footprint)):
             return False
         return arc_collision(self.costmap, pose, command, self.footprint, horizon_s, distance_m).collides

@@ -18,6 +18,7 @@ collision monitor's "approach" idea of Nav2 with a stopping distance for its tim
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from robot_nav.control.base import VelocityCommand
 from robot_nav.control.collision import arc_blocked_m
@@ -83,6 +84,50 @@ def free_distance_m(
         return math.inf if check.collision_time_s is None else check.collision_time_s * PROBE_SPEED_MPS
     blocked = arc_blocked_m(costmap, pose, kappa_per_m, max_distance_m, current_cost)
     return math.inf if blocked < 0.0 else blocked
+
+
+@dataclass(frozen=True)
+class BrakingArc:
+    """The arc a braking bound is asked for: its curvature (1/m, + to the left), the
+    speed the robot would drive on it (m/s), the travel before the next command takes
+    over (m) and the cost under the robot (the centre check's band rule)."""
+
+    kappa_per_m: float
+    speed_mps: float
+    latency_m: float
+    current_cost: int
+
+
+def beyond_band_m(costmap: Costmap, footprint: Footprint | None) -> float:
+    """How much farther than ``costmap``'s inscribed radius ``footprint`` reaches from the
+    robot's centre (0 without one): no inscribed cell within ``d`` plus this of the centre
+    proves the outline clear of lethal cells for ``d`` of travel."""
+    if footprint is None:
+        return 0.0
+    return max(0.0, footprint.circumscribed_radius_m - costmap.params.inscribed_radius_m)
+
+
+def braking_speed_mps(
+    costmap: Costmap,
+    pose: Pose2D,
+    arc: BrakingArc,
+    decel_mps2: float,
+    margin_m: float,
+    footprint: Footprint | None = None,
+    shortcut: bool = True,
+) -> float:
+    """The fastest speed on ``arc`` from which braking at ``decel_mps2`` stops ``margin_m``
+    short of the first obstacle on it, ``arc.latency_m`` travelled first. The search looks
+    as far as stopping from ``arc.speed_mps`` needs, so the result is ``inf`` (no bound)
+    or at most that speed. ``shortcut``: a region the costmap's distance transform proves
+    clear is not searched (False where unknown cells, which it does not see, may lie)."""
+    if arc.speed_mps <= 0.0:
+        return math.inf
+    search_m = braking_horizon_m(arc.speed_mps, decel_mps2, margin_m, arc.latency_m)
+    if shortcut and costmap.clear_within(pose.x_m, pose.y_m, search_m + beyond_band_m(costmap, footprint)):
+        return math.inf
+    free_m = free_distance_m(costmap, pose, arc.kappa_per_m, search_m, arc.current_cost, footprint)
+    return stopping_speed_mps(free_m, decel_mps2, margin_m, arc.latency_m)
 
 
 def angular_stopping_time_s(angular_radps: float, decel_radps2: float) -> float:
