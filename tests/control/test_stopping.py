@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -26,10 +27,11 @@ from robot_nav.control.stopping import (
     stopping_speed_mps,
 )
 from robot_nav.costmap import Costmap, InflationParams, inflation_costmap
-from robot_nav.errors import ParameterError
+from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.geometry import Pose2D
 from robot_nav.robot.footprint import Footprint
-from tests.helpers import grid_from_rows
+from robot_nav.scenario import load_scenario
+from tests.helpers import REPO_ROOT, grid_from_rows
 
 DT = 0.05
 FAST = dataclasses.replace(RegulatedPurePursuitParams(), desired_linear_vel_mps=2.0)
@@ -213,3 +215,15 @@ def test_max_decel_is_nav2s_velocity_smoother_key() -> None:
     assert error_key(info.value, "controller") == "controller.max_decel"
     with pytest.raises(ParameterError):
         RegulatedPurePursuitParams(braking_margin_dist_m=-0.1)
+
+
+def test_a_scenario_sets_the_braking_keys(tmp_path: Path) -> None:
+    scene = REPO_ROOT / "assets" / "scenes" / "apartment.xml"
+    body = f"scene: {scene}\nstart: [1, 2, 0]\ngoal: [3, 4]\n"
+    body += "controller: {max_decel: [2.0, 3.0], braking_margin_dist: 0.2}\n"
+    (tmp_path / "case.yaml").write_text(body)
+    params = load_scenario(tmp_path / "case.yaml").episode.controller.params
+    assert (params.max_decel, params.braking_margin_dist_m) == ((2.0, 3.0), 0.2)
+    (tmp_path / "case.yaml").write_text(body.replace("[2.0, 3.0]", "[-2.5, -3.2]"))
+    with pytest.raises(ScenarioError, match="controller.max_decel"):
+        load_scenario(tmp_path / "case.yaml")
