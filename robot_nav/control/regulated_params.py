@@ -168,6 +168,11 @@ class RegulatedPurePursuitParams:
     TOP_SPEED_KEY: ClassVar[str] = "desired_linear_vel"
     """The scenario key of the fastest forward speed this controller commands."""
 
+    @property
+    def braking(self) -> tuple[float, float]:
+        """The braking limit's deceleration (m/s^2, ``max_decel``'s linear one) and margin (m)."""
+        return self.max_decel[0], self.braking_margin_dist_m
+
     def __post_init__(self) -> None:
         check(self)
         if self.min_lookahead_dist_m > self.max_lookahead_dist_m:

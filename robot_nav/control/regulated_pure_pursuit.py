@@ -246,7 +246,7 @@ class RegulatedPurePursuitController:
                 assert self.costmap is not None
                 arc = BrakingArc(kappa, linear, abs(measured.linear_mps) * dt_s, cost_here)
                 braking = braking_speed_mps(
-                    self.costmap, pose, arc, *self._braking, self.footprint, shortcut=not self._has_unknown
+                    self.costmap, pose, arc, *params.braking, self.footprint, shortcut=not self._has_unknown
                 )
                 if braking < linear:  # the stopping distance bites: brake as hard as the robot can
                     linear, decel = braking, max(decel, params.max_decel[0])
@@ -268,13 +268,8 @@ class RegulatedPurePursuitController:
     def _grown_horizon(self, linear_mps: float, distance_m: float) -> float:
         """``distance_m``, grown to cover the stopping distance from ``linear_mps`` plus
         ``braking_margin_dist`` (with ``use_braking_speed_limit``)."""
-        stop_m = braking_horizon_m(abs(linear_mps), *self._braking)
+        stop_m = braking_horizon_m(abs(linear_mps), *self.params.braking)
         return max(distance_m, stop_m) if self.params.use_braking_speed_limit else distance_m
-
-    @property
-    def _braking(self) -> tuple[float, float]:
-        """The braking limit's deceleration (m/s^2) and margin (m)."""
-        return self.params.max_decel[0], self.params.braking_margin_dist_m
 
     def _cost_under(self, pose: Pose2D) -> int:
         assert self.costmap is not None
