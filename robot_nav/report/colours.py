@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Protocol
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from robot_nav.errors import ParameterError
@@ -41,7 +42,17 @@ CELL_COLOURS: dict[CellClass, tuple[float, float, float]] = {
 """The RGB colour (0-1) of each cell class on the trajectory map."""
 
 UNMAPPED_COLOUR = (0.93, 0.55, 0.15)
-"""The colour of cells occupied by obstacles the map lacks (unmapped boxes)."""
+"""The colour of cells occupied by obstacles the map lacks (unmapped boxes), in every
+figure, in ``robot-nav show`` and in videos (:data:`UNMAPPED_HEX`, :func:`unmapped_rgba`)."""
+
+UNMAPPED_HEX = "#ed8c26"
+""":data:`UNMAPPED_COLOUR` as a hex string."""
+
+
+def unmapped_rgba(alpha: float) -> tuple[float, float, float, float]:
+    """:data:`UNMAPPED_COLOUR` with opacity ``alpha`` (a video's halo of an unmapped box)."""
+    return (*UNMAPPED_COLOUR, float(alpha))
+
 
 DPI = 120
 """The resolution every figure is saved at."""
@@ -89,9 +100,23 @@ def map_extent(grid: CellMap) -> tuple[float, float, float, float]:
     return (spec.origin_x_m, spec.origin_x_m + spec.width_m, spec.origin_y_m, spec.origin_y_m + spec.height_m)
 
 
+def settle_layout(fig: Figure) -> None:
+    """Lay ``fig`` out at :data:`DPI` on an Agg canvas, as it will be saved: drawn twice,
+    since a first draw of a constrained layout (ticks not yet known) leaves the axis
+    labels and an outside legend partly off the figure. Afterwards every artist's
+    ``get_window_extent`` is where it will be saved."""
+    if not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    fig.set_dpi(DPI)
+    fig.canvas.draw()
+    fig.canvas.draw()
+
+
 def save_figure(fig: Figure, path: str | Path) -> Path:
-    """Save ``fig`` as a PNG at ``path`` (parent folders created) at :data:`DPI`."""
+    """Save ``fig`` as a PNG at ``path`` (parent folders created) at :data:`DPI`, its
+    layout settled first (:func:`settle_layout`), so nothing is cut off."""
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
+    settle_layout(fig)
     fig.savefig(out, dpi=DPI, format="png")
     return out

@@ -27,8 +27,10 @@ from robot_nav.report.colours import (
     map_extent,
     map_image,
     save_figure,
+    settle_layout,
     unmapped_cells,
 )
+from robot_nav.report.labels import Label, place_labels
 from robot_nav.sweep.metrics import OUTCOMES, checked_outcome
 
 Rows = Sequence[SweepRow | Mapping[str, Any]]
@@ -58,15 +60,17 @@ def _draw_trajectories(
     rows: Sequence[SweepRow],
     marker_size: float,
     known_grid: CellMap | None = None,
-) -> int:
+) -> tuple[int, list[Label]]:
     """Draw the map (with the obstacles it lacks, from ``known_grid``) and every row's
-    trajectory (coloured by outcome), start, goal and collisions on ``ax``, and number
-    the tasks that did not reach their goal; returns the number of collision points
-    drawn."""
+    trajectory (coloured by outcome), start, goal and collisions on ``ax``; returns the
+    number of collision points drawn and the labels numbering the tasks that did not
+    reach their goal, where they ended (placed once the layout is settled,
+    :func:`~robot_nav.report.labels.place_labels`)."""
     extent = map_extent(grid)
     ax.imshow(map_image(grid, known_grid), origin="lower", extent=extent, interpolation="nearest", zorder=0)
     segments: dict[str, list[np.ndarray]] = {outcome: [] for outcome in OUTCOMES}
     starts, goals, hits = [], [], []
+    labels: list[Label] = []
     for index, row in enumerate(rows):
         outcome = checked_outcome(row, index)
         trajectory = _points(row.trajectory_xy, 2)
@@ -78,15 +82,8 @@ def _draw_trajectories(
             hits.append(_points(event.get("position"), 2))
         if outcome != "reached" and len(trajectory):
             end = trajectory[-1]
-            ax.annotate(
-                str(row.task if row.has("task") else index),
-                (float(end[0]), float(end[1])),
-                fontsize=7,
-                color=OUTCOME_COLOURS[outcome],
-                xytext=(3, 3),
-                textcoords="offset points",
-                zorder=4,
-            )
+            text = str(row.task if row.has("task") else index)
+            labels.append(Label(text, float(end[0]), float(end[1]), OUTCOME_COLOURS[outcome]))
     for outcome, lines in segments.items():
         if lines:
             collection = LineCollection(lines, colors=OUTCOME_COLOURS[outcome], linewidths=0.9, alpha=0.8)
@@ -103,7 +100,7 @@ def _draw_trajectories(
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
-    return len(hits)
+    return len(hits), labels
 
 
 def _legend_handles(counts: Mapping[str, int], hits: int, unmapped: bool = False) -> list[Line2D]:
@@ -135,7 +132,18 @@ def trajectories_figure(
     title: str = "",
     known_grid: CellMap | None = None,
 ) -> Path:
-    """Draw every task's driven trajectory over the map and write a PNG to ``path``.
+    """Write :func:`trajectories_plot` of the arguments as a PNG to ``path`` (parent
+    folders created) and return the path. Raises ParameterError as it does."""
+    return save_figure(trajectories_plot(grid, rows, title, known_grid), path)
+
+
+def trajectories_plot(
+    grid: CellMap,
+    rows: Rows,
+    title: str = "",
+    known_grid: CellMap | None = None,
+) -> Figure:
+    """The figure of every task's driven trajectory over the map.
 
     The map shows occupied cells dark, inflated light grey, free white and unknown mid
     grey, and, given ``known_grid`` (the map with the obstacles it lacks, as a world's
@@ -144,8 +152,9 @@ def trajectories_figure(
     in its outcome's colour (:data:`OUTCOME_COLOURS`; one ``LineCollection`` per outcome,
     so hundreds of tasks draw quickly), the legend gives every outcome's count, each
     collision position is a red ``x``, starts are circles and goals stars, and every task
-    that did not reach its goal is numbered where it ended. Parent folders are created.
-    Returns the path written.
+    that did not reach its goal is numbered where it ended (labels placed apart). The
+    layout is settled at the saving resolution, so axis labels and the legend lie inside
+    the figure. Returns the figure.
 
     Raises ParameterError for a row whose outcome is not one of :data:`OUTCOMES`.
     """
@@ -156,19 +165,20 @@ def trajectories_figure(
     width_in = 8.0
     fig = Figure(figsize=(width_in + 2.2, min(12.0, max(3.5, width_in * aspect + 0.8))), layout="constrained")
     ax = fig.add_subplot()
-    hits = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
+    hits, labels = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
     unmapped = known_grid is not None and bool(unmapped_cells(grid, known_grid).any())
-    ax.legend(
+    fig.legend(
         handles=_legend_handles(counts, hits, unmapped),
-        loc="upper left",
-        bbox_to_anchor=(1.01, 1.0),
+        loc="outside right upper",
         fontsize=8,
         frameon=False,
     )
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title or f"{len(rows)} tasks")
-    return save_figure(fig, path)
+    settle_layout(fig)
+    place_labels(ax, labels)
+    return fig
 
 
 def worlds_figure(
@@ -176,9 +186,15 @@ def worlds_figure(
     path: str | Path,
     title: str = "",
 ) -> Path:
+    """Write :func:`worlds_plot` of ``panels`` as a PNG to ``path`` (parent folders
+    created) and return the path. Raises ParameterError as it does."""
+    return save_figure(worlds_plot(panels, title), path)
+
+
+def worlds_plot(panels: Sequence[tuple[str, CellMap, CellMap | None, Rows]], title: str = "") -> Figure:
     """Small multiples: one panel per (label, grid, known grid or None, rows), each drawn as
     :func:`trajectories_figure` draws its one map, three to a row; the legend counts
-    every panel's rows. Parent folders are created. Returns the path written.
+    every panel's rows. Returns the figure.
 
     Raises ParameterError for no panel or a row whose outcome is not one of
     :data:`OUTCOMES`."""
@@ -191,9 +207,12 @@ def worlds_figure(
     hits = 0
     unmapped = False
     every_row: list[SweepRow] = []
+    panel_labels: list[tuple[Any, list[Label]]] = []
     for ax, (label, grid, known_grid, panel_rows) in zip(axes, panels, strict=False):
         rows = sweep_rows(panel_rows)
-        hits += _draw_trajectories(ax, grid, rows, 12.0, known_grid)
+        panel_hits, labels = _draw_trajectories(ax, grid, rows, 12.0, known_grid)
+        hits += panel_hits
+        panel_labels.append((ax, labels))
         unmapped = unmapped or (known_grid is not None and bool(unmapped_cells(grid, known_grid).any()))
         reached = sum(row.reached for row in rows)
         ax.set_title(f"{label}: {reached}/{len(rows)} reached", fontsize=9)
@@ -209,7 +228,10 @@ def worlds_figure(
     )
     if title:
         fig.suptitle(title)
-    return save_figure(fig, path)
+    settle_layout(fig)
+    for ax, labels in panel_labels:
+        place_labels(ax, labels)
+    return fig
 
 
 def _bins(count: int) -> int:
