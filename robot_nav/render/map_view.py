@@ -20,6 +20,7 @@ from matplotlib.patches import Circle, Patch
 from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
+from robot_nav.report.palette import UNMAPPED_HEX
 
 _COLOURS = {
     CellClass.FREE: "#ffffff",
@@ -27,7 +28,7 @@ _COLOURS = {
     CellClass.OCCUPIED: "#202020",
     CellClass.UNKNOWN: "#9e9e9e",
 }
-_UNMAPPED = "#ff7a1a"
+_UNMAPPED = UNMAPPED_HEX
 _START, _GOAL = "#1f77b4", "#2ca02c"
 _GRID_PATH, _PATH = "#d62728", "#17becf"
 

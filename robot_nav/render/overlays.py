@@ -16,6 +16,8 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
+from robot_nav.report.palette import unmapped_rgba
+
 if TYPE_CHECKING:
     from robot_nav.sensors.lidar import LidarScan
 
@@ -23,17 +25,18 @@ Rgba = tuple[float, float, float, float]
 
 _RGBA_GRID_PATH: Rgba = (0.1, 0.35, 1.0, 1.0)
 _RGBA_SMOOTH_PATH: Rgba = (0.0, 1.0, 1.0, 1.0)
-_RGBA_TRAIL: Rgba = (1.0, 0.5, 0.0, 1.0)
+_RGBA_TRAIL: Rgba = (0.85, 0.1, 0.65, 1.0)
 _RGBA_GOAL: Rgba = (0.0, 1.0, 0.3, 1.0)
 _RGBA_START: Rgba = (0.25, 0.25, 1.0, 1.0)
 _RGBA_COLLISION: Rgba = (1.0, 0.0, 0.0, 0.9)
-_RGBA_HIDDEN: Rgba = (1.0, 0.0, 1.0, 0.3)
+_RGBA_HIDDEN: Rgba = unmapped_rgba(0.45)
 _RGBA_SCAN: Rgba = (1.0, 0.15, 0.15, 0.5)
 _RGBA_MARKED: Rgba = (1.0, 0.9, 0.0, 0.9)
 OVERLAY_EMISSION = 0.7
 """Overlays glow so their colours read the same under any lighting (cyan path being
-followed, blue start and first grid path, orange trail, green goal, red collisions and lidar rays,
-yellow cells the obstacle layer marked, magenta hidden obstacles)."""
+followed, blue start and first grid path, magenta trail, green goal, red collisions and
+lidar rays, yellow cells the obstacle layer marked, obstacles hidden from the map in the
+orange every figure gives them, :data:`robot_nav.report.colours.UNMAPPED_COLOUR`)."""
 
 
 @dataclass(frozen=True)
@@ -50,9 +53,14 @@ GRID_PATH_LINE = LineStyle(z_m=0.012, width_px=2.0, rgba=_RGBA_GRID_PATH)
 SMOOTH_PATH_LINE = LineStyle(z_m=0.02, width_px=4.0, rgba=_RGBA_SMOOTH_PATH)
 """The path being followed (cyan, widest)."""
 TRAIL_LINE = LineStyle(z_m=0.03, width_px=3.0, rgba=_RGBA_TRAIL)
+"""Where the robot has been (magenta, on top)."""
 PEOPLE_TRAIL_LINE = LineStyle(z_m=0.025, width_px=2.0, rgba=(0.55, 0.35, 0.75, 0.8))
-"""The paths the people and moving boxes have walked."""
-"""Where the robot has been (orange, on top)."""
+"""The paths the people and moving boxes have walked: each their last
+:data:`PEOPLE_TRAIL_POINTS` positions, fading out towards the oldest."""
+PEOPLE_TRAIL_POINTS = 40
+"""The positions of a person's trail drawn (at 20 frames a second: the last 2 s)."""
+PEOPLE_TRAIL_MIN_ALPHA = 0.05
+"""The opacity of the oldest drawn piece of a person's trail (the newest is the line's)."""
 MAX_POLYLINE_SEGMENTS = 30
 """A path or trail is decimated to at most this many segments."""
 
@@ -80,9 +88,15 @@ MARKS_Z_M = 0.2
 """Rays and marked cells (cubes) are drawn this high: about the bundled scanner's plane."""
 SCAN_RAY_WIDTH_PX = 1.0
 
-CAPTION_LINE_HEIGHT_PX = 12
-CAPTION_MARGIN_X_PX = 5
-CAPTION_MARGIN_Y_PX = 3
+CAPTION_FONT_FRACTION = 1 / 30
+"""The caption's font is this share of the frame's height (within the bounds below)."""
+CAPTION_FONT_PX = (7, 13)
+"""The smallest and largest caption font, pixels."""
+CAPTION_MAX_HEIGHT_FRACTION = 0.2
+"""The caption's box is at most this share of the frame's height: the lines that do not
+fit are left off, the last first (callers list the most important lines first)."""
+CAPTION_MARGIN_X_PX = 4
+CAPTION_MARGIN_Y_PX = 2
 """The caption's text starts this far into its box, which is as much wider and taller."""
 CAPTION_BOX_RGB = (0, 0, 0)
 CAPTION_TEXT_RGB = (255, 255, 255)
@@ -176,10 +190,27 @@ class Overlay:
     start_xy_m: tuple[float, float] | None = None
 
 
+def fading_alphas(pieces: int, newest_alpha: float) -> np.ndarray:
+    """The opacity of each of ``pieces`` pieces of a trail, oldest first: rising evenly
+    from :data:`PEOPLE_TRAIL_MIN_ALPHA` to ``newest_alpha``."""
+    if pieces <= 0:
+        return np.zeros(0)
+    if pieces == 1:
+        return np.array([newest_alpha])
+    return np.linspace(PEOPLE_TRAIL_MIN_ALPHA, newest_alpha, pieces)
+
+
 def draw_people_trails(scene: mujoco.MjvScene, trails_m: list[np.ndarray]) -> None:
-    """Add the paths the people walked (one (N, 2) polyline each) to ``scene``."""
+    """Add the paths the people walked (one (N, 2) polyline each) to ``scene``: each
+    one's last :data:`PEOPLE_TRAIL_POINTS` positions, every piece fainter than the next
+    (:func:`fading_alphas`), so a still shows where each went last, not a tangle."""
+    style = PEOPLE_TRAIL_LINE
     for trail in trails_m:
-        _add_styled_polyline(scene, trail, PEOPLE_TRAIL_LINE)
+        recent = np.asarray(trail, dtype=np.float64)[-PEOPLE_TRAIL_POINTS:]
+        pieces = max(0, len(recent) - 1)
+        for index, alpha in enumerate(fading_alphas(pieces, style.rgba[3])):
+            rgba = (*style.rgba[:3], float(alpha))
+            _add_polyline(scene, recent[index : index + 2], style.z_m, style.width_px, rgba, max_segments=1)
 
 
 def draw_overlay(
@@ -259,17 +290,46 @@ def draw_sensing(
         )
 
 
+@dataclass(frozen=True)
+class CaptionLayout:
+    """How a caption fits a frame: its font size and line height (pixels) and how many
+    of its lines are shown."""
+
+    font_px: int
+    line_height_px: int
+    lines: int
+
+    @property
+    def height_px(self) -> int:
+        """The caption box's height."""
+        return self.line_height_px * self.lines + 2 * CAPTION_MARGIN_Y_PX
+
+
+def caption_layout(frame_height_px: int, lines: int) -> CaptionLayout:
+    """The caption of ``lines`` lines on a frame ``frame_height_px`` tall: a font of
+    :data:`CAPTION_FONT_FRACTION` of the height (within :data:`CAPTION_FONT_PX`), and as
+    many lines as fit in :data:`CAPTION_MAX_HEIGHT_FRACTION` of the height (at least one)."""
+    low, high = CAPTION_FONT_PX
+    font_px = int(min(high, max(low, round(frame_height_px * CAPTION_FONT_FRACTION))))
+    line_height_px = font_px + 2
+    room_px = frame_height_px * CAPTION_MAX_HEIGHT_FRACTION - 2 * CAPTION_MARGIN_Y_PX
+    return CaptionLayout(font_px, line_height_px, max(1, min(lines, int(room_px // line_height_px))))
+
+
 def caption(frame: np.ndarray, lines: list[str]) -> np.ndarray:
-    """Write text lines into the top-left corner of an RGB frame (on a dark box)."""
+    """Write text lines into the top-left corner of an RGB frame, on a dark box sized to
+    the frame (:func:`caption_layout`): the lines that do not fit are left off, the last
+    first, and a line wider than the frame is cut."""
     from PIL import Image, ImageDraw, ImageFont
 
     image = Image.fromarray(frame)
     draw = ImageDraw.Draw(image)
-    font = ImageFont.load_default()
-    width = max(int(draw.textlength(line, font=font)) for line in lines) + 2 * CAPTION_MARGIN_X_PX
-    height = CAPTION_LINE_HEIGHT_PX * len(lines) + 2 * CAPTION_MARGIN_Y_PX
-    draw.rectangle([0, 0, width, height], fill=CAPTION_BOX_RGB)
-    for index, line in enumerate(lines):
-        position = (CAPTION_MARGIN_X_PX, CAPTION_MARGIN_Y_PX + index * CAPTION_LINE_HEIGHT_PX)
+    layout = caption_layout(image.height, len(lines))
+    font = ImageFont.load_default(size=layout.font_px)
+    shown = lines[: layout.lines]
+    width = max(int(draw.textlength(line, font=font)) for line in shown) + 2 * CAPTION_MARGIN_X_PX
+    draw.rectangle([0, 0, min(width, image.width - 1), layout.height_px], fill=CAPTION_BOX_RGB)
+    for index, line in enumerate(shown):
+        position = (CAPTION_MARGIN_X_PX, CAPTION_MARGIN_Y_PX + index * layout.line_height_px)
         draw.text(position, line, fill=CAPTION_TEXT_RGB, font=font)
     return np.asarray(image)

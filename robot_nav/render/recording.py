@@ -214,12 +214,12 @@ class EpisodeView:
             f"{plan.scenario.name}",
             f"t = {data.time:6.2f} s   v = {state.command.linear_mps:4.2f} m/s",
         ]
-        if state.collisions:
-            lines.append(f"collisions: {len(state.collisions)}")
         if outcome is not None:
             lines.append(f"outcome: {outcome}")
+        if state.collisions:
+            lines.append(f"collisions: {len(state.collisions)}")
         if self._overlay.hidden_geoms:
-            lines.append("magenta: hidden from map")
+            lines.append("orange: not on the map, magenta: trail")
         if state.scan is not None:
             lines.append("red: lidar rays, yellow: cells seen as obstacles")
         if state.people is not None:

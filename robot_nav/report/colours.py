@@ -17,6 +17,24 @@ from matplotlib.figure import Figure
 from robot_nav.errors import ParameterError
 from robot_nav.grid.occupancy import CellClass, GridSpec
 from robot_nav.outcomes import Outcome
+from robot_nav.report.palette import UNMAPPED_COLOUR, UNMAPPED_HEX, unmapped_rgba
+
+__all__ = [
+    "CELL_COLOURS",
+    "COLLISION_COLOUR",
+    "DPI",
+    "OTHER_OUTCOME_COLOUR",
+    "OUTCOME_COLOURS",
+    "UNMAPPED_COLOUR",
+    "UNMAPPED_HEX",
+    "CellMap",
+    "map_extent",
+    "map_image",
+    "save_figure",
+    "settle_layout",
+    "unmapped_cells",
+    "unmapped_rgba",
+]
 
 OUTCOME_COLOURS: dict[str, str] = {
     Outcome.REACHED: "#2ca02c",
@@ -40,19 +58,6 @@ CELL_COLOURS: dict[CellClass, tuple[float, float, float]] = {
     CellClass.UNKNOWN: (0.55, 0.55, 0.55),
 }
 """The RGB colour (0-1) of each cell class on the trajectory map."""
-
-UNMAPPED_COLOUR = (0.93, 0.55, 0.15)
-"""The colour of cells occupied by obstacles the map lacks (unmapped boxes), in every
-figure, in ``robot-nav show`` and in videos (:data:`UNMAPPED_HEX`, :func:`unmapped_rgba`)."""
-
-UNMAPPED_HEX = "#ed8c26"
-""":data:`UNMAPPED_COLOUR` as a hex string."""
-
-
-def unmapped_rgba(alpha: float) -> tuple[float, float, float, float]:
-    """:data:`UNMAPPED_COLOUR` with opacity ``alpha`` (a video's halo of an unmapped box)."""
-    return (*UNMAPPED_COLOUR, float(alpha))
-
 
 DPI = 120
 """The resolution every figure is saved at."""

@@ -107,8 +107,10 @@ def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
     assert np.abs(first - last).sum(axis=2)[moved].mean() > 30
     cyan = (last[:, :, 0] < 90) & (last[:, :, 1] > 170) & (last[:, :, 2] > 170)
     assert cyan.sum() > 20, "the optimised path (cyan) must be visible"
-    magenta = (last[:, :, 0] > 170) & (last[:, :, 1] < 120) & (last[:, :, 2] > 170)
-    assert magenta.sum() > 20, "the hidden obstacle must be marked"
+    orange = (last[:, :, 0] > 180) & (last[:, :, 1] > 90) & (last[:, :, 1] < 190) & (last[:, :, 2] < 110)
+    assert orange.sum() > 20, "the hidden obstacle must be marked in the figures' orange"
+    magenta = (last[:, :, 0] > 170) & (last[:, :, 1] < 120) & (last[:, :, 2] > 120)
+    assert magenta.sum() > 20, "the trail (magenta) must be visible"
 
 
 @pytest.mark.gl
