@@ -28,7 +28,8 @@ _COLOURS = {
     CellClass.OCCUPIED: "#202020",
     CellClass.UNKNOWN: "#9e9e9e",
 }
-_UNMAPPED = UNMAPPED_HEX
+UNMAPPED_FILL = UNMAPPED_HEX
+"""The cells of obstacles left off the map: the colour every figure and video gives them."""
 _START, _GOAL = "#1f77b4", "#2ca02c"
 _GRID_PATH, _PATH = "#d62728", "#17becf"
 
@@ -62,14 +63,14 @@ def map_figure(view: MapView) -> Figure:
     aspect = spec.height_m / spec.width_m
     figure = Figure(figsize=(9.0, max(3.0, 9.0 * aspect) + 0.8), layout="constrained")
     axes = figure.add_subplot()
-    palette = ListedColormap([_COLOURS[CellClass(code)] for code in range(4)] + [_UNMAPPED])
+    palette = ListedColormap([_COLOURS[CellClass(code)] for code in range(4)] + [UNMAPPED_FILL])
     image = view.grid.classes.astype(np.int16)
     handles = [Patch(facecolor=_COLOURS[c], edgecolor="#808080", label=c.name.lower()) for c in _COLOURS]
     if view.known_grid is not None and view.known_grid is not view.grid:
         unmapped = (view.known_grid.classes == CellClass.OCCUPIED) & (view.grid.classes != CellClass.OCCUPIED)
         if unmapped.any():
             image[unmapped] = 4
-            handles.append(Patch(facecolor=_UNMAPPED, label="unmapped (left off the map)"))
+            handles.append(Patch(facecolor=UNMAPPED_FILL, label="unmapped (left off the map)"))
     axes.imshow(image, origin="lower", extent=extent, cmap=palette, vmin=0, vmax=4, interpolation="nearest")
     for points, colour, label, width in (
         (view.grid_path_m, _GRID_PATH, "first plan (grid path)", 1.0),

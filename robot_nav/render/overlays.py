@@ -25,11 +25,13 @@ Rgba = tuple[float, float, float, float]
 
 _RGBA_GRID_PATH: Rgba = (0.1, 0.35, 1.0, 1.0)
 _RGBA_SMOOTH_PATH: Rgba = (0.0, 1.0, 1.0, 1.0)
-_RGBA_TRAIL: Rgba = (0.85, 0.1, 0.65, 1.0)
+RGBA_TRAIL: Rgba = (0.85, 0.1, 0.65, 1.0)
+"""The robot's trail (magenta: the orange is the unmapped boxes')."""
 _RGBA_GOAL: Rgba = (0.0, 1.0, 0.3, 1.0)
 _RGBA_START: Rgba = (0.25, 0.25, 1.0, 1.0)
 _RGBA_COLLISION: Rgba = (1.0, 0.0, 0.0, 0.9)
-_RGBA_HIDDEN: Rgba = unmapped_rgba(0.45)
+RGBA_UNMAPPED: Rgba = unmapped_rgba(0.45)
+"""The halo of an obstacle hidden from the map, in the figures' orange."""
 _RGBA_SCAN: Rgba = (1.0, 0.15, 0.15, 0.5)
 _RGBA_MARKED: Rgba = (1.0, 0.9, 0.0, 0.9)
 OVERLAY_EMISSION = 0.7
@@ -52,7 +54,7 @@ GRID_PATH_LINE = LineStyle(z_m=0.012, width_px=2.0, rgba=_RGBA_GRID_PATH)
 """The grid planner's path (blue, thin, lowest)."""
 SMOOTH_PATH_LINE = LineStyle(z_m=0.02, width_px=4.0, rgba=_RGBA_SMOOTH_PATH)
 """The path being followed (cyan, widest)."""
-TRAIL_LINE = LineStyle(z_m=0.03, width_px=3.0, rgba=_RGBA_TRAIL)
+TRAIL_LINE = LineStyle(z_m=0.03, width_px=3.0, rgba=RGBA_TRAIL)
 """Where the robot has been (magenta, on top)."""
 PEOPLE_TRAIL_LINE = LineStyle(z_m=0.025, width_px=2.0, rgba=(0.55, 0.35, 0.75, 0.8))
 """The paths the people and moving boxes have walked: each their last
@@ -260,7 +262,7 @@ def draw_overlay(
             mujoco.mjtGeom.mjGEOM_BOX,
             half,
             data.geom_xpos[geom_id],
-            _RGBA_HIDDEN,
+            RGBA_UNMAPPED,
             data.geom_xmat[geom_id],
         )
 

@@ -56,10 +56,10 @@ def test_a_320_by_240_caption_keeps_the_first_lines_and_leaves_off_the_last() ->
 
 def test_one_colour_for_unmapped_boxes_in_figures_show_and_videos() -> None:
     assert colours.UNMAPPED_COLOUR == UNMAPPED_COLOUR
-    assert UNMAPPED_HEX == "#" + "".join(f"{round(c * 255):02x}" for c in UNMAPPED_COLOUR)
-    assert map_view._UNMAPPED == UNMAPPED_HEX
-    assert overlays._RGBA_HIDDEN[:3] == UNMAPPED_COLOUR
-    assert overlays._RGBA_TRAIL[:3] != UNMAPPED_COLOUR
+    assert "#" + "".join(f"{round(c * 255):02x}" for c in UNMAPPED_COLOUR) == UNMAPPED_HEX
+    assert map_view.UNMAPPED_FILL == UNMAPPED_HEX
+    assert overlays.RGBA_UNMAPPED[:3] == UNMAPPED_COLOUR
+    assert overlays.RGBA_TRAIL[:3] != UNMAPPED_COLOUR
 
 
 def test_fading_alphas_rise_from_the_oldest_piece_to_the_newest() -> None:
