@@ -45,10 +45,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
         write_comparison,
     )
 
-    output_a = load_sweep_output(args.a, "A")
-    comparison = compare_outputs(output_a, load_sweep_output(args.b, "B"), args.alpha)
+    output_a, output_b = load_sweep_output(args.a, "A"), load_sweep_output(args.b, "B")
+    comparison = compare_outputs(output_a, output_b, args.alpha)
     saved_map = sweep_map(output_a)
-    written = write_comparison(comparison, args.out, saved_map)
+    written = write_comparison(comparison, args.out, saved_map, (output_a, output_b))
     print(f"{comparison.sweep}: B ({args.b}) against A ({args.a}), {comparison.tasks} tasks")
     if saved_map is None:
         print(

@@ -123,11 +123,32 @@ def _people_section(
     """The result's ``people``: the social metrics and every contact with a person."""
     if people is None:
         return None
+    trajectory = people.recorder.trajectory()
     return {
         **people.metrics(goal_xy_m).to_dict(),
         "yields": sum(record.behaviour == YIELD for record in recoveries),
         "contacts": [contact.to_dict() for contact in people.contacts],
+        "names": list(people.world.bodies.names),
+        "paths_xy": _people_paths_xy(trajectory.times_s, trajectory.people_xy_m),
     }
+
+
+PEOPLE_PATH_SPACING_S = 0.5
+"""The result's ``people.paths_xy`` keeps each body's position once per this much sim
+time (and the last), for the figures."""
+
+
+def _people_paths_xy(times_s: np.ndarray, people_xy_m: np.ndarray) -> list[list[list[float]]]:
+    """Each moving body's path, ``(x, y)`` once per :data:`PEOPLE_PATH_SPACING_S` and the
+    last, rounded to the centimetre: one list per body, in the order of ``names``."""
+    if len(times_s) == 0:
+        return [[] for _ in range(people_xy_m.shape[1] if people_xy_m.ndim == 3 else 0)]
+    slots = np.floor(times_s / PEOPLE_PATH_SPACING_S + 1e-9)
+    keep = np.flatnonzero(np.diff(slots, prepend=-1.0) > 0)
+    if keep[-1] != len(times_s) - 1:
+        keep = np.append(keep, len(times_s) - 1)
+    kept = np.round(people_xy_m[keep], 2)
+    return [kept[:, person].tolist() for person in range(kept.shape[1])]
 
 
 def _plan_summary(plan: EpisodePlan) -> PlanSummary:

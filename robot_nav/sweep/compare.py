@@ -17,7 +17,7 @@ from pathlib import Path
 from robot_nav.records import write_json
 from robot_nav.report.colours import CellMap
 from robot_nav.report.maps import SavedMap
-from robot_nav.sweep.compare_figures import comparison_figure
+from robot_nav.sweep.compare_figures import comparison_figure, driven_tasks
 from robot_nav.sweep.compare_load import (
     RERUN_HINT,
     ROW_KEYS,
@@ -79,17 +79,25 @@ __all__ = [
 
 
 def write_comparison(
-    comparison: PairedComparison, out_dir: str | Path, grid: CellMap | SavedMap | None = None
+    comparison: PairedComparison,
+    out_dir: str | Path,
+    grid: CellMap | SavedMap | None = None,
+    outputs: tuple[SweepOutput, SweepOutput] | None = None,
 ) -> list[Path]:
     """Write compare.md, compare.json and compare.png (:func:`comparison_markdown`,
     :meth:`PairedComparison.to_dict`, :func:`~robot_nav.sweep.compare_figures.comparison_figure`
-    over ``grid``: a map, or a sweep's map file as :func:`sweep_map` reads it) into
-    ``out_dir``, created if missing. Returns the paths written, in :data:`OUTPUT_FILES`'
-    order."""
+    over ``grid``: a map, or a sweep's map file as :func:`sweep_map` reads it, whose
+    obstacles missing from the map are drawn too; the changed tasks' driven paths from
+    ``outputs``, the two sweep outputs compared, when given) into ``out_dir``, created if
+    missing. Returns the paths written, in :data:`OUTPUT_FILES`' order."""
     folder = Path(out_dir)
     folder.mkdir(parents=True, exist_ok=True)
     markdown_path, json_path, picture_path = (folder / name for name in OUTPUT_FILES)
     markdown_path.write_text(comparison_markdown(comparison))
     write_json(json_path, comparison.to_dict())
-    comparison_figure(comparison, picture_path, grid.grid if isinstance(grid, SavedMap) else grid)
+    driven = driven_tasks(comparison, outputs[0].rows, outputs[1].rows) if outputs is not None else ()
+    if isinstance(grid, SavedMap):
+        comparison_figure(comparison, picture_path, grid.grid, known_grid=grid.known_grid, driven=driven)
+    else:
+        comparison_figure(comparison, picture_path, grid, driven=driven)
     return [markdown_path, json_path, picture_path]

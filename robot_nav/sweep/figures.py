@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +32,7 @@ from robot_nav.report.colours import (
     unmapped_cells,
 )
 from robot_nav.report.labels import Label, place_labels
+from robot_nav.report.people import PEOPLE_COLOUR, contact_points, draw_row_people, people_handles
 from robot_nav.sweep.metrics import OUTCOMES, checked_outcome
 
 Rows = Sequence[SweepRow | Mapping[str, Any]]
@@ -54,13 +56,32 @@ def _points(values: Any, width: int) -> np.ndarray:
     return array.reshape(-1, array.shape[-1])[:, :width]
 
 
+@dataclass(frozen=True)
+class _Drawn:
+    """What a trajectory panel drew besides the paths: collision points, contacts with
+    people, and whether people's and patrols' paths."""
+
+    hits: int = 0
+    contacts: int = 0
+    crowd: bool = False
+    patrols: bool = False
+
+    def __add__(self, other: _Drawn) -> _Drawn:
+        return _Drawn(
+            self.hits + other.hits,
+            self.contacts + other.contacts,
+            self.crowd or other.crowd,
+            self.patrols or other.patrols,
+        )
+
+
 def _draw_trajectories(
     ax: Any,
     grid: CellMap,
     rows: Sequence[SweepRow],
     marker_size: float,
     known_grid: CellMap | None = None,
-) -> tuple[int, list[Label]]:
+) -> tuple[_Drawn, list[Label]]:
     """Draw the map (with the obstacles it lacks, from ``known_grid``) and every row's
     trajectory (coloured by outcome), start, goal and collisions on ``ax``; returns the
     number of collision points drawn and the labels numbering the tasks that did not
@@ -69,8 +90,9 @@ def _draw_trajectories(
     extent = map_extent(grid)
     ax.imshow(map_image(grid, known_grid), origin="lower", extent=extent, interpolation="nearest", zorder=0)
     segments: dict[str, list[np.ndarray]] = {outcome: [] for outcome in OUTCOMES}
-    starts, goals, hits = [], [], []
+    starts, goals, hits, contacts = [], [], [], []
     labels: list[Label] = []
+    crowd, patrols = draw_row_people(ax, rows)
     for index, row in enumerate(rows):
         outcome = checked_outcome(row, index)
         trajectory = _points(row.trajectory_xy, 2)
@@ -80,6 +102,7 @@ def _draw_trajectories(
         goals.append(_points(row.goal, 2))
         for event in row.collisions:
             hits.append(_points(event.get("position"), 2))
+        contacts.append(contact_points(row))
         if outcome != "reached" and len(trajectory):
             end = trajectory[-1]
             text = str(row.task if row.has("task") else index)
@@ -93,6 +116,7 @@ def _draw_trajectories(
         (starts, {"marker": "o", "facecolors": "none", "edgecolors": "#1f77b4", "linewidths": 0.8}),
         (goals, {"marker": "*", "c": "#e6b800", "edgecolors": "#5a4500", "linewidths": 0.4}),
         (hits, {"marker": "x", "c": COLLISION_COLOUR, "linewidths": 1.2}),
+        (contacts, {"marker": "D", "c": PEOPLE_COLOUR, "edgecolors": "white", "linewidths": 0.4}),
     ):
         stacked = np.vstack(points) if points else np.zeros((0, 2))
         if len(stacked):
@@ -100,10 +124,11 @@ def _draw_trajectories(
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
-    return len(hits), labels
+    stacked_contacts = sum(len(points) for points in contacts)
+    return _Drawn(len(hits), stacked_contacts, crowd, patrols), labels
 
 
-def _legend_handles(counts: Mapping[str, int], hits: int, unmapped: bool = False) -> list[Line2D]:
+def _legend_handles(counts: Mapping[str, int], drawn: _Drawn, unmapped: bool = False) -> list[Line2D]:
     handles = [
         Line2D([], [], color=OUTCOME_COLOURS[o], linewidth=1.5, label=f"{o} ({counts[o]})") for o in OUTCOMES
     ]
@@ -113,9 +138,16 @@ def _legend_handles(counts: Mapping[str, int], hits: int, unmapped: bool = False
             [], [], linestyle="none", marker="*", color="#e6b800", markeredgecolor="#5a4500", label="goal"
         ),
         Line2D(
-            [], [], linestyle="none", marker="x", color=COLLISION_COLOUR, label=f"collision point ({hits})"
+            [],
+            [],
+            linestyle="none",
+            marker="x",
+            color=COLLISION_COLOUR,
+            label=f"collision point ({drawn.hits})",
         ),
     ]
+    contacts = [(f"contact with a person ({drawn.contacts})", PEOPLE_COLOUR)] if drawn.contacts else []
+    handles += people_handles(drawn.crowd, contacts, drawn.patrols)
     if unmapped:
         handles.append(
             Line2D(
@@ -165,10 +197,10 @@ def trajectories_plot(
     width_in = 8.0
     fig = Figure(figsize=(width_in + 2.2, min(12.0, max(3.5, width_in * aspect + 0.8))), layout="constrained")
     ax = fig.add_subplot()
-    hits, labels = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
+    drawn, labels = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
     unmapped = known_grid is not None and bool(unmapped_cells(grid, known_grid).any())
     fig.legend(
-        handles=_legend_handles(counts, hits, unmapped),
+        handles=_legend_handles(counts, drawn, unmapped),
         loc="outside right upper",
         fontsize=8,
         frameon=False,
@@ -204,14 +236,14 @@ def worlds_plot(panels: Sequence[tuple[str, CellMap, CellMap | None, Rows]], tit
     rows_of_panels = math.ceil(len(panels) / columns)
     fig = Figure(figsize=(4.2 * columns + 2.0, 3.6 * rows_of_panels + 0.6), layout="constrained")
     axes = np.atleast_1d(fig.subplots(rows_of_panels, columns, squeeze=False)).ravel()
-    hits = 0
+    drawn = _Drawn()
     unmapped = False
     every_row: list[SweepRow] = []
     panel_labels: list[tuple[Any, list[Label]]] = []
     for ax, (label, grid, known_grid, panel_rows) in zip(axes, panels, strict=False):
         rows = sweep_rows(panel_rows)
-        panel_hits, labels = _draw_trajectories(ax, grid, rows, 12.0, known_grid)
-        hits += panel_hits
+        panel, labels = _draw_trajectories(ax, grid, rows, 12.0, known_grid)
+        drawn += panel
         panel_labels.append((ax, labels))
         unmapped = unmapped or (known_grid is not None and bool(unmapped_cells(grid, known_grid).any()))
         reached = sum(row.reached for row in rows)
@@ -221,7 +253,7 @@ def worlds_plot(panels: Sequence[tuple[str, CellMap, CellMap | None, Rows]], tit
     for ax in axes[len(panels) :]:
         ax.set_axis_off()
     fig.legend(
-        handles=_legend_handles(_counts(every_row), hits, unmapped),
+        handles=_legend_handles(_counts(every_row), drawn, unmapped),
         loc="outside right upper",
         fontsize=8,
         frameon=False,
