@@ -9,8 +9,13 @@ from typing import TYPE_CHECKING
 
 from robot_nav.errors import ScenarioError
 
-if TYPE_CHECKING:  # matplotlib, numba and MuJoCo are imported when the command runs
+if TYPE_CHECKING:  # numpy, matplotlib, numba and MuJoCo are imported when the command runs
+    import numpy as np
+
+    from robot_nav.people.settings import PeopleParams
     from robot_nav.render.map_view import MapView
+    from robot_nav.settings import Scenario
+    from robot_nav.sim.world import World
 
 
 def add_show_command(subparsers: argparse._SubParsersAction) -> None:
@@ -52,7 +57,12 @@ def file_view(path: Path) -> MapView:
         sweep = sweep_from_dict(document, source)
         world = build_world(sweep.world)
         note = f"sweep of {sweep.tasks.count} tasks (drawn when it runs)"
-        return MapView(sweep.name, world.grid, world.known_grid, note=note)
+        people = sweep.world.people
+        if people is not None and people.crowd_count:
+            note += f"; a crowd of {people.crowd_count} drawn for each task"
+        return MapView(
+            sweep.name, world.grid, world.known_grid, note=note, patrol_routes_m=patrol_routes(people)
+        )
     scenario = scenario_from_dict(document, source)
     world = build_world(scenario.world)
     episode = plan_episode(world, scenario)
@@ -61,6 +71,8 @@ def file_view(path: Path) -> MapView:
         scenario.name,
         world.grid,
         world.known_grid,
+        **crowd_start(world, scenario),
+        patrol_routes_m=patrol_routes(scenario.world.people),
         start=scenario.start,
         goal_xy_m=scenario.goal_xy_m,
         goal_tolerance_m=scenario.episode.goal_tolerance_m,
@@ -68,6 +80,34 @@ def file_view(path: Path) -> MapView:
         path_m=episode.path_m if route is not None else None,
         note=None if route is not None else "no path from the start to the goal on the map",
     )
+
+
+def patrol_routes(people: PeopleParams | None) -> tuple[np.ndarray, ...]:
+    """Each patrol's waypoints as a ``(k, 2)`` array (none without people)."""
+    import numpy as np
+
+    if people is None:
+        return ()
+    return tuple(np.asarray(patrol.waypoints, dtype=np.float64).reshape(-1, 2) for patrol in people.patrols)
+
+
+def crowd_start(world: World, scenario: Scenario) -> dict[str, object]:
+    """Where a scenario's crowd starts (its seed's draw, as its run places them), as the
+    :class:`MapView` keys ``people_xy_m`` and ``people_radius_m``; empty without a crowd."""
+    import numpy as np
+
+    from robot_nav.people.population import People
+
+    people = world.people
+    crowd = people.params.crowd if people is not None else None
+    if people is None or crowd is None or crowd.count == 0:
+        return {}
+    seed = scenario.crowd_seed
+    if isinstance(seed, tuple):
+        seed = np.random.SeedSequence(seed[0], spawn_key=seed[1:])
+    start = (scenario.start.x_m, scenario.start.y_m)
+    drawn = People(people.params, people.space, start, world.robot.geometry.footprint_radius_m, seed)
+    return {"people_xy_m": drawn.state.positions_m[: crowd.count].copy(), "people_radius_m": crowd.radius_m}
 
 
 def cmd_show(args: argparse.Namespace) -> int:

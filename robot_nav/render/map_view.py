@@ -21,6 +21,7 @@ from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.report.palette import UNMAPPED_HEX
+from robot_nav.report.people import PATROL_COLOUR, PEOPLE_COLOUR
 
 _COLOURS = {
     CellClass.FREE: "#ffffff",
@@ -48,11 +49,17 @@ class MapView:
     grid_path_m: np.ndarray | None = None
     path_m: np.ndarray | None = None
     note: str | None = None
+    people_xy_m: np.ndarray | None = None
+    """Where the crowd's people start, ``(n, 2)`` (None: no crowd drawn)."""
+    people_radius_m: float = 0.25
+    patrol_routes_m: tuple[np.ndarray, ...] = ()
+    """Each patrol's waypoints, ``(k, 2)``, in the order it walks them."""
 
 
 def map_figure(view: MapView) -> Figure:
     """The figure of ``view``: cells coloured by class (white free, lilac inflated, black
-    occupied, grey unknown, orange unmapped), x and y in metres, a legend."""
+    occupied, grey unknown, orange unmapped), the patrols' routes and where the crowd
+    starts, x and y in metres, a legend."""
     spec = view.grid.spec
     extent = (
         spec.origin_x_m,
@@ -79,6 +86,7 @@ def map_figure(view: MapView) -> Figure:
         if points is not None and len(points) > 1:
             axes.plot(points[:, 0], points[:, 1], color=colour, linewidth=width)
             handles.append(Line2D([], [], color=colour, linewidth=width, label=label))
+    handles += _draw_people(axes, view)
     if view.start is not None:
         start = view.start
         length_m = 0.06 * max(spec.width_m, spec.height_m)
@@ -112,9 +120,28 @@ def map_figure(view: MapView) -> Figure:
     return figure
 
 
+def _draw_people(axes, view: MapView) -> list[Line2D]:
+    """Draw the patrols' routes (dashed, waypoints as squares) and where the crowd's people
+    start (circles as wide as a person); returns their legend entries."""
+    handles = []
+    for route in view.patrol_routes_m:
+        axes.plot(route[:, 0], route[:, 1], "--s", color=PATROL_COLOUR, linewidth=1.4, markersize=4)
+    if view.patrol_routes_m:
+        label = f"patrol route ({len(view.patrol_routes_m)})"
+        handles.append(
+            Line2D([], [], color=PATROL_COLOUR, linestyle="--", marker="s", markersize=4, label=label)
+        )
+    if view.people_xy_m is not None and len(view.people_xy_m):
+        for x_m, y_m in view.people_xy_m:
+            axes.add_patch(Circle((x_m, y_m), view.people_radius_m, color=PEOPLE_COLOUR, alpha=0.7))
+        label = f"person of the crowd at the start ({len(view.people_xy_m)})"
+        handles.append(Line2D([], [], color=PEOPLE_COLOUR, marker="o", linestyle="", alpha=0.7, label=label))
+    return handles
+
+
 def write_map_png(view: MapView, path: str | Path, dpi: int = 110) -> Path:
     """Write the figure of ``view`` as a PNG (parent folders are created)."""
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
-    map_figure(view).savefig(target, dpi=dpi)
+    map_figure(view).savefig(target, dpi=dpi, bbox_inches="tight", pad_inches=0.15)
     return target
