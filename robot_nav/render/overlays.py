@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from robot_nav.report.palette import unmapped_rgba
+from robot_nav.report.palette import people_rgba, unmapped_rgba
 
 if TYPE_CHECKING:
     from robot_nav.sensors.lidar import LidarScan
@@ -25,8 +25,8 @@ Rgba = tuple[float, float, float, float]
 
 _RGBA_GRID_PATH: Rgba = (0.1, 0.35, 1.0, 1.0)
 _RGBA_SMOOTH_PATH: Rgba = (0.0, 1.0, 1.0, 1.0)
-RGBA_TRAIL: Rgba = (0.85, 0.1, 0.65, 1.0)
-"""The robot's trail (magenta: the orange is the unmapped boxes')."""
+RGBA_TRAIL: Rgba = (0.6, 0.0, 0.9, 1.0)
+"""The robot's trail (violet: the orange is the unmapped boxes', pink the people's)."""
 _RGBA_GOAL: Rgba = (0.0, 1.0, 0.3, 1.0)
 _RGBA_START: Rgba = (0.25, 0.25, 1.0, 1.0)
 _RGBA_COLLISION: Rgba = (1.0, 0.0, 0.0, 0.9)
@@ -36,7 +36,7 @@ _RGBA_SCAN: Rgba = (1.0, 0.15, 0.15, 0.5)
 _RGBA_MARKED: Rgba = (1.0, 0.9, 0.0, 0.9)
 OVERLAY_EMISSION = 0.7
 """Overlays glow so their colours read the same under any lighting (cyan path being
-followed, blue start and first grid path, magenta trail, green goal, red collisions and
+followed, blue start and first grid path, violet trail, pink people's trails, green goal, red collisions and
 lidar rays, yellow cells the obstacle layer marked, obstacles hidden from the map in the
 orange every figure gives them, :data:`robot_nav.report.colours.UNMAPPED_COLOUR`)."""
 
@@ -55,8 +55,8 @@ GRID_PATH_LINE = LineStyle(z_m=0.012, width_px=2.0, rgba=_RGBA_GRID_PATH)
 SMOOTH_PATH_LINE = LineStyle(z_m=0.02, width_px=4.0, rgba=_RGBA_SMOOTH_PATH)
 """The path being followed (cyan, widest)."""
 TRAIL_LINE = LineStyle(z_m=0.03, width_px=3.0, rgba=RGBA_TRAIL)
-"""Where the robot has been (magenta, on top)."""
-PEOPLE_TRAIL_LINE = LineStyle(z_m=0.025, width_px=2.0, rgba=(0.55, 0.35, 0.75, 0.8))
+"""Where the robot has been (violet, on top)."""
+PEOPLE_TRAIL_LINE = LineStyle(z_m=0.025, width_px=2.0, rgba=people_rgba(0.8))
 """The paths the people and moving boxes have walked: each their last
 :data:`PEOPLE_TRAIL_POINTS` positions, fading out towards the oldest."""
 PEOPLE_TRAIL_POINTS = 40

@@ -219,11 +219,11 @@ class EpisodeView:
         if state.collisions:
             lines.append(f"collisions: {len(state.collisions)}")
         if self._overlay.hidden_geoms:
-            lines.append("orange: not on the map, magenta: trail")
+            lines.append("orange: not on the map, violet: trail")
         if state.scan is not None:
             lines.append("red: lidar rays, yellow: cells seen as obstacles")
         if state.people is not None:
-            lines.append("violet: the people's paths")
+            lines.append("pink: the people's paths")
         return caption(frame, lines)
 
     def still(

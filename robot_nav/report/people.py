@@ -14,8 +14,19 @@ from matplotlib.collections import LineCollection
 from matplotlib.colors import to_rgba
 from matplotlib.lines import Line2D
 
-PEOPLE_COLOUR = "#8e44ad"
-"""The colour of the crowd's paths and of contacts with people (violet, as in videos)."""
+from robot_nav.report.palette import PEOPLE_COLOUR
+
+__all__ = [
+    "PATROL_COLOUR",
+    "PEOPLE_COLOUR",
+    "contact_points",
+    "draw_people",
+    "draw_row_people",
+    "people_handles",
+    "people_names",
+    "people_paths",
+]
+
 
 PATROL_COLOUR = "#8c564b"
 """The colour of a patrol's path (a person or a cart walking its waypoints)."""

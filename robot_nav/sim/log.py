@@ -129,7 +129,7 @@ def _people_section(
         "yields": sum(record.behaviour == YIELD for record in recoveries),
         "contacts": [contact.to_dict() for contact in people.contacts],
         "names": list(people.world.bodies.names),
-        "paths_xy": _people_paths_xy(trajectory.times_s, trajectory.people_xy_m),
+        "paths_xy": people_paths_xy(trajectory.times_s, trajectory.people_xy_m),
     }
 
 
@@ -138,7 +138,7 @@ PEOPLE_PATH_SPACING_S = 0.5
 time (and the last), for the figures."""
 
 
-def _people_paths_xy(times_s: np.ndarray, people_xy_m: np.ndarray) -> list[list[list[float]]]:
+def people_paths_xy(times_s: np.ndarray, people_xy_m: np.ndarray) -> list[list[list[float]]]:
     """Each moving body's path, ``(x, y)`` once per :data:`PEOPLE_PATH_SPACING_S` and the
     last, rounded to the centimetre: one list per body, in the order of ``names``."""
     if len(times_s) == 0:

@@ -20,15 +20,16 @@ from robot_nav.render.overlays import (
 )
 from robot_nav.report import colours
 from robot_nav.report.palette import UNMAPPED_COLOUR, UNMAPPED_HEX
+from robot_nav.report.people import PEOPLE_COLOUR
 
 LINES = [
     "apartment_hidden_box_static",
     "t =  12.30 s   v = 0.48 m/s",
     "outcome: reached",
     "collisions: 1",
-    "orange: not on the map, magenta: trail",
+    "orange: not on the map, violet: trail",
     "red: lidar rays, yellow: cells seen as obstacles",
-    "violet: the people's paths",
+    "pink: the people's paths",
 ]
 
 
@@ -60,6 +61,8 @@ def test_one_colour_for_unmapped_boxes_in_figures_show_and_videos() -> None:
     assert map_view.UNMAPPED_FILL == UNMAPPED_HEX
     assert overlays.RGBA_UNMAPPED[:3] == UNMAPPED_COLOUR
     assert overlays.RGBA_TRAIL[:3] != UNMAPPED_COLOUR
+    pink = tuple(int(PEOPLE_COLOUR[i : i + 2], 16) / 255 for i in (1, 3, 5))
+    assert np.allclose(PEOPLE_TRAIL_LINE.rgba[:3], pink, atol=0.01), "people: the figures' pink"
 
 
 def test_fading_alphas_rise_from_the_oldest_piece_to_the_newest() -> None:

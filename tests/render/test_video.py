@@ -109,8 +109,8 @@ def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
     assert cyan.sum() > 20, "the optimised path (cyan) must be visible"
     orange = (last[:, :, 0] > 180) & (last[:, :, 1] > 90) & (last[:, :, 1] < 190) & (last[:, :, 2] < 110)
     assert orange.sum() > 20, "the hidden obstacle must be marked in the figures' orange"
-    magenta = (last[:, :, 0] > 170) & (last[:, :, 1] < 120) & (last[:, :, 2] > 120)
-    assert magenta.sum() > 20, "the trail (magenta) must be visible"
+    violet = (last[:, :, 0] > 100) & (last[:, :, 0] < 210) & (last[:, :, 1] < 90) & (last[:, :, 2] > 170)
+    assert violet.sum() > 20, "the trail (violet) must be visible"
 
 
 @pytest.mark.gl
