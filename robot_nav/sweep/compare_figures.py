@@ -48,6 +48,10 @@ PANEL_HEIGHT_IN = 4.6
 SCATTER_COLOUR = "#1f77b4"
 """The colour of the paired arrival points."""
 
+TITLE_CHAR_IN = 0.1
+"""The width of a character of the title (11 points) in inches, with room to spare: the
+figure is at least as wide as its title's longest line."""
+
 A_PATH_COLOUR = "#4d4d4d"
 """A's driven path of a changed task (dotted); B's is in the colour of B's outcome."""
 
@@ -294,31 +298,34 @@ def comparison_plot(
     each transition. A panel with nothing to show is left out and the title says so."""
     arrivals = bool(comparison.difference("arrival_time_s").tasks)
     changed = bool(comparison.changed_tasks)
-    widths = ([PANEL_HEIGHT_IN] if arrivals else []) + (
-        [_map_width_in(comparison, grid, driven) + 2.2] if changed else []
-    )
-    fig = Figure(
-        figsize=(sum(widths or [PANEL_HEIGHT_IN]) + 0.8, PANEL_HEIGHT_IN + 0.9), layout="constrained"
-    )
-    axes = list(np.atleast_1d(fig.subplots(1, len(widths), width_ratios=widths))) if widths else []
-    if arrivals:
-        _arrivals_panel(axes[0], comparison)
-    labels = _map_panel(axes[-1], comparison, grid, known_grid, driven) if changed else []
     missing = [
         text
         for text, shown in (("no task reached by both", arrivals), ("no task changed outcome", changed))
         if not shown
     ]
+    c = comparison
+    heading = (title or f"{c.sweep}: B against A on {c.tasks} tasks").splitlines()
+    if not title:
+        heading.append(
+            f"success {100 * c.success_a:.1f} % → {100 * c.success_b:.1f} %, McNemar p = {c.mcnemar_p:.3g}"
+        )
+    widths = ([PANEL_HEIGHT_IN] if arrivals else []) + (
+        [_map_width_in(comparison, grid, driven) + 2.2] if changed else []
+    )
+    if widths:
+        heading += ["; ".join(missing)] if missing else []
+    title_in = TITLE_CHAR_IN * max(len(line) for line in heading)
+    size_in = (max(sum(widths or [PANEL_HEIGHT_IN]) + 0.8, title_in), PANEL_HEIGHT_IN + 0.9)
+    fig = Figure(figsize=size_in, layout="constrained")
+    axes = list(np.atleast_1d(fig.subplots(1, len(widths), width_ratios=widths))) if widths else []
+    if arrivals:
+        _arrivals_panel(axes[0], comparison)
+    labels = _map_panel(axes[-1], comparison, grid, known_grid, driven) if changed else []
     if not widths:
         ax = fig.add_subplot()
         ax.set_axis_off()
         ax.text(0.5, 0.5, "\n".join(missing), ha="center", va="center", fontsize=12, transform=ax.transAxes)
-    c = comparison
-    heading = title or (
-        f"{c.sweep}: B against A on {c.tasks} tasks; success {100 * c.success_a:.1f} % → "
-        f"{100 * c.success_b:.1f} %, McNemar p = {c.mcnemar_p:.3g}"
-    )
-    fig.suptitle(heading + (f"\n{'; '.join(missing)}" if missing and widths else ""), fontsize=11)
+    fig.suptitle("\n".join(heading), fontsize=11)
     settle_layout(fig)
     if labels:
         place_labels(axes[-1], labels)

@@ -15,6 +15,7 @@ from robot_nav.report.maps import MAP_FILE, write_map
 from robot_nav.sweep.compare import compare_outputs, load_sweep_output, sweep_map, write_comparison
 from robot_nav.sweep.compare_figures import comparison_plot, driven_tasks
 from tests.helpers import grid_from_rows
+from tests.report.test_figure_layout import _texts_outside
 from tests.sweep.outputs import sweep_row, write_output
 
 R, C, T = "reached", "collision", "timeout"
@@ -77,6 +78,7 @@ def test_each_changed_task_is_drawn_as_both_runs_drove_it(tmp_path: Path) -> Non
     assert np.any(np.all(np.isclose(image, UNMAPPED_COLOUR), axis=-1)), "the unmapped box is orange"
     texts = {t.get_text() for t in fig.axes[1].texts}
     assert {"1", "2", "3"} <= texts
+    assert not _texts_outside(fig)
     legend = {t.get_text() for t in fig.axes[1].get_legend().get_texts()}
     assert {"A's path", "obstacle not on the map", "B's collision", "A's collision"} <= legend
 
@@ -86,6 +88,7 @@ def test_no_changed_task_leaves_no_empty_map_panel(tmp_path: Path) -> None:
     fig = comparison_plot(comparison, grid_from_rows(MAP, 1.0))
     assert len(fig.axes) == 1
     assert "no task changed outcome" in fig._suptitle.get_text()
+    assert not _texts_outside(fig), "a one-panel figure keeps its whole title"
 
 
 def test_no_task_reached_by_both_leaves_only_the_map(tmp_path: Path) -> None:
@@ -93,6 +96,7 @@ def test_no_task_reached_by_both_leaves_only_the_map(tmp_path: Path) -> None:
     fig = comparison_plot(comparison, driven=driven_tasks(comparison, a.rows, b.rows))
     assert len(fig.axes) == 1 and len(_lines(fig, "path_b")) == 2
     assert "no task reached by both" in fig._suptitle.get_text()
+    assert not _texts_outside(fig)
 
 
 def test_nothing_to_draw_says_so(tmp_path: Path) -> None:
