@@ -22,6 +22,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patches import Rectangle
+from scipy import ndimage
 
 from robot_nav.outcomes import Outcome
 from robot_nav.records import SweepRow
@@ -47,6 +49,9 @@ PANEL_HEIGHT_IN = 4.6
 
 SCATTER_COLOUR = "#1f77b4"
 """The colour of the paired arrival points."""
+
+HIT_BOX_REACH_M = 0.6
+"""An unmapped box within this distance of a collision point is outlined as the one hit."""
 
 TITLE_CHAR_IN = 0.1
 """The width of a character of the title (11 points) in inches, with room to spare: the
@@ -176,7 +181,12 @@ def _draw_task(ax: Axes, task: DrivenTask | ChangedTask) -> Label:
 
 
 def _legend(
-    ax: Axes, changed: Sequence[ChangedTask], driven: Sequence[DrivenTask], unmapped: bool, crowd: bool
+    ax: Axes,
+    changed: Sequence[ChangedTask],
+    driven: Sequence[DrivenTask],
+    unmapped: bool,
+    crowd: bool,
+    hit_boxes: int = 0,
 ) -> None:
     counts: dict[tuple[str, str], int] = {}
     for task in changed:
@@ -212,6 +222,9 @@ def _legend(
                 [], [], linestyle="none", marker="s", color=UNMAPPED_COLOUR, label="obstacle not on the map"
             )
         )
+    if hit_boxes:
+        style = {"marker": "s", "markerfacecolor": "none", "markeredgecolor": COLLISION_COLOUR}
+        handles.append(Line2D([], [], linestyle="none", label=f"one hit ({hit_boxes})", **style))
     ax.legend(
         handles=handles,
         title="A → B (B's path)",
@@ -253,8 +266,41 @@ def _map_panel(
     by_task = {task.changed.task: task for task in driven}
     labels = [_draw_task(ax, by_task.get(task.task, task)) for task in changed]
     unmapped = grid is not None and known_grid is not None and bool(unmapped_cells(grid, known_grid).any())
-    _legend(ax, changed, driven, unmapped, crowd)
+    hit_boxes = _outline_hit_boxes(ax, grid, known_grid, driven) if unmapped else 0
+    _legend(ax, changed, driven, unmapped, crowd, hit_boxes)
     return labels
+
+
+def _outline_hit_boxes(ax: Axes, grid: CellMap, known_grid: CellMap, driven: Sequence[DrivenTask]) -> int:
+    """Outline (red) each unmapped box, a connected patch of the cells the map lacks,
+    that lies within :data:`HIT_BOX_REACH_M` of a collision point of either run; returns
+    how many were outlined."""
+    hits = np.vstack([np.zeros((0, 2)), *(d.hits_a for d in driven), *(d.hits_b for d in driven)])
+    if not len(hits):
+        return 0
+    boxes, _ = ndimage.label(unmapped_cells(grid, known_grid))
+    spec = grid.spec
+    outlined = 0
+    for index, window in enumerate(ndimage.find_objects(boxes), start=1):
+        if window is None:
+            continue
+        rows, cols = np.nonzero(boxes[window] == index)
+        centres = spec.cells_to_world(np.column_stack([rows + window[0].start, cols + window[1].start]))
+        reach = np.min(np.linalg.norm(centres[:, None, :] - hits[None, :, :], axis=-1))
+        if reach > HIT_BOX_REACH_M + spec.resolution_m / np.sqrt(2.0):  # from a cell's edge
+            continue
+        x0 = spec.origin_x_m + window[1].start * spec.resolution_m
+        y0 = spec.origin_y_m + window[0].start * spec.resolution_m
+        width = (window[1].stop - window[1].start) * spec.resolution_m
+        height = (window[0].stop - window[0].start) * spec.resolution_m
+        margin = spec.resolution_m
+        rectangle = Rectangle(
+            (x0 - margin, y0 - margin), width + 2 * margin, height + 2 * margin,
+            fill=False, edgecolor=COLLISION_COLOUR, linewidth=1.2, zorder=4, gid="hit_box",
+        )  # fmt: skip
+        ax.add_patch(rectangle)
+        outlined += 1
+    return outlined
 
 
 def _map_width_in(comparison: PairedComparison, grid: CellMap | None, driven: Sequence[DrivenTask]) -> float:

@@ -20,7 +20,7 @@ from tests.sweep.outputs import sweep_row, write_output
 
 R, C, T = "reached", "collision", "timeout"
 MAP = ["......", ".#....", "......", "......", "......"]
-KNOWN = ["......", ".#..#.", "......", "......", "......"]
+KNOWN = ["......", ".#....", "......", "..#...", "......"]  # a box beside the collision at (2, 1)
 
 
 def _detour(task: int, dy: float) -> list[list[float]]:
@@ -79,8 +79,11 @@ def test_each_changed_task_is_drawn_as_both_runs_drove_it(tmp_path: Path) -> Non
     texts = {t.get_text() for t in fig.axes[1].texts}
     assert {"1", "2", "3"} <= texts
     assert not _texts_outside(fig)
+    hit = [p for p in fig.axes[1].patches if p.get_gid() == "hit_box"]
+    assert len(hit) == 1, "the unmapped box beside the collision point is outlined"
+    assert hit[0].get_x() < 2.5 < hit[0].get_x() + hit[0].get_width()
     legend = {t.get_text() for t in fig.axes[1].get_legend().get_texts()}
-    assert {"A's path", "obstacle not on the map", "B's collision", "A's collision"} <= legend
+    assert {"one hit (1)", "A's path", "obstacle not on the map", "B's collision", "A's collision"} <= legend
 
 
 def test_no_changed_task_leaves_no_empty_map_panel(tmp_path: Path) -> None:
