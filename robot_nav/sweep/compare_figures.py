@@ -83,7 +83,7 @@ def _xy(values: Any) -> np.ndarray:
 
 
 def _hits(row: SweepRow) -> np.ndarray:
-    return _xy([event.get("position") for event in row.collisions if event.get("position") is not None])
+    return _xy([collision.position for collision in row.collisions])
 
 
 def driven_tasks(
