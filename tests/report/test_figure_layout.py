@@ -40,7 +40,7 @@ def _rows(count: int) -> list[dict]:
                 "start": [*start, 0.0],
                 "goal": list(goal),
                 "outcome": ("collision" if task % 2 else "timeout") if failed else "reached",
-                "collisions": [{"position": end.tolist()}] if failed and task % 2 else [],
+                "collisions": [{"time_s": 3.0, "position": end.tolist()}] if failed and task % 2 else [],
                 "trajectory_xy": line,
                 "arrival_time_s": None if failed else 10.0,
                 "spl": 0.0 if failed else 0.9,
