@@ -11,11 +11,30 @@ from pathlib import Path
 from typing import Protocol
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from robot_nav.errors import ParameterError
 from robot_nav.grid.occupancy import CellClass, GridSpec
 from robot_nav.outcomes import Outcome
+from robot_nav.report.palette import UNMAPPED_COLOUR, UNMAPPED_HEX, unmapped_rgba
+
+__all__ = [
+    "CELL_COLOURS",
+    "COLLISION_COLOUR",
+    "DPI",
+    "OTHER_OUTCOME_COLOUR",
+    "OUTCOME_COLOURS",
+    "UNMAPPED_COLOUR",
+    "UNMAPPED_HEX",
+    "CellMap",
+    "map_extent",
+    "map_image",
+    "save_figure",
+    "settle_layout",
+    "unmapped_cells",
+    "unmapped_rgba",
+]
 
 OUTCOME_COLOURS: dict[str, str] = {
     Outcome.REACHED: "#2ca02c",
@@ -39,9 +58,6 @@ CELL_COLOURS: dict[CellClass, tuple[float, float, float]] = {
     CellClass.UNKNOWN: (0.55, 0.55, 0.55),
 }
 """The RGB colour (0-1) of each cell class on the trajectory map."""
-
-UNMAPPED_COLOUR = (0.93, 0.55, 0.15)
-"""The colour of cells occupied by obstacles the map lacks (unmapped boxes)."""
 
 DPI = 120
 """The resolution every figure is saved at."""
@@ -89,9 +105,23 @@ def map_extent(grid: CellMap) -> tuple[float, float, float, float]:
     return (spec.origin_x_m, spec.origin_x_m + spec.width_m, spec.origin_y_m, spec.origin_y_m + spec.height_m)
 
 
+def settle_layout(fig: Figure) -> None:
+    """Lay ``fig`` out at :data:`DPI` on an Agg canvas, as it will be saved: drawn twice,
+    since a first draw of a constrained layout (ticks not yet known) leaves the axis
+    labels and an outside legend partly off the figure. Afterwards every artist's
+    ``get_window_extent`` is where it will be saved."""
+    if not isinstance(fig.canvas, FigureCanvasAgg):
+        FigureCanvasAgg(fig)
+    fig.set_dpi(DPI)
+    fig.canvas.draw()
+    fig.canvas.draw()
+
+
 def save_figure(fig: Figure, path: str | Path) -> Path:
-    """Save ``fig`` as a PNG at ``path`` (parent folders created) at :data:`DPI`."""
+    """Save ``fig`` as a PNG at ``path`` (parent folders created) at :data:`DPI`, its
+    layout settled first (:func:`settle_layout`), so nothing is cut off."""
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)
+    settle_layout(fig)
     fig.savefig(out, dpi=DPI, format="png")
     return out

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -27,8 +28,11 @@ from robot_nav.report.colours import (
     map_extent,
     map_image,
     save_figure,
+    settle_layout,
     unmapped_cells,
 )
+from robot_nav.report.labels import Label, place_labels
+from robot_nav.report.people import PEOPLE_COLOUR, contact_points, draw_row_people, people_handles
 from robot_nav.sweep.metrics import OUTCOMES, checked_outcome
 
 Rows = Sequence[SweepRow | Mapping[str, Any]]
@@ -52,21 +56,43 @@ def _points(values: Any, width: int) -> np.ndarray:
     return array.reshape(-1, array.shape[-1])[:, :width]
 
 
+@dataclass(frozen=True)
+class _Drawn:
+    """What a trajectory panel drew besides the paths: collision points, contacts with
+    people, and whether people's and patrols' paths."""
+
+    hits: int = 0
+    contacts: int = 0
+    crowd: bool = False
+    patrols: bool = False
+
+    def __add__(self, other: _Drawn) -> _Drawn:
+        return _Drawn(
+            self.hits + other.hits,
+            self.contacts + other.contacts,
+            self.crowd or other.crowd,
+            self.patrols or other.patrols,
+        )
+
+
 def _draw_trajectories(
     ax: Any,
     grid: CellMap,
     rows: Sequence[SweepRow],
     marker_size: float,
     known_grid: CellMap | None = None,
-) -> int:
+) -> tuple[_Drawn, list[Label]]:
     """Draw the map (with the obstacles it lacks, from ``known_grid``) and every row's
-    trajectory (coloured by outcome), start, goal and collisions on ``ax``, and number
-    the tasks that did not reach their goal; returns the number of collision points
-    drawn."""
+    trajectory (coloured by outcome), start, goal and collisions on ``ax``; returns the
+    number of collision points drawn and the labels numbering the tasks that did not
+    reach their goal, where they ended (placed once the layout is settled,
+    :func:`~robot_nav.report.labels.place_labels`)."""
     extent = map_extent(grid)
     ax.imshow(map_image(grid, known_grid), origin="lower", extent=extent, interpolation="nearest", zorder=0)
     segments: dict[str, list[np.ndarray]] = {outcome: [] for outcome in OUTCOMES}
-    starts, goals, hits = [], [], []
+    starts, goals, hits, contacts = [], [], [], []
+    labels: list[Label] = []
+    crowd, patrols = draw_row_people(ax, rows)
     for index, row in enumerate(rows):
         outcome = checked_outcome(row, index)
         trajectory = _points(row.trajectory_xy, 2)
@@ -76,17 +102,11 @@ def _draw_trajectories(
         goals.append(_points(row.goal, 2))
         for event in row.collisions:
             hits.append(_points(event.position, 2))
+        contacts.append(contact_points(row))
         if outcome != "reached" and len(trajectory):
             end = trajectory[-1]
-            ax.annotate(
-                str(row.task if row.has("task") else index),
-                (float(end[0]), float(end[1])),
-                fontsize=7,
-                color=OUTCOME_COLOURS[outcome],
-                xytext=(3, 3),
-                textcoords="offset points",
-                zorder=4,
-            )
+            text = str(row.task if row.has("task") else index)
+            labels.append(Label(text, float(end[0]), float(end[1]), OUTCOME_COLOURS[outcome]))
     for outcome, lines in segments.items():
         if lines:
             collection = LineCollection(lines, colors=OUTCOME_COLOURS[outcome], linewidths=0.9, alpha=0.8)
@@ -96,6 +116,7 @@ def _draw_trajectories(
         (starts, {"marker": "o", "facecolors": "none", "edgecolors": "#1f77b4", "linewidths": 0.8}),
         (goals, {"marker": "*", "c": "#e6b800", "edgecolors": "#5a4500", "linewidths": 0.4}),
         (hits, {"marker": "x", "c": COLLISION_COLOUR, "linewidths": 1.2}),
+        (contacts, {"marker": "D", "c": PEOPLE_COLOUR, "edgecolors": "white", "linewidths": 0.4}),
     ):
         stacked = np.vstack(points) if points else np.zeros((0, 2))
         if len(stacked):
@@ -103,10 +124,11 @@ def _draw_trajectories(
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
-    return len(hits)
+    stacked_contacts = sum(len(points) for points in contacts)
+    return _Drawn(len(hits), stacked_contacts, crowd, patrols), labels
 
 
-def _legend_handles(counts: Mapping[str, int], hits: int, unmapped: bool = False) -> list[Line2D]:
+def _legend_handles(counts: Mapping[str, int], drawn: _Drawn, unmapped: bool = False) -> list[Line2D]:
     handles = [
         Line2D([], [], color=OUTCOME_COLOURS[o], linewidth=1.5, label=f"{o} ({counts[o]})") for o in OUTCOMES
     ]
@@ -116,9 +138,16 @@ def _legend_handles(counts: Mapping[str, int], hits: int, unmapped: bool = False
             [], [], linestyle="none", marker="*", color="#e6b800", markeredgecolor="#5a4500", label="goal"
         ),
         Line2D(
-            [], [], linestyle="none", marker="x", color=COLLISION_COLOUR, label=f"collision point ({hits})"
+            [],
+            [],
+            linestyle="none",
+            marker="x",
+            color=COLLISION_COLOUR,
+            label=f"collision point ({drawn.hits})",
         ),
     ]
+    contacts = [(f"contact with a person ({drawn.contacts})", PEOPLE_COLOUR)] if drawn.contacts else []
+    handles += people_handles(drawn.crowd, contacts, drawn.patrols)
     if unmapped:
         handles.append(
             Line2D(
@@ -135,7 +164,18 @@ def trajectories_figure(
     title: str = "",
     known_grid: CellMap | None = None,
 ) -> Path:
-    """Draw every task's driven trajectory over the map and write a PNG to ``path``.
+    """Write :func:`trajectories_plot` of the arguments as a PNG to ``path`` (parent
+    folders created) and return the path. Raises ParameterError as it does."""
+    return save_figure(trajectories_plot(grid, rows, title, known_grid), path)
+
+
+def trajectories_plot(
+    grid: CellMap,
+    rows: Rows,
+    title: str = "",
+    known_grid: CellMap | None = None,
+) -> Figure:
+    """The figure of every task's driven trajectory over the map.
 
     The map shows occupied cells dark, inflated light grey, free white and unknown mid
     grey, and, given ``known_grid`` (the map with the obstacles it lacks, as a world's
@@ -144,8 +184,9 @@ def trajectories_figure(
     in its outcome's colour (:data:`OUTCOME_COLOURS`; one ``LineCollection`` per outcome,
     so hundreds of tasks draw quickly), the legend gives every outcome's count, each
     collision position is a red ``x``, starts are circles and goals stars, and every task
-    that did not reach its goal is numbered where it ended. Parent folders are created.
-    Returns the path written.
+    that did not reach its goal is numbered where it ended (labels placed apart). The
+    layout is settled at the saving resolution, so axis labels and the legend lie inside
+    the figure. Returns the figure.
 
     Raises ParameterError for a row whose outcome is not one of :data:`OUTCOMES`.
     """
@@ -156,19 +197,20 @@ def trajectories_figure(
     width_in = 8.0
     fig = Figure(figsize=(width_in + 2.2, min(12.0, max(3.5, width_in * aspect + 0.8))), layout="constrained")
     ax = fig.add_subplot()
-    hits = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
+    drawn, labels = _draw_trajectories(ax, grid, rows, 22.0 if len(rows) <= 50 else 10.0, known_grid)
     unmapped = known_grid is not None and bool(unmapped_cells(grid, known_grid).any())
-    ax.legend(
-        handles=_legend_handles(counts, hits, unmapped),
-        loc="upper left",
-        bbox_to_anchor=(1.01, 1.0),
+    fig.legend(
+        handles=_legend_handles(counts, drawn, unmapped),
+        loc="outside right upper",
         fontsize=8,
         frameon=False,
     )
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(title or f"{len(rows)} tasks")
-    return save_figure(fig, path)
+    settle_layout(fig)
+    place_labels(ax, labels)
+    return fig
 
 
 def worlds_figure(
@@ -176,9 +218,15 @@ def worlds_figure(
     path: str | Path,
     title: str = "",
 ) -> Path:
+    """Write :func:`worlds_plot` of ``panels`` as a PNG to ``path`` (parent folders
+    created) and return the path. Raises ParameterError as it does."""
+    return save_figure(worlds_plot(panels, title), path)
+
+
+def worlds_plot(panels: Sequence[tuple[str, CellMap, CellMap | None, Rows]], title: str = "") -> Figure:
     """Small multiples: one panel per (label, grid, known grid or None, rows), each drawn as
     :func:`trajectories_figure` draws its one map, three to a row; the legend counts
-    every panel's rows. Parent folders are created. Returns the path written.
+    every panel's rows. Returns the figure.
 
     Raises ParameterError for no panel or a row whose outcome is not one of
     :data:`OUTCOMES`."""
@@ -188,12 +236,15 @@ def worlds_figure(
     rows_of_panels = math.ceil(len(panels) / columns)
     fig = Figure(figsize=(4.2 * columns + 2.0, 3.6 * rows_of_panels + 0.6), layout="constrained")
     axes = np.atleast_1d(fig.subplots(rows_of_panels, columns, squeeze=False)).ravel()
-    hits = 0
+    drawn = _Drawn()
     unmapped = False
     every_row: list[SweepRow] = []
+    panel_labels: list[tuple[Any, list[Label]]] = []
     for ax, (label, grid, known_grid, panel_rows) in zip(axes, panels, strict=False):
         rows = sweep_rows(panel_rows)
-        hits += _draw_trajectories(ax, grid, rows, 12.0, known_grid)
+        panel, labels = _draw_trajectories(ax, grid, rows, 12.0, known_grid)
+        drawn += panel
+        panel_labels.append((ax, labels))
         unmapped = unmapped or (known_grid is not None and bool(unmapped_cells(grid, known_grid).any()))
         reached = sum(row.reached for row in rows)
         ax.set_title(f"{label}: {reached}/{len(rows)} reached", fontsize=9)
@@ -202,14 +253,17 @@ def worlds_figure(
     for ax in axes[len(panels) :]:
         ax.set_axis_off()
     fig.legend(
-        handles=_legend_handles(_counts(every_row), hits, unmapped),
+        handles=_legend_handles(_counts(every_row), drawn, unmapped),
         loc="outside right upper",
         fontsize=8,
         frameon=False,
     )
     if title:
         fig.suptitle(title)
-    return save_figure(fig, path)
+    settle_layout(fig)
+    for ax, labels in panel_labels:
+        place_labels(ax, labels)
+    return fig
 
 
 def _bins(count: int) -> int:
