@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -10,7 +12,10 @@ from hypothesis import HealthCheck, settings
 
 from robot_nav.kernel_cache import CACHE_DIR_ENV
 from robot_nav.runtime import set_up
-from tests.helpers import KERNEL_CACHE_DIR, MAPS_DIR
+from robot_nav.scenario import load_scenario
+from robot_nav.sim.result import RunResult
+from robot_nav.sim.runner import run_scenario
+from tests.helpers import KERNEL_CACHE_DIR, MAPS_DIR, REPO_ROOT
 from tests.sweep.scenes import write_room_sweep
 
 settings.register_profile(
@@ -32,11 +37,15 @@ def pytest_configure(config: pytest.Config) -> None:
 
 
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
-    """Mark every test that carries one of :data:`IMPLY_SLOW` slow too."""
+    """Mark every test that carries one of :data:`IMPLY_SLOW` slow too. In a pytest-xdist
+    worker (``-n``), the slow tests come first, in their order: the fast ones then fill the
+    gaps, and no worker is left with a long test at the end while the others are idle."""
     for item in items:
         implied = any(item.get_closest_marker(name) for name in IMPLY_SLOW)
         if implied and item.get_closest_marker("slow") is None:
             item.add_marker(pytest.mark.slow)
+    if hasattr(config, "workerinput"):
+        items.sort(key=lambda item: item.get_closest_marker("slow") is None)
 
 
 @pytest.fixture(autouse=True)
@@ -61,3 +70,16 @@ def room_sweep(tmp_path_factory: pytest.TempPathFactory) -> Path:
     :mod:`tests.sweep.scenes`, beside its ``room.xml``; written once for the session, so
     read it and write nothing beside it (a test's own files go into its ``tmp_path``)."""
     return write_room_sweep(tmp_path_factory.mktemp("room"))
+
+
+@pytest.fixture(scope="session")
+def bundled_run() -> Callable[[str], RunResult]:
+    """``bundled_run(name)``: what ``run_scenario`` gives for the bundled scenario
+    ``scenarios/<name>.yaml``, run once per test process and shared by every test that asks
+    (a frozen result: read it, change nothing in it)."""
+
+    @cache
+    def run(name: str) -> RunResult:
+        return run_scenario(load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml"))
+
+    return run

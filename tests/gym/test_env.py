@@ -17,8 +17,6 @@ from robot_nav.errors import RobotNavError, ScenarioError
 from robot_nav.gym import ENV_ID, FULL_ENV_ID
 from robot_nav.gym.reward import ProgressReward, Transition
 from robot_nav.outcomes import Outcome
-from robot_nav.scenario import load_scenario
-from robot_nav.sim.runner import run_scenario
 from robot_nav.sim.world import build_world
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worlds import sample_tasks
@@ -67,9 +65,9 @@ def test_gymnasium_checks_pass(which: str, request: pytest.FixtureRequest) -> No
     "name",
     ["apartment_hidden_box", "apartment_hidden_box_static", "warehouse_carrier_aisle_to_dock"],
 )
-def test_the_expert_reproduces_robot_nav_run(name: str) -> None:
+def test_the_expert_reproduces_robot_nav_run(name: str, bundled_run) -> None:
     path = REPO_ROOT / "scenarios" / f"{name}.yaml"
-    expected = run_scenario(load_scenario(path))
+    expected = bundled_run(name)
     env = _make(path)
     info, poses = _expert_run(env)
     result = info["result"]

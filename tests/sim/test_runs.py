@@ -24,8 +24,8 @@ SCENARIOS = find_scenarios([REPO_ROOT / "scenarios"])
 
 @pytest.mark.slow  # 19 whole episodes in the bundled buildings
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
-def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> None:
-    result = run_scenario(load_scenario(path))
+def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path, bundled_run) -> None:
+    result = bundled_run(path.stem)
     assert result.passed, (
         f"{result.scenario}: expected {result.expected}, got {result.outcome} ({result.error})"
     )
@@ -62,9 +62,9 @@ def test_bundled_scenario_meets_its_expectation(path: Path, tmp_path: Path) -> N
 
 
 @pytest.mark.slow  # two episodes in the apartment
-def test_hidden_obstacle_collision_is_logged_once_per_contact() -> None:
+def test_hidden_obstacle_collision_is_logged_once_per_contact(bundled_run) -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box_static.yaml")
-    stopped = run_scenario(scenario)
+    stopped = bundled_run("apartment_hidden_box_static")
     assert [c.other_geom for c in stopped.collisions] == ["hidden_moving_box"]
     event = stopped.collisions[0]
     assert event.time_s == pytest.approx(stopped.sim_time_s)
@@ -121,13 +121,12 @@ def test_a_scene_with_nothing_to_map_names_its_file(tmp_path: Path) -> None:
 
 @pytest.mark.slow  # four episodes in the apartment and the office
 @pytest.mark.parametrize("name", ["apartment_hidden_box", "office_north_to_open_plan"])
-def test_fast_stepping_away_from_obstacles_changes_nothing(name: str) -> None:
-    scenario = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")
-    fast = prepare_run(scenario)
-    slow = prepare_run(scenario)
+def test_fast_stepping_away_from_obstacles_changes_nothing(name: str, bundled_run) -> None:
+    slow = prepare_run(load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml"))
+    assert slow.guard.enabled  # run_scenario's run (bundled_run) stepped fast where it could
     slow.guard.enabled = False
-    assert fast.guard.enabled
-    assert without_wall_clock(run_episode(fast).to_dict()) == without_wall_clock(run_episode(slow).to_dict())
+    fast = bundled_run(name).to_dict()
+    assert without_wall_clock(fast) == without_wall_clock(run_episode(slow).to_dict())
 
 
 def test_proximity_guard_sees_thin_and_hidden_geoms(tmp_path: Path) -> None:

@@ -61,9 +61,9 @@ def test_every_wall_clock_field_is_named_so_and_listed_once() -> None:
         assert field.split(".")[-1].endswith("wall_time_s"), field
 
 
-def test_a_scenario_run_twice_differs_only_in_the_wall_clock_fields() -> None:
+def test_a_scenario_run_twice_differs_only_in_the_wall_clock_fields(bundled_run) -> None:
     scenario = load_scenario(REPO_ROOT / "scenarios" / "apartment_hidden_box.yaml")  # it replans
-    first, second = (run_scenario(scenario).to_dict() for _ in range(2))
+    first, second = bundled_run("apartment_hidden_box").to_dict(), run_scenario(scenario).to_dict()
     assert len(first["navigation"]["plans"]) > 1
     assert _check_wall_clock_fields(first, second) == set(WALL_CLOCK_FIELDS)
     # no other field looks like wall time

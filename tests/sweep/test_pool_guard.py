@@ -90,9 +90,11 @@ def test_an_unguarded_sweep_script_stops_with_one_line_naming_the_guard(tmp_path
         [sys.executable, str(script)], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=RUN_S
     )
     assert completed.returncode == 1
-    last = completed.stderr.strip().splitlines()[-1]
-    assert last.startswith("robot_nav.errors.RobotNavError: ") and GUARD_ADVICE in last, completed.stderr
-    assert "BrokenProcessPool" not in last
+    # the script's own error line; a dying worker's traceback may be printed after it
+    lines = completed.stderr.splitlines()
+    errors = [line for line in lines if line.startswith("robot_nav.errors.RobotNavError: ")]
+    assert errors and GUARD_ADVICE in errors[-1], completed.stderr
+    assert not [line for line in lines if line.startswith("concurrent.futures.process.BrokenProcessPool")]
 
     script.write_text(sweep_script('if __name__ == "__main__":'))
     completed = subprocess.run(
