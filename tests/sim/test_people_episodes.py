@@ -49,10 +49,10 @@ def test_crowd_rows_are_the_same_on_one_and_two_workers(tmp_path: Path) -> None:
     (tmp_path / "hall.xml").write_text(walled_room("hall", 4.0, 2.5))
     path = tmp_path / "crowd.yaml"
     path.write_text(
-        "scene: hall.xml\ntasks: {count: 4, seed: 5, min_distance: 3.0, clearance: 0.3}\nlimits: {time: 40}\n"
+        "scene: hall.xml\ntasks: {count: 3, seed: 5, min_distance: 3.0, clearance: 0.3}\nlimits: {time: 40}\n"
         "people: {crowd: {count: 3, seed: 7, reacts_to_robot: false}}\n"
     )
-    sweep = load_sweep(path)
+    sweep = load_sweep(path)  # 3 tasks: one worker of the two runs two of them, on one world
     with LocalBackend(workers=1) as one, LocalBackend(workers=2) as two:
         runs = [run_sweep(sweep, tmp_path / name, backend).rows for name, backend in (("a", one), ("b", two))]
     assert [without_wall_clock(row) for row in runs[0]] == [without_wall_clock(row) for row in runs[1]]
