@@ -28,12 +28,13 @@ CORRIDOR = walled_room(
 )
 
 
-@pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_followed_paths_keep_off_inscribed_cells_and_report_their_clearance() -> None:
     world = build_world(WorldSettings((REPO_ROOT / "assets" / "scenes" / "apartment.xml").resolve()))
     tasks = TaskSampler(world.grid, TaskParams(count=12, seed=11, min_distance_m=3.0)).tasks()
+    # what a run reports of its plan is the first plan's: a second of driving reports it
+    settings = EpisodeSettings(time_limit_s=1.0)
     for task in tasks:
-        scenario = Scenario(f"t{task.index}", None, world.settings, task.start, task.goal_xy_m)
+        scenario = Scenario(f"t{task.index}", None, world.settings, task.start, task.goal_xy_m, settings)
         episode = plan_episode(world, scenario)
         assert episode.route is not None
         samples = sample_polyline(episode.path_m, world.grid.spec.resolution_m / 2.0)
