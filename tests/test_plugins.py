@@ -58,18 +58,18 @@ def _rows(folder: Path) -> list[dict]:
     return [without_wall_clock(row) for row in sorted(rows, key=lambda row: row["task"])]
 
 
-def _robot_nav(python: str, args: list[str], env_path: Path | None, cwd: Path) -> subprocess.CompletedProcess:
+def _robot_nav(python: str, args: list[str], env_paths: list[Path], cwd: Path) -> subprocess.CompletedProcess:
     env = None
-    if env_path is not None:  # the modules there, and this checkout's robot_nav
+    if env_paths:  # the modules there, and this checkout's robot_nav
         import os
 
-        env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(env_path), str(REPO_ROOT)])}
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join([*map(str, env_paths), str(REPO_ROOT)])}
     return subprocess.run(
         [python, "-m", "robot_nav", *args], capture_output=True, text=True, timeout=RUN_S, cwd=cwd, env=env
     )
 
 
-def _everywhere(python: str, sweep: Path, scenario: Path, cwd: Path, env_path: Path | None = None) -> list:
+def _everywhere(python: str, sweep: Path, scenario: Path, cwd: Path, env_paths: list[Path]) -> list:
     """The rows of ``sweep`` on one worker, two workers and Ray, and ``scenario``'s result."""
     runs = []
     for name, options in (
@@ -77,10 +77,10 @@ def _everywhere(python: str, sweep: Path, scenario: Path, cwd: Path, env_path: P
         ("two", ["--workers", "2"]),
         ("ray", ["--backend", "ray", "--workers", "2"]),
     ):
-        done = _robot_nav(python, ["sweep", str(sweep), "--out", str(cwd / name), *options], env_path, cwd)
+        done = _robot_nav(python, ["sweep", str(sweep), "--out", str(cwd / name), *options], env_paths, cwd)
         assert done.returncode == 0, done.stderr[-2000:]
         runs.append(_rows(cwd / name))
-    done = _robot_nav(python, ["run", str(scenario), "--out", str(cwd / "run")], env_path, cwd)
+    done = _robot_nav(python, ["run", str(scenario), "--out", str(cwd / "run")], env_paths, cwd)
     assert done.returncode == 0, done.stderr[-2000:]
     runs.append(json.loads((cwd / "run" / f"{scenario.stem}.json").read_text()))
     return runs
@@ -118,28 +118,27 @@ def plugin_site(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.mark.slow
 @pytest.mark.ray
 @pytest.mark.wheel
-def test_an_entry_point_planner_runs_in_run_and_every_sweep_backend(
+def test_an_entry_point_planner_and_an_import_string_controller_run_in_run_and_every_sweep_backend(
     plugin_site: Path, tmp_path: Path
 ) -> None:
-    sweep, scenario = _room_task(tmp_path, "planner: {method: pyastar2d, cost_weight: 2.0}\n")
-    one, two, ray, result = _everywhere(sys.executable, sweep, scenario, tmp_path, plugin_site)
-    assert one == two == ray
-    assert all(row["plan"] is not None for row in one)
-    assert result["plan"]["method"] == "pyastar2d" and result["outcome"] == "reached"
-
-
-@pytest.mark.slow
-@pytest.mark.ray
-def test_an_import_string_controller_runs_in_run_and_every_sweep_backend(tmp_path: Path) -> None:
+    # one task file with both plugins: each backend's processes start (and load the kernels)
+    # once for the two of them
     (tmp_path / "modules").mkdir()
     (tmp_path / "modules" / "cautious_control.py").write_text(CONTROLLER_MODULE)
-    sweep, scenario = _room_task(tmp_path, "controller: {type: 'cautious_control:ENTRY', top_speed: 0.25}\n")
-    one, two, ray, result = _everywhere(sys.executable, sweep, scenario, tmp_path, tmp_path / "modules")
+    sweep, scenario = _room_task(
+        tmp_path,
+        "planner: {method: pyastar2d, cost_weight: 2.0}\n"
+        "controller: {type: 'cautious_control:ENTRY', top_speed: 0.25}\n",
+    )
+    one, two, ray, result = _everywhere(
+        sys.executable, sweep, scenario, tmp_path, [plugin_site, tmp_path / "modules"]
+    )
     assert one == two == ray
-    assert result["outcome"] == "reached"
+    assert all(row["plan"] is not None and row["plan"]["method"] == "pyastar2d" for row in one)
+    assert result["plan"]["method"] == "pyastar2d" and result["outcome"] == "reached"
     lines = (tmp_path / "run" / "task.trajectory.csv").read_text().splitlines()[1:]
     speeds = [line.split(",")[4] for line in lines]
-    assert max(float(speed) for speed in speeds) <= 0.25 + 0.01  # its own top speed
+    assert max(float(speed) for speed in speeds) <= 0.25 + 0.01  # the controller's own top speed
 
 
 @pytest.mark.parametrize(
