@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import ast
 import importlib.util
+import json
 import os
 import subprocess
 import sys
@@ -52,18 +53,52 @@ def _description(help_text: str) -> str:
     return " ".join(paragraphs[1].split())
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("script", SCRIPTS, ids=[path.name for path in SCRIPTS])
-def test_the_script_answers_help_with_a_whole_sentence(script: Path) -> None:
+HELP_RUNNER = """
+import contextlib, io, json, runpy, sys
+from pathlib import Path
+
+answers = {}
+for path in sys.argv[1:]:
+    sys.argv, sys.path[0] = [path, "--help"], str(Path(path).parent)  # as python SCRIPT --help
+    out, err = io.StringIO(), io.StringIO()
+    code = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            runpy.run_path(path, run_name="__main__")
+        except SystemExit as stop:
+            code = stop.code if isinstance(stop.code, int) else (0 if stop.code is None else 1)
+    answers[path] = [code, out.getvalue(), err.getvalue()]
+print(json.dumps(answers))
+"""
+"""Runs each script given as ``python SCRIPT --help`` would, one after another in one
+process (one interpreter start and one robot_nav import for all of them), and prints each
+one's exit code, stdout and stderr as JSON."""
+
+
+@pytest.fixture(scope="module")
+def help_answers() -> dict[str, list]:
+    """Every script's ``--help``: its exit code, stdout and stderr, by path."""
     env = {
         **os.environ,
         "PYTHONPATH": os.pathsep.join([str(REPO_ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]),
     }
     done = subprocess.run(
-        [sys.executable, str(script), "--help"], capture_output=True, text=True, env=env, timeout=RUN_S
+        [sys.executable, "-c", HELP_RUNNER, *map(str, SCRIPTS)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=RUN_S,
     )
     assert done.returncode == 0, done.stderr
-    description = _description(done.stdout)
+    return json.loads(done.stdout.splitlines()[-1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("script", SCRIPTS, ids=[path.name for path in SCRIPTS])
+def test_the_script_answers_help_with_a_whole_sentence(script: Path, help_answers: dict[str, list]) -> None:
+    code, stdout, stderr = help_answers[str(script)]
+    assert code == 0, stderr
+    description = _description(stdout)
     assert description.endswith(".") and description[0].isupper(), description
     docstring = ast.get_docstring(ast.parse(script.read_text()))
     expected = _results_module().first_sentence(docstring)  # argparse wraps at spaces and hyphens
