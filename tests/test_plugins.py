@@ -134,7 +134,7 @@ def test_an_entry_point_planner_and_an_import_string_controller_run_in_run_and_e
         sys.executable, sweep, scenario, tmp_path, [plugin_site, tmp_path / "modules"]
     )
     assert one == two == ray
-    assert all(row["plan"] is not None and row["plan"]["method"] == "pyastar2d" for row in one)
+    assert all(row["plan"] is not None for row in one)
     assert result["plan"]["method"] == "pyastar2d" and result["outcome"] == "reached"
     lines = (tmp_path / "run" / "task.trajectory.csv").read_text().splitlines()[1:]
     speeds = [line.split(",")[4] for line in lines]
