@@ -35,7 +35,7 @@ def file_rows(folder: Path) -> list[dict[str, Any]]:
 
 
 @pytest.fixture(scope="module")
-def room(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, Any]]]:
+def crowded_room(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, Any]]]:
     """A cluttered room with a small crowd, 4 tasks, and its rows from a whole sweep."""
     folder = tmp_path_factory.mktemp("room")
     path = write_room_sweep(folder, CLUTTER + CROWD)
@@ -45,9 +45,9 @@ def room(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str,
 
 @pytest.mark.slow  # tens of seconds or more (subprocesses, sweeps or many examples)
 def test_task_and_only_rerun_tasks_as_the_whole_sweep_ran_them(
-    room: tuple[Path, list[dict[str, Any]]], tmp_path: Path
+    crowded_room: tuple[Path, list[dict[str, Any]]], tmp_path: Path
 ) -> None:
-    path, rows = room
+    path, rows = crowded_room
     out = tmp_path / "out"
     assert main(["sweep", str(path), "--task", "2", "--out", str(out), "--workers", "1"]) in (0, 1)
     assert stripped(file_rows(out)) == stripped([rows[2]])
@@ -61,9 +61,9 @@ def test_task_and_only_rerun_tasks_as_the_whole_sweep_ran_them(
 
 
 def test_rerunning_into_another_sweeps_folder_or_past_the_last_task_is_one_line(
-    room: tuple[Path, list[dict[str, Any]]], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    crowded_room: tuple[Path, list[dict[str, Any]]], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    path, _ = room
+    path, _ = crowded_room
     sweep = load_sweep(path)
     run_sweep(sweep.with_tasks(count=1), tmp_path, LocalBackend(1))
     with pytest.raises(ScenarioError, match="give --out another folder"):
@@ -95,9 +95,9 @@ def assert_reproduces(result: dict[str, Any], row: dict[str, Any]) -> None:
 
 
 def test_an_exported_task_runs_as_the_sweep_ran_it(
-    room: tuple[Path, list[dict[str, Any]]], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    crowded_room: tuple[Path, list[dict[str, Any]]], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    path, rows = room
+    path, rows = crowded_room
     elsewhere = tmp_path / "repro" / "task3.yaml"
     assert main(["sweep", str(path), "--export-task", "3", str(elsewhere), "--out", str(tmp_path)]) == 0
     assert f"robot-nav run {elsewhere}" in capsys.readouterr().out
@@ -108,9 +108,9 @@ def test_an_exported_task_runs_as_the_sweep_ran_it(
 
 
 def test_export_carries_set_overrides_and_refuses_what_it_cannot_run(
-    room: tuple[Path, list[dict[str, Any]]], tmp_path: Path
+    crowded_room: tuple[Path, list[dict[str, Any]]], tmp_path: Path
 ) -> None:
-    path, _ = room
+    path, _ = crowded_room
     faster = load_sweep(path, ["controller.desired_linear_vel=0.7"])
     written = export_task(faster, 1, tmp_path / "fast.yaml", tmp_path)
     assert yaml.safe_load(written.read_text())["controller"] == {"desired_linear_vel": 0.7}
