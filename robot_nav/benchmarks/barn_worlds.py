@@ -8,7 +8,7 @@ worlds, whose scenes are written into the sweep's output folder
     worlds: {barn: {file: imported/barn_worlds.npz}}     # imported by robot-nav import-barn
 
 This module holds the settings only (no MuJoCo, no sweep code), so the sweep's settings
-can name them; :mod:`robot_nav.benchmarks.barn_sweep` prepares the worlds and reports.
+can name them; :mod:`robot_nav.sweep.barn` prepares the worlds and reports.
 """
 
 from __future__ import annotations

@@ -200,8 +200,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         from robot_nav.errors import ScenarioError
 
         raise ScenarioError(f"two sweeps are named {duplicates[0]!r}; give each a distinct 'name'")
-    from robot_nav.benchmarks.barn_sweep import barn_report_text
     from robot_nav.sim.warmup import warm_up_kernels
+    from robot_nav.sweep.barn import barn_report_text
 
     backend = make_backend(args.backend, args.workers, args.ray_address)  # a bad option fails here
     runs = []

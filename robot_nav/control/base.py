@@ -1,25 +1,16 @@
-"""The controller interface, velocity commands and differential-drive kinematics."""
+"""The controller interface. The velocity types it speaks in live in
+:mod:`robot_nav.geometry.velocity` and are importable from here too."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
 
 from robot_nav.geometry import Pose2D
+from robot_nav.geometry.velocity import STOP, VelocityCommand, wheel_speeds
 
-
-@dataclass(frozen=True)
-class VelocityCommand:
-    """Body-frame linear (m/s, +x forward) and angular (rad/s, counter-clockwise) speed."""
-
-    linear_mps: float
-    angular_radps: float
-
-
-STOP = VelocityCommand(0.0, 0.0)
-"""The command that stands still (one shared instance: commands are frozen)."""
+__all__ = ["STOP", "Controller", "VelocityCommand", "wheel_speeds"]
 
 
 class Controller(Protocol):
@@ -43,13 +34,3 @@ class Controller(Protocol):
         """The command for the next ``dt_s`` seconds, given the robot's pose and its
         measured body velocity."""
         ...
-
-
-def wheel_speeds(
-    command: VelocityCommand, wheel_radius_m: float, track_width_m: float
-) -> tuple[float, float]:
-    """(left, right) wheel angular speeds in rad/s that realise ``command``."""
-    half_track = track_width_m / 2.0
-    left = (command.linear_mps - command.angular_radps * half_track) / wheel_radius_m
-    right = (command.linear_mps + command.angular_radps * half_track) / wheel_radius_m
-    return (left, right)

@@ -27,12 +27,12 @@ from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.occupancy import CellClass
 from robot_nav.kernel_clock import work_clock
+from robot_nav.navigation.given_up import GivenUpSpots
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.path_progress import PathProgress
 from robot_nav.navigation.recovery import BackUp, Recovery, start_recovery
 from robot_nav.outcomes import Outcome
-from robot_nav.planning.metrics import sample_polyline
 from robot_nav.planning.postprocess import Path
 from robot_nav.robot.footprint import Footprint
 from robot_nav.sensors.lidar import LidarScan
@@ -43,8 +43,6 @@ Cell = tuple[int, int]
 PLAN_REASONS = ("initial", "periodic", "blocked", "recovery")
 NO_PATH = "no path"
 NO_PROGRESS = "no progress"
-MAX_ABANDONED_POINTS = 512
-"""The most points of given-up paths the navigator remembers (the latest)."""
 KEPT = "kept the current path"
 """The ``detail`` of a periodic plan that found a path but kept the one being followed:
 the new path went back where the robot gave a path up as blocked (since its last
@@ -168,9 +166,7 @@ class Navigator:
         self._last_plan_s = 0.0
         self._anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self._progress = PathProgress()
-        self._abandoned_m = np.zeros((0, 2))
-        """Where the paths given up as blocked since the last recovery crossed inscribed
-        or lethal cells (the latest MAX_ABANDONED_POINTS)."""
+        self._given_up = GivenUpSpots()
 
     def start(self, time_s: float, pose: Pose2D, path: GlobalPath) -> None:
         """Begin an episode along its first plan."""
@@ -214,7 +210,7 @@ class Navigator:
             self._checked_version = self.costmap.version
             blocking_m = self._blocking_points()
             if len(blocking_m):
-                self._abandoned_m = np.vstack([self._abandoned_m, blocking_m])[-MAX_ABANDONED_POINTS:]
+                self._given_up.remember(blocking_m)
                 if not self._replan(time_s, pose, "blocked"):
                     return self._recover(time_s, pose, NO_PATH) or STOP
         if (
@@ -317,7 +313,7 @@ class Navigator:
             self.plans.append(PlanRecord(**{**record.to_dict(), "detail": KEPT}))
             return True
         if reason == "recovery":  # the recovery cleared or waited: start afresh
-            self._abandoned_m = np.zeros((0, 2))
+            self._given_up.forget()
         self.plans.append(record)
         self._follow(time_s, path_m)
         return True
@@ -328,12 +324,10 @@ class Navigator:
         follows is clear (Nav2 keeps its path unless the new one is clearly better or the
         current one is blocked)."""
         assert self.costmap is not None
-        if not len(self._abandoned_m) or len(self._blocking_points()):
+        if len(self._blocking_points()):
             return False
         radius_m = self.costmap.costmap.params.inscribed_radius_m
-        samples_m = sample_polyline(path_m, self.costmap.grid.spec.resolution_m / 2.0)
-        gaps_m = samples_m[:, None, :] - self._abandoned_m[None, :, :]
-        return bool((np.einsum("ijk,ijk->ij", gaps_m, gaps_m) <= radius_m * radius_m).any())
+        return self._given_up.near(path_m, radius_m, self.costmap.grid.spec.resolution_m / 2.0)
 
     def _blocking_points(self) -> np.ndarray:
         """The samples (K, 2) of the rest of the path, beyond the robot's inscribed

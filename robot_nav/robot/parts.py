@@ -20,8 +20,8 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from robot_nav.control.base import VelocityCommand, wheel_speeds
 from robot_nav.geometry import Pose2D, yaw_of
+from robot_nav.geometry.velocity import VelocityCommand, wheel_speeds
 from robot_nav.grid.rasterize import HeightBand
 from robot_nav.robot.footprint import Footprint
 

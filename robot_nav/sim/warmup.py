@@ -23,6 +23,7 @@ import numpy as np
 from robot_nav.control.registry import ControllerConfig, top_speed
 from robot_nav.errors import NoPathFound
 from robot_nav.geometry import Pose2D
+from robot_nav.grid.rectangles import cover_with_rectangles
 from robot_nav.metrics.difficulty import ObstacleField, path_difficulty
 from robot_nav.planning.distance_field import distance_field
 from robot_nav.planning.registry import PlannerConfig, make_planner
@@ -102,11 +103,9 @@ def warm_up_kernels(episodes: Iterable[EpisodeSettings], planners: Iterable[Plan
 def warm_up_tool_kernels() -> None:
     """Compile (or load from numba's cache) in this process the kernels of the commands
     that run no episode: ``import-map``'s cover of the walls with boxes
-    (:func:`~robot_nav.worlds.rectangles.cover_with_rectangles`), on a 2 x 2 mask. A first
+    (:func:`~robot_nav.grid.rectangles.cover_with_rectangles`), on a 2 x 2 mask. A first
     run that compiles the episode's kernels calls this too, so that those commands find
     theirs in the cache afterwards. Raises nothing of its own."""
-    from robot_nav.worlds.rectangles import cover_with_rectangles
-
     cover_with_rectangles(np.ones((2, 2), dtype=bool))
 
 

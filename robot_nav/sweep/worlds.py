@@ -16,11 +16,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from robot_nav.benchmarks.barn_sweep import barn_tasks
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError
 from robot_nav.settings import WorldSettings
 from robot_nav.sim.world import World, build_world_of
+from robot_nav.sweep.barn import barn_tasks
 from robot_nav.sweep.sampling import TaskSampler
 from robot_nav.sweep.settings import GeneratedWorlds, Sweep, Task
 from robot_nav.worlds.generate import generate_world

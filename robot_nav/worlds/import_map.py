@@ -38,7 +38,7 @@ Cropping: the world covers the bounding box of the cleaned free cells plus
 a small scan (Nav2's sandbox is 1.5 % free) does not become acres of solid wall.
 
 Boxes: the cleaned wall cells are partitioned into rectangles
-(:func:`~robot_nav.worlds.rectangles.cover_with_rectangles`), one box each from the
+(:func:`~robot_nav.grid.rectangles.cover_with_rectangles`), one box each from the
 floor to ``wall_height_m``, never one mesh (MuJoCo collides a mesh as its convex hull).
 Box edges lie on cell edges, so the world rasterised at the map's resolution on a grid
 aligned with the map's gives back the cleaned walls exactly (:func:`map_agreement`).
@@ -60,10 +60,10 @@ from robot_nav.config.params import check, param
 from robot_nav.errors import ParameterError, field_error
 from robot_nav.grid.occupancy import CellClass, GridSpec, OccupancyGrid
 from robot_nav.grid.rasterize import UNMAPPED_GROUP
+from robot_nav.grid.rectangles import cover_with_rectangles
 from robot_nav.grid.ros_map import RosMap, read_ros_map
 from robot_nav.worlds.mjcf import Floor, number, numbers, world_xml
 from robot_nav.worlds.params import FLOOR_MATERIALS
-from robot_nav.worlds.rectangles import cover_with_rectangles
 
 
 class UnknownAs(enum.StrEnum):

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from robot_nav.benchmarks.barn import LATTICE_SHAPE, BarnRules, BarnWorld, lattice_path_m, save_worlds
-from robot_nav.benchmarks.barn_sweep import barn_report, sweep_rules
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.scenario import scenario_from_dict
@@ -21,6 +20,7 @@ from robot_nav.sim.barn_score import yardstick_plan
 from robot_nav.sim.batch import run_batch
 from robot_nav.sim.runner import prepare_run
 from robot_nav.sweep.backends import make_backend
+from robot_nav.sweep.barn import barn_report, sweep_rules
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import sweep_from_dict
 

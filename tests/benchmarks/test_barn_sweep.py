@@ -10,12 +10,12 @@ from pathlib import Path
 import pytest
 
 from robot_nav.benchmarks.barn import BarnRules, load_worlds, save_worlds
-from robot_nav.benchmarks.barn_sweep import barn_report, barn_report_text
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.cli import main
 from robot_nav.errors import ParameterError, ScenarioError
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.sweep.backends import make_backend
+from robot_nav.sweep.barn import barn_report, barn_report_text
 from robot_nav.sweep.runner import run_sweep
 from robot_nav.sweep.spec import load_sweep, sweep_from_dict
 from robot_nav.sweep.worlds import prepare_world

@@ -110,7 +110,7 @@ import numpy as np
 from robot_nav.planning.kernels import compile_listener
 from robot_nav.runtime import set_up
 from robot_nav.sim.warmup import warm_up_tool_kernels
-from robot_nav.worlds.rectangles import cover_with_rectangles
+from robot_nav.grid.rectangles import cover_with_rectangles
 
 set_up()
 warmed, late = [], []

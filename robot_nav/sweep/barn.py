@@ -22,8 +22,8 @@ from robot_nav.benchmarks.barn_scene import write_barn_scene
 from robot_nav.benchmarks.barn_worlds import BarnWorlds
 from robot_nav.errors import ParameterError
 from robot_nav.outcomes import Outcome
+from robot_nav.report.tables import markdown_table
 from robot_nav.settings import WorldSettings
-from robot_nav.sweep.report import markdown_table
 from robot_nav.sweep.settings import Sweep, Task
 
 

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 from robot_nav.errors import ParameterError
-from robot_nav.worlds.rectangles import cover_with_rectangles, rectangles_mask
+from robot_nav.grid.rectangles import cover_with_rectangles, rectangles_mask
 
 
 @settings(max_examples=150, deadline=None)
