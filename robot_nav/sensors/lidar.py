@@ -25,6 +25,12 @@ import numpy as np
 from robot_nav.config.params import check, param
 from robot_nav.errors import field_error
 
+FULL_TURN_TOLERANCE_RAD = 1e-5
+"""A field of view within this of 2 pi, or above it up to :data:`FOV_MAX_RAD`, is a full
+turn (2 pi written to five decimals, 6.28319, is one)."""
+FOV_MAX_RAD = round(2.0 * math.pi, 4)
+"""The widest field of view accepted: 2 pi rounded up to four decimals (6.2832)."""
+
 
 @dataclass(frozen=True)
 class LidarParams:
@@ -41,7 +47,12 @@ class LidarParams:
     site: str = param("lidar", doc="the site on the robot the scanner sits at")
     rays: int = param(360, min=1, doc="readings a scan")
     fov_rad: float = param(
-        2.0 * math.pi, yaml="fov", unit="rad", gt=0, max=2.0 * math.pi, doc="field of view"
+        2.0 * math.pi,
+        yaml="fov",
+        unit="rad",
+        gt=0,
+        max=FOV_MAX_RAD,
+        doc="field of view (from 2 pi less 1e-5 up: a full turn)",
     )
     range_min_m: float = param(0.12, yaml="range_min", unit="m", min=0, doc="nearer returns read nan")
     range_max_m: float = param(12.0, yaml="range_max", unit="m", gt=0, doc="farther returns read inf")
@@ -61,7 +72,7 @@ class LidarParams:
     @property
     def angles_rad(self) -> np.ndarray:
         """Ray angles relative to the site's heading, counter-clockwise, first to last."""
-        if self.fov_rad >= 2.0 * math.pi - 1e-12:
+        if self.fov_rad >= 2.0 * math.pi - FULL_TURN_TOLERANCE_RAD:
             return -math.pi + np.arange(self.rays) * (2.0 * math.pi / self.rays)
         if self.rays == 1:
             return np.zeros(1)

@@ -109,8 +109,15 @@ def test_robot_moves_and_overlays_are_drawn(recorded) -> None:
     assert cyan.sum() > 20, "the optimised path (cyan) must be visible"
     orange = (last[:, :, 0] > 180) & (last[:, :, 1] > 90) & (last[:, :, 1] < 190) & (last[:, :, 2] < 110)
     assert orange.sum() > 20, "the hidden obstacle must be marked in the figures' orange"
-    violet = (last[:, :, 0] > 100) & (last[:, :, 0] < 210) & (last[:, :, 1] < 90) & (last[:, :, 2] > 170)
-    assert violet.sum() > 20, "the trail (violet) must be visible"
+
+    # violet, loosely: h264's half-resolution chroma bleeds a thin line's colour
+    def violet(frame: np.ndarray) -> np.ndarray:
+        return (
+            (frame[:, :, 0] > 100) & (frame[:, :, 0] < 230) & (frame[:, :, 1] < 110) & (frame[:, :, 2] > 150)
+        )
+
+    assert violet(last).sum() > 20, "the trail (violet) must be visible"
+    assert violet(first).sum() < violet(last).sum() / 4, "the trail grows as the robot drives"
 
 
 @pytest.mark.gl
