@@ -47,6 +47,17 @@ def motion_collides(
 
 
 @numba.njit(cache=True)
+def _cost_at(cost, origin_x_m, origin_y_m, resolution_m, x_m, y_m):  # type: ignore[no-untyped-def]
+    """The cost of the cell of world point (``x_m``, ``y_m``) on the (rows, cols) ``cost``
+    array of a costmap of origin (``origin_x_m``, ``origin_y_m``) and cell size
+    ``resolution_m``; NO_INFORMATION off the map."""
+    col = math.floor((x_m - origin_x_m) / resolution_m)
+    row = math.floor((y_m - origin_y_m) / resolution_m)
+    rows, cols = cost.shape
+    return int(cost[row, col]) if 0 <= row < rows and 0 <= col < cols else NO_INFORMATION
+
+
+@numba.njit(cache=True)
 def arc_collides(  # type: ignore[no-untyped-def]
     cost,
     origin_x_m,
@@ -74,7 +85,6 @@ def arc_collides(  # type: ignore[no-untyped-def]
     INSCRIBED), never a lethal or unknown cell."""
     turn_m = abs(angular_radps) * horizon_s * ARC_STEP_M_PER_RAD
     count = max(1, math.ceil(max(abs(linear_mps) * horizon_s, turn_m) / step_m))
-    rows, cols = cost.shape
     last = 0
     for index in range(1, count + 1):
         time_s = index * (horizon_s / count)
@@ -86,9 +96,7 @@ def arc_collides(  # type: ignore[no-untyped-def]
             heading = yaw_rad + angular_radps * time_s
             px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
             py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
-        col = math.floor((px - origin_x_m) / resolution_m)
-        row = math.floor((py - origin_y_m) / resolution_m)
-        last = int(cost[row, col]) if 0 <= row < rows and 0 <= col < cols else NO_INFORMATION
+        last = _cost_at(cost, origin_x_m, origin_y_m, resolution_m, px, py)
         if last >= (INSCRIBED if current_cost < INSCRIBED else LETHAL):
             return True
     return current_cost >= INSCRIBED and last >= INSCRIBED
@@ -137,7 +145,6 @@ def _arc_blocked_m(  # type: ignore[no-untyped-def]
     """:func:`arc_blocked_m` on the raw (rows, cols) ``cost`` array."""
     turn_m = abs(kappa_per_m) * max_distance_m * ARC_STEP_M_PER_RAD
     count = max(1, math.ceil(max(max_distance_m, turn_m) / step_m))
-    rows, cols = cost.shape
     forbidden = INSCRIBED if current_cost < INSCRIBED else LETHAL
     for index in range(1, count + 1):
         travel_m = index * (max_distance_m / count)
@@ -149,9 +156,7 @@ def _arc_blocked_m(  # type: ignore[no-untyped-def]
             heading = yaw_rad + kappa_per_m * travel_m
             px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
             py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
-        col = math.floor((px - origin_x_m) / resolution_m)
-        row = math.floor((py - origin_y_m) / resolution_m)
-        value = int(cost[row, col]) if 0 <= row < rows and 0 <= col < cols else NO_INFORMATION
+        value = _cost_at(cost, origin_x_m, origin_y_m, resolution_m, px, py)
         if value >= forbidden:
             return travel_m
     return -1.0
