@@ -87,6 +87,13 @@ class PluginRegistry(Generic[Entry]):
         self._check(name, entry)
         self._registered[name] = entry
 
+    def unregister(self, name: str) -> None:
+        """Forget ``name``, registered in this process with :meth:`register`. Raises
+        ValueError for a bundled name or one that was never registered."""
+        if name not in self._registered:
+            raise ValueError(f"no {self.noun} named {name!r} was registered in this process")
+        del self._registered[name]
+
     @property
     def registered(self) -> dict[str, Entry]:
         """The entries registered in this process (not bundled), which worker processes

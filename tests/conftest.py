@@ -3,14 +3,16 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from functools import cache
 from pathlib import Path
 
 import pytest
 from hypothesis import HealthCheck, settings
 
+from robot_nav.control.registry import controller_registry
 from robot_nav.kernel_cache import CACHE_DIR_ENV
+from robot_nav.planning.registry import planner_registry
 from robot_nav.runtime import set_up
 from robot_nav.scenario import load_scenario
 from robot_nav.sim.result import RunResult
@@ -46,6 +48,19 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
             item.add_marker(pytest.mark.slow)
     if hasattr(config, "workerinput"):
         items.sort(key=lambda item: item.get_closest_marker("slow") is None)
+
+
+@pytest.fixture(autouse=True)
+def process_registries_restored() -> Iterator[None]:
+    """A planner or controller a test registers in the process-wide registries is gone
+    after it: a later test in the same worker (a sweep on Ray, say, whose workers are
+    handed every registered plugin) never meets a test module's plugin."""
+    registries = (planner_registry(), controller_registry())
+    before = [set(registry.registered) for registry in registries]
+    yield
+    for registry, names in zip(registries, before, strict=True):
+        for name in set(registry.registered) - names:
+            registry.unregister(name)
 
 
 @pytest.fixture(autouse=True)

@@ -76,3 +76,14 @@ def test_a_registry_passed_to_make_controller_decides_what_is_built() -> None:
     names = controller_names(own)
     assert names[0] == "pure_pursuit" and "regulated_pure_pursuit" not in names
     assert controller_registry().resolve("pure_pursuit").build is not build  # nothing leaked
+
+
+def test_unregister_forgets_only_what_was_registered() -> None:
+    own = planner_registry().copy()
+    register_planner("forgotten_astar", PlannerEntry(_LabelledAStar, _labelled), own)
+    own.unregister("forgotten_astar")
+    assert "forgotten_astar" not in own.names()
+    with pytest.raises(ValueError, match="forgotten_astar"):
+        own.unregister("forgotten_astar")
+    with pytest.raises(ValueError, match="astar"):
+        own.unregister("astar")
