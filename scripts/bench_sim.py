@@ -2,18 +2,25 @@
 a bare mj_step loop on the same compiled model, in the same run; then the cost of sensing
 and replanning: the wall time of the same episodes in replanning and in static mode, and
 the lidar's cost per scan beside one bare mj_multiRay call; and the cost of people: the
-same tasks of each bundled crowd sweep with its crowd of six and with nobody, in turn.
+same tasks of each bundled crowd sweep with its crowd of six and with nobody, in turn; and
+BARN at speed: the bundled Jackal (footprint check, braking, lidar only) in every
+``--barn-step``-th BARN world at 2 m/s, each episode's real-time factor beside a bare
+mj_step loop on the same world's model.
 
-    python scripts/bench_sim.py [--repeats N] [--tasks N] [--part {all,scenes,people}] [--write]
+    python scripts/bench_sim.py [--repeats N] [--tasks N] [--part {all,scenes,people,barn}]
+        [--barn-step K] [--write]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
+import tempfile
 import time
 from dataclasses import replace
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -25,11 +32,15 @@ from robot_nav.sim.episode import run_episode
 from robot_nav.sim.first_plan import plan_episode
 from robot_nav.sim.runner import prepare_run
 from robot_nav.sim.world import build_world
+from robot_nav.sweep.backends import LocalBackend
+from robot_nav.sweep.runner import RESULTS_FILE, run_sweep
 from robot_nav.sweep.spec import load_sweep
 from robot_nav.sweep.worlds import sample_tasks
 
 PEOPLE_SWEEPS = ["apartment_crowd_reacting", "office_crowd_reacting", "warehouse_crowd_reacting"]
 SCENARIOS = ["apartment_living_to_study", "office_west_to_meeting", "warehouse_aisle_to_dock"]
+BARN_SWEEP = REPO_ROOT / "scenarios" / "barn" / "barn_lidar.yaml"
+BARN_SPEED_MPS = 2.0
 
 
 def _bare_rtf(model: mujoco.MjModel, steps: int) -> float:
@@ -242,12 +253,59 @@ def _people_lines(tasks: int, repeats: int, command: str) -> list[str]:
     return lines
 
 
+def _barn_factors(step: int) -> list[tuple[str, float, float]]:
+    """(world scene name, episode real-time factor, bare mj_step real-time factor) of every ``step``-th
+    BARN world at :data:`BARN_SPEED_MPS`, one episode at a time in this process."""
+    overrides = [
+        f"controller.desired_linear_vel={BARN_SPEED_MPS}",
+        f"worlds.barn={{step: {step}, mapped: false}}",
+    ]
+    sweep = load_sweep(BARN_SWEEP, overrides)
+    factors = []
+    with tempfile.TemporaryDirectory() as folder, LocalBackend(workers=1) as backend:
+        run_sweep(sweep, folder, backend)
+        rows = [json.loads(line) for line in (Path(folder) / RESULTS_FILE).read_text().splitlines() if line]
+        for row in rows:
+            settings = sweep.world_settings(row["world"], Path(folder))
+            model = build_world(settings).scene.model
+            steps = round(row["sim_time_s"] / model.opt.timestep)
+            rtf = row["sim_time_s"] / row["wall_time_s"]
+            factors.append((settings.scene.stem, rtf, _bare_rtf(model, steps)))
+    return factors
+
+
+def _barn_lines(step: int) -> list[str]:
+    """The BARN part's lines for docs/results.md."""
+    factors = _barn_factors(step)
+    episode = [rtf for _, rtf, _ in factors]
+    ratio = [rtf / bare for _, rtf, bare in factors]
+    slowest = min(factors, key=lambda item: item[1])
+    return [
+        f"`python scripts/bench_sim.py --part barn --barn-step {step}`; {machine_line()}; "
+        f"{len(factors)} BARN worlds (every {step}th), the bundled Jackal at {BARN_SPEED_MPS:g} m/s, "
+        "lidar only, one episode at a time in one process.",
+        "",
+        "| episodes | episode RTF median | tenth percentile | slowest (world) | bare mj_step RTF median "
+        "| episode / bare (median) |",
+        "|---:|---:|---:|---:|---:|---:|",
+        f"| {len(factors)} | {statistics.median(episode):.1f}x | {np.percentile(episode, 10):.1f}x "
+        f"| {slowest[1]:.1f}x ({slowest[0]}) | {statistics.median(b for *_, b in factors):.0f}x "
+        f"| {statistics.median(ratio):.3f} |",
+    ]
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=first_sentence(__doc__))
     parser.add_argument("--repeats", type=int, default=9)
     parser.add_argument("--tasks", type=int, default=20, help="tasks per sweep for the sensing figures")
     parser.add_argument(
-        "--part", choices=["all", "scenes", "people"], default="all", help="what to measure (default all)"
+        "--part",
+        choices=["all", "scenes", "people", "barn"],
+        default="all",
+        help="what to measure (default all)",
+    )
+    parser.add_argument(
+        "--barn-step", type=int, default=10, help="every K-th BARN world (default 10: 30 worlds)"
     )
     parser.add_argument("--write", action="store_true", help="update docs/results.md")
     args = parser.parse_args()
@@ -256,7 +314,12 @@ def main() -> int:
         people = _people_lines(args.tasks, max(1, args.repeats // 3), command)
         if args.write:
             replace_section("people-cost", "\n".join(people))
-    if args.part == "people":
+    if args.part in ("all", "barn"):
+        barn = _barn_lines(args.barn_step)
+        print("\n".join(barn), flush=True)
+        if args.write:
+            replace_section("barn-speed", "\n".join(barn))
+    if args.part in ("people", "barn"):
         return 0
     lines = [
         f"`python scripts/bench_sim.py --repeats {args.repeats} --tasks {args.tasks}`; {machine_line()}; "

@@ -205,33 +205,16 @@ def _kernel_files(folder: Path) -> list[Path]:
     return sorted(path for path in folder.rglob("*") if path.suffix in (".nbi", ".nbc"))
 
 
-@pytest.mark.wheel
-def test_installed_wheel_runs_a_builtin_scenario_outside_the_checkout(
-    wheel: Path, tmp_path_factory: pytest.TempPathFactory
-) -> None:
-    root = tmp_path_factory.mktemp("installed")
-    site = root / "site"
-    _pip("install", "--no-deps", "--no-index", "--target", str(site), str(wheel), cwd=root)
-    env = {
-        **os.environ,
-        "PYTHONPATH": os.pathsep.join([str(site), *filter(None, [os.environ.get("PYTHONPATH")])]),
-        CACHE_DIR_ENV: str(root / "kernels"),  # a first run compiles: not into the user's cache
-    }
-    module = _run_outside(sys.executable, env, root / "run")
-    assert module.is_relative_to(site), module
-    assert not _kernel_files(site), "numba cached kernels inside the installed package"
-    assert _kernel_files(root / "kernels")
-
-
 @pytest.mark.slow
 @pytest.mark.wheel
 def test_installing_and_uninstalling_in_either_order_leaves_nothing_behind(
-    tmp_path: Path, listed: list[str]
+    tmp_path: Path, listed: list[str], wheel: Path
 ) -> None:
     # a fresh venv that sees this environment's dependencies (and its pip and setuptools,
     # the test extra's, whatever the base interpreter has), with robot_nav installed into
-    # it from a copy of the checkout: non-editable, then editable over it, then
-    # non-editable over that; the kernels cache in the user's folder
+    # it: the wheel (which then runs a built-in scenario outside the checkout), then
+    # editable from a copy of the checkout over it, then the wheel over that; the kernels
+    # cache in the user's folder
     source = tmp_path / "src"
     _copy_checkout(REPO_ROOT, listed, source)
     venv = tmp_path / "venv"
@@ -242,7 +225,7 @@ def test_installing_and_uninstalling_in_either_order_leaves_nothing_behind(
     kernels = tmp_path / "xdg" / "robot_nav" / "numba"
     install = ("install", "--no-deps", "--no-index", "--no-build-isolation")
 
-    _pip(*install, str(source), cwd=tmp_path, python=python, env=env)
+    _pip(*install, str(wheel), cwd=tmp_path, python=python, env=env)
     assert _run_outside(python, env, tmp_path / "run_installed").is_relative_to(site / "robot_nav")
     assert not _kernel_files(site), "numba cached kernels inside the installed package"
     assert _kernel_files(kernels)
@@ -253,7 +236,7 @@ def test_installing_and_uninstalling_in_either_order_leaves_nothing_behind(
     assert _run_outside(python, env, tmp_path / "run_editable").is_relative_to(source / "robot_nav")
     assert not _kernel_files(source), "numba cached kernels inside the checkout"
 
-    _pip(*install, str(source), cwd=tmp_path, python=python, env=env)
+    _pip(*install, str(wheel), cwd=tmp_path, python=python, env=env)
     assert _run_outside(python, env, tmp_path / "run_reinstalled").is_relative_to(site / "robot_nav")
     _pip("uninstall", "-y", "robot_nav", cwd=tmp_path, python=python, env=env)
     assert not (site / "robot_nav").exists(), sorted((site / "robot_nav").rglob("*"))[:20]

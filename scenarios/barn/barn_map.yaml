@@ -5,9 +5,9 @@
 # BARN's start (-2.25, 3, yaw 1.57) and goal 10 m ahead, success within 1 m in 100 s, a
 # collision fails the run. robot-nav sweep prints BARN's report (success, collision,
 # timeout, mean time, mean BARN score) after robot_nav's.
-# Today's planner plans for a disc of the robot's circumscribed radius (0.333 m) plus
-# grid.margin (0.1 m): in 117 of the 300 worlds no such disc gets through, and those end in
-# no_path (every world is passable by the 0.43 m wide robot).
+# The Jackal plans on its box footprint's inscribed inflation (0.215 m plus grid.margin),
+# its paths checked for the box at their heading (every world is passable by the 0.43 m
+# wide robot).
 name: barn_map
 worlds: {barn: {mapped: true}}
 tasks: {count: 1}
