@@ -28,6 +28,7 @@ from robot_nav.sim.world import World, build_world_of
 from robot_nav.sweep.sampling import TaskSampler
 from robot_nav.sweep.settings import GeneratedWorlds, Sweep
 from robot_nav.sweep.spec import is_sweep_document, sweep_from_dict
+from robot_nav.sweep.worlds import task_sampler
 from robot_nav.worlds.generate import generate_world
 
 TASK_INDEX_LIMIT = 2**31 - 1
@@ -163,7 +164,7 @@ class TaskSource:
             return _BuiltWorld(build_world_of(self._scenario.world, self.path), None)
         if sweep.worlds is None:
             world = build_world_of(sweep.world, self.path)
-            return _BuiltWorld(world, TaskSampler(world.known_grid, sweep.tasks, str(self.path)))
+            return _BuiltWorld(world, task_sampler(sweep, world, None))
         settings = self._world_settings(sweep, index)
         if isinstance(sweep.worlds, GeneratedWorlds) and index not in self._written:
             settings.scene.parent.mkdir(parents=True, exist_ok=True)
@@ -172,7 +173,7 @@ class TaskSource:
             self._written.add(index)
         else:
             world = build_world_of(settings, self.path)
-        return _BuiltWorld(world, TaskSampler(world.known_grid, sweep.tasks, str(self.path), index))
+        return _BuiltWorld(world, task_sampler(sweep, world, index))
 
     def _world_settings(self, sweep: Sweep, index: int) -> WorldSettings:
         """World ``index``'s settings; a generated world's scene file is in a temporary

@@ -18,6 +18,7 @@ from robot_nav.geometry import Pose2D
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.grid.regions import free_region_labels
 from robot_nav.planning.distance_field import distance_field
+from robot_nav.robot.footprint import Footprint
 from robot_nav.sweep.settings import Task, TaskParams
 
 _TASK_KEYS = tuple(
@@ -51,6 +52,16 @@ class FreeRegions:
     points_m: np.ndarray
 
 
+def start_clearance_m(footprint: Footprint | None, resolution_m: float) -> float:
+    """The least task clearance for a robot of ``footprint`` on a grid of cells
+    ``resolution_m`` wide: 0 for a round robot (a FREE cell of its inflated grid fits it),
+    else the circumscribed radius plus one cell (the clearance is measured between cell
+    centres), so that its outline at a start of any yaw overlaps no obstacle."""
+    if footprint is None or footprint.is_circle:
+        return 0.0
+    return footprint.circumscribed_radius_m + resolution_m
+
+
 def free_regions(grid: InflatedGrid, clearance_m: float) -> FreeRegions:
     """The candidate cells of ``grid`` for tasks at least ``clearance_m`` from obstacles."""
     labels, inside = free_region_labels(grid)
@@ -66,14 +77,29 @@ class TaskSampler:
     of a sweep of one scene (``world`` None: ``spawn_key=(i,)``)."""
 
     def __init__(
-        self, grid: InflatedGrid, params: TaskParams, source: str = "<sweep>", world: int | None = None
+        self,
+        grid: InflatedGrid,
+        params: TaskParams,
+        source: str = "<sweep>",
+        world: int | None = None,
+        footprint: Footprint | None = None,
     ) -> None:
         """Find the candidate cells. Raises ScenarioError (naming ``source`` and the key)
-        when no cell inside the building is far enough from obstacles."""
+        when no cell inside the building is far enough from obstacles, or when the robot's
+        ``footprint`` is not round and the clearance is below :func:`start_clearance_m`
+        (a start yaw is drawn at random: the footprint must fit whichever way it faces)."""
         self.params = params
         self.source = source
         self.world = world
         self._grid = grid
+        least_m = start_clearance_m(footprint, grid.spec.resolution_m)
+        if params.clearance_m < least_m:
+            problem = (
+                f"{params.clearance_m} m is below what the robot's footprint needs, {least_m:.3f} m (its "
+                "circumscribed radius plus one cell): a start, drawn facing any way, could overlap an "
+                f"obstacle; raise it to at least {math.ceil(least_m * 100) / 100:.2f}"
+            )
+            raise located(source, field_error(TaskParams, "clearance_m", problem))
         self.regions = free_regions(grid, params.clearance_m)
         if len(self.regions.cells) == 0:
             problem = f"no free cell inside the building is {params.clearance_m} m from every mapped obstacle"

@@ -36,7 +36,12 @@ class TaskParams:
         3.0, yaml="min_distance", unit="m", min=0, doc="start and goal at least this far apart"
     )
     clearance_m: float = param(
-        0.3, yaml="clearance", unit="m", min=0, doc="start and goal at least this far from mapped obstacles"
+        0.3,
+        yaml="clearance",
+        unit="m",
+        min=0,
+        doc="start and goal at least this far from mapped obstacles (a robot that is not round: at least "
+        "its circumscribed radius plus one cell)",
     )
     min_path_ratio: float = param(
         1.0, min=1, doc="the shortest path at least this many times the straight line"

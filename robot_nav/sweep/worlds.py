@@ -57,15 +57,18 @@ class SweepWorld:
         return described
 
 
-def _sampler(sweep: Sweep, world: World, index: int | None) -> TaskSampler:
-    return TaskSampler(world.known_grid, sweep.tasks, str(sweep.source or sweep.name), index)
+def task_sampler(sweep: Sweep, world: World, index: int | None) -> TaskSampler:
+    """The task sampler of ``sweep`` on ``world`` (world ``index`` of a sweep over many;
+    None: a sweep of one scene), for the world's robot. Raises ScenarioError."""
+    source = str(sweep.source or sweep.name)
+    return TaskSampler(world.known_grid, sweep.tasks, source, index, world.robot.geometry.footprint)
 
 
 def sample_tasks(sweep: Sweep, world: World) -> list[Task]:
     """The tasks of a sweep of one scene, drawn on ``world``'s known grid (the map with
     its unmapped boxes on it), so every task is solvable around the boxes. Raises
     ScenarioError."""
-    return _sampler(sweep, world, None).tasks()
+    return task_sampler(sweep, world, None).tasks()
 
 
 def prepare_worlds(
@@ -103,7 +106,7 @@ def prepare_world(sweep: Sweep, index: int, folder: Path, built: WorldBuilt | No
     world = build_world_of(settings, sweep.source or sweep.name)
     if built is not None:
         built(index, world)
-    tasks = _sampler(sweep, world, index).tasks(index * sweep.tasks.count)
+    tasks = task_sampler(sweep, world, index).tasks(index * sweep.tasks.count)
     return SweepWorld(index, settings, tuple(tasks))
 
 
@@ -119,7 +122,7 @@ def _generated(
     settings.scene.with_suffix(".json").write_text(json.dumps(record, indent=1) + "\n")
     if built is not None:
         built(index, generated.world)
-    tasks = _sampler(sweep, generated.world, index).tasks(index * sweep.tasks.count)
+    tasks = task_sampler(sweep, generated.world, index).tasks(index * sweep.tasks.count)
     return SweepWorld(index, settings, tuple(tasks), generated.building.plan, generated.metrics, seed)
 
 
@@ -132,6 +135,6 @@ def sweep_task(sweep: Sweep, number: int, folder: Path) -> tuple[Task, WorldSett
         raise ParameterError(f"{sweep.name} has tasks 0 to {sweep.task_count - 1}, not {number}")
     if sweep.worlds is None:
         world = build_world_of(sweep.world, sweep.source or sweep.name)
-        return _sampler(sweep, world, None).task(number), sweep.world
+        return task_sampler(sweep, world, None).task(number), sweep.world
     prepared = prepare_world(sweep, number // sweep.tasks.count, folder)
     return prepared.tasks[number % sweep.tasks.count], prepared.settings

@@ -13,7 +13,8 @@ from hypothesis import strategies as st
 from robot_nav.errors import ScenarioError
 from robot_nav.grid.inflate import InflatedGrid
 from robot_nav.planning.registry import make_planner
-from robot_nav.sweep.sampling import TaskSampler, free_regions
+from robot_nav.robot.footprint import Footprint
+from robot_nav.sweep.sampling import TaskSampler, free_regions, start_clearance_m
 from robot_nav.sweep.settings import TaskParams
 from tests.helpers import grid_from_rows
 
@@ -116,3 +117,21 @@ def test_too_little_free_space_is_a_clear_error() -> None:
         TaskSampler(grid, TaskParams(count=1, clearance_m=10.0), "x.yaml")
     with pytest.raises(ScenarioError, match=r"x\.yaml: key 'tasks\.min_distance'"):
         TaskSampler(grid, TaskParams(count=1, min_distance_m=50.0), "x.yaml").task(0)
+
+
+def test_a_robot_that_is_not_round_needs_a_clearance_it_fits_at_any_yaw() -> None:
+    """Start yaws are drawn at random: a box robot's tasks need its circumscribed radius
+    plus a cell of clearance, and a recipe with less is one line naming the key and the
+    least value; a round robot needs none beyond its inflated grid."""
+    grid = grid_from_rows(BUILDING, resolution_m=0.25, radius_m=0.0)
+    box = Footprint.polygon([(0.25, 0.2), (-0.25, 0.2), (-0.25, -0.2), (0.25, -0.2)])
+    least_m = start_clearance_m(box, 0.25)
+    assert least_m == pytest.approx(math.hypot(0.25, 0.2) + 0.25)
+    assert start_clearance_m(Footprint.circle(0.3), 0.1) == start_clearance_m(None, 0.1) == 0.0
+    with pytest.raises(ScenarioError, match=r"x\.yaml: key 'tasks\.clearance'.*at least 0\.58") as caught:
+        TaskSampler(grid, TaskParams(count=1, clearance_m=0.3), "x.yaml", footprint=box)
+    assert "\n" not in str(caught.value)
+    TaskSampler(grid, TaskParams(count=1, clearance_m=0.3), "x.yaml", footprint=Footprint.circle(0.3))
+    sampler = TaskSampler(grid, TaskParams(count=3, clearance_m=least_m), "x.yaml", footprint=box)
+    cells = sampler.regions.cells  # every candidate cell is that far from the walls
+    assert len(cells) and all(grid.clearance_m[row, col] >= least_m for row, col in cells)
