@@ -58,6 +58,21 @@ def _cost_at(cost, origin_x_m, origin_y_m, resolution_m, x_m, y_m):  # type: ign
 
 
 @numba.njit(cache=True)
+def _arc_point(x_m, y_m, yaw_rad, travel_m, turn_rate, speed, turned_rad):  # type: ignore[no-untyped-def]
+    """The point ``travel_m`` along the arc from (x, y, yaw) that turns ``turned_rad``
+    meanwhile: straight when ``turn_rate`` (per second or per metre) is nearly 0, else
+    on the circle of radius ``speed / turn_rate`` (m/s over rad/s, or 1 over 1/m)."""
+    if abs(turn_rate) < 1e-9:
+        return x_m + travel_m * math.cos(yaw_rad), y_m + travel_m * math.sin(yaw_rad)
+    radius = speed / turn_rate
+    heading = yaw_rad + turned_rad
+    return (
+        x_m + radius * (math.sin(heading) - math.sin(yaw_rad)),
+        y_m - radius * (math.cos(heading) - math.cos(yaw_rad)),
+    )
+
+
+@numba.njit(cache=True)
 def arc_collides(  # type: ignore[no-untyped-def]
     cost,
     origin_x_m,
@@ -88,14 +103,9 @@ def arc_collides(  # type: ignore[no-untyped-def]
     last = 0
     for index in range(1, count + 1):
         time_s = index * (horizon_s / count)
-        if abs(angular_radps) < 1e-9:
-            px = x_m + linear_mps * time_s * math.cos(yaw_rad)
-            py = y_m + linear_mps * time_s * math.sin(yaw_rad)
-        else:
-            radius = linear_mps / angular_radps
-            heading = yaw_rad + angular_radps * time_s
-            px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
-            py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
+        px, py = _arc_point(
+            x_m, y_m, yaw_rad, linear_mps * time_s, angular_radps, linear_mps, angular_radps * time_s
+        )
         last = _cost_at(cost, origin_x_m, origin_y_m, resolution_m, px, py)
         if last >= (INSCRIBED if current_cost < INSCRIBED else LETHAL):
             return True
@@ -148,14 +158,7 @@ def _arc_blocked_m(  # type: ignore[no-untyped-def]
     forbidden = INSCRIBED if current_cost < INSCRIBED else LETHAL
     for index in range(1, count + 1):
         travel_m = index * (max_distance_m / count)
-        if abs(kappa_per_m) < 1e-9:
-            px = x_m + travel_m * math.cos(yaw_rad)
-            py = y_m + travel_m * math.sin(yaw_rad)
-        else:
-            radius = 1.0 / kappa_per_m
-            heading = yaw_rad + kappa_per_m * travel_m
-            px = x_m + radius * (math.sin(heading) - math.sin(yaw_rad))
-            py = y_m - radius * (math.cos(heading) - math.cos(yaw_rad))
+        px, py = _arc_point(x_m, y_m, yaw_rad, travel_m, kappa_per_m, 1.0, kappa_per_m * travel_m)
         value = _cost_at(cost, origin_x_m, origin_y_m, resolution_m, px, py)
         if value >= forbidden:
             return travel_m
