@@ -23,6 +23,8 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
     limits: {time: 120, control_rate: 20}  # sim seconds, Hz
     stop_on_collision: true
     barn_score: {reference_speed: 2.0, min_factor: 2.0, max_factor: 8.0}  # the result's barn_score
+    timing: {planner: {mode: model, fixed: 0.5, per_node: 0.0},  # instant | model | measured
+             controller: {mode: model, fixed: 0.05}}  # robot_nav.navigation.timing
     crowd_seed: [2, 0, 17]                # the crowd's seed (default people.crowd.seed)
     expect: reached                       # reached | collision | timeout | no_path
 
@@ -67,6 +69,7 @@ from robot_nav.errors import PluginError, ScenarioError, UnknownName, field_erro
 from robot_nav.geometry import Pose2D
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
+from robot_nav.navigation.timing import ControllerTimingParams, PlannerTimingParams, TimingSettings
 from robot_nav.people.settings import CrowdParams, people_from_dict
 from robot_nav.planning.registry import DEFAULT_PLANNER, PlannerConfig, planner_entry
 from robot_nav.planning.smoothing import SmootherParams
@@ -114,6 +117,7 @@ _TOP_KEYS = (
     "crowd_seed",
     "expect",
     "barn_score",
+    "timing",
 )
 SHARED_KEYS = set(_TOP_KEYS) - {"name", "start", "goal", "crowd_seed", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
@@ -208,6 +212,16 @@ def _barn_score(reader: DocumentReader, doc: Mapping[str, Any]) -> BarnScorePara
     return reader.params(section, "barn_score", BarnScoreParams)
 
 
+def _timing(reader: DocumentReader, raw: Any) -> TimingSettings:
+    """``timing``: the planner's and the controller's latency."""
+    doc = reader.mapping(raw, "timing", {"planner", "controller"})
+    parts = {}
+    for name, cls in (("planner", PlannerTimingParams), ("controller", ControllerTimingParams)):
+        key = f"timing.{name}"
+        parts[name] = reader.params(reader.mapping(doc.get(name), key, yaml_keys(cls)), key, cls)
+    return TimingSettings(**parts)
+
+
 def read_settings(
     reader: DocumentReader, doc: dict[str, Any], scene: Path | None = None
 ) -> tuple[WorldSettings, EpisodeSettings]:
@@ -239,6 +253,7 @@ def read_settings(
             NavigationParams,
         ),
         "barn_score": _barn_score(reader, doc),
+        "timing": _timing(reader, doc.get("timing")),
         **reader.dotted(doc, EpisodeSettings),
     }
     return reader.build(WorldSettings, "", **world), reader.build(EpisodeSettings, "", **episode)

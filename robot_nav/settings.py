@@ -29,6 +29,7 @@ from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
+from robot_nav.navigation.timing import TimingSettings
 from robot_nav.outcomes import EXPECTABLE, Outcome
 from robot_nav.people.settings import PeopleParams
 from robot_nav.planning.registry import PlannerConfig
@@ -172,6 +173,8 @@ class EpisodeSettings:
     time_limit_s: float = param(120.0, yaml="limits.time", unit="s", gt=0, doc="sim time before a timeout")
     stop_on_collision: bool = param(True, doc="end the episode at the first collision")
     navigation: NavigationParams = field(default_factory=NavigationParams)
+    timing: TimingSettings = field(default_factory=TimingSettings)
+    """How long a plan and a command take to arrive (``timing``; default: no time)."""
     barn_score: BarnScoreParams | None = None
     """The BARN score's parameters, where the document names ``barn_score`` (a scenario's
     run result then carries its BARN score; a sweep's rows carry one either way, with

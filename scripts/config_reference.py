@@ -20,6 +20,7 @@ from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
+from robot_nav.navigation.timing import ControllerTimingParams, PlannerTimingParams
 from robot_nav.people.settings import CrowdParams, PatrolParams, PeopleParams
 from robot_nav.people.social_force import SocialForceParams
 from robot_nav.planning.registry import DEFAULT_PLANNER, planner_entry, planner_registry
@@ -126,6 +127,15 @@ def scenario_reference() -> str:
             "navigation",
             "How an episode navigates, recovers and yields (Nav2's names).",
             rows(NavigationParams),
+        ),
+        _section(
+            "timing",
+            "How long thinking takes: a plan arrives its latency after it was asked for (the robot "
+            "follows its previous path meanwhile, or holds still without one), a command takes effect "
+            "its latency after it was worked out. `instant` (the default) takes no time, `model` a "
+            "deterministic latency (rows stay reproducible), `measured` the wall time times `scale` "
+            "(not reproducible; results say so).",
+            [*rows(PlannerTimingParams), *rows(ControllerTimingParams)],
         ),
         _section("sensors.lidar", "The scanner; `enabled: false` runs without one.", rows(LidarParams)),
         _section(

@@ -14,7 +14,7 @@ found and no recovery is left.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import replace
 
 import numpy as np
 
@@ -31,80 +31,40 @@ from robot_nav.navigation.given_up import GivenUpSpots
 from robot_nav.navigation.global_planner import GlobalPath, GlobalPlanner
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.path_progress import PathProgress
+from robot_nav.navigation.records import (
+    KEPT,
+    NO_PATH,
+    NO_PROGRESS,
+    PLAN_REASONS,
+    YIELD,
+    NavigationEnd,
+    PlanRecord,
+    RecoveryRecord,
+    plan_record,
+)
 from robot_nav.navigation.recovery import BackUp, Recovery, start_recovery
+from robot_nav.navigation.timing import PlanInbox, PlannerTimingParams
+from robot_nav.navigation.yielding import YieldWatch
 from robot_nav.outcomes import Outcome
-from robot_nav.planning.postprocess import Path
 from robot_nav.robot.footprint import Footprint
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sensors.people_tracker import Sighting
 
 Cell = tuple[int, int]
 
-PLAN_REASONS = ("initial", "periodic", "blocked", "recovery")
-NO_PATH = "no path"
-NO_PROGRESS = "no progress"
-KEPT = "kept the current path"
-"""The ``detail`` of a periodic plan that found a path but kept the one being followed:
-the new path went back where the robot gave a path up as blocked (since its last
-recovery)."""
-YIELD = "yield"
-"""The behaviour (listed with the recoveries) that backs off to let people by."""
-
-
-@dataclass(frozen=True)
-class PlanRecord:
-    """One plan of an episode: when (sim time), why (:data:`PLAN_REASONS`), whether a path
-    was found (else ``detail`` says why not), the nodes the search expanded (0 when it
-    did not run: start or goal blocked), its wall time (``planning_wall_time_s``: search,
-    post-processing and smoothing, kernel loading left out), the path's length (0 without)."""
-
-    time_s: float
-    reason: str
-    found: bool
-    nodes: int
-    planning_wall_time_s: float
-    length_m: float
-    detail: str | None = None
-
-    def to_dict(self) -> dict[str, object]:
-        """A JSON-ready dict."""
-        return dict(self.__dict__)
-
-
-@dataclass(frozen=True)
-class RecoveryRecord:
-    """A recovery behaviour started at ``time_s`` at (x_m, y_m) because of ``trigger``
-    (no path or no progress)."""
-
-    time_s: float
-    behaviour: str
-    trigger: str
-    x_m: float
-    y_m: float
-
-    def to_dict(self) -> dict[str, object]:
-        """A JSON-ready dict."""
-        return {
-            "time_s": self.time_s,
-            "behaviour": self.behaviour,
-            "trigger": self.trigger,
-            "position": [self.x_m, self.y_m],
-        }
-
-
-@dataclass(frozen=True)
-class NavigationEnd:
-    """The navigator ends the episode: ``outcome`` with ``reason``."""
-
-    outcome: Outcome
-    reason: str
-
-
-def plan_record(time_s: float, reason: str, path: GlobalPath) -> PlanRecord:
-    """The record of a plan that found a path."""
-    length_m = Path(path.path_m).length_m
-    nodes = path.route.plan.nodes_expanded
-    return PlanRecord(time_s, reason, True, nodes, path.planning_wall_time_s, length_m)
+__all__ = [
+    "KEPT",
+    "NO_PATH",
+    "NO_PROGRESS",
+    "PLAN_REASONS",
+    "YIELD",
+    "NavigationEnd",
+    "Navigator",
+    "PlanRecord",
+    "RecoveryRecord",
+    "nearest_free_cell",
+    "plan_record",
+]
 
 
 def nearest_free_cell(grid: InflatedGrid, x_m: float, y_m: float, search_m: float) -> Cell | None:
@@ -132,7 +92,8 @@ class Navigator:
     world with people) holds the people each scan sees, over the live costmap: the
     controller's costmap; the planner plans on the live costmap with the people priced in
     but never blocking (a person in a doorway makes it dear, not closed), again at the
-    periodic rate while people are in view."""
+    periodic rate while people are in view. ``timing``: how long a plan takes to arrive
+    (:mod:`robot_nav.navigation.timing`: what the robot does meanwhile)."""
 
     def __init__(
         self,
@@ -143,8 +104,11 @@ class Navigator:
         costmap: LiveCostmap | None = None,
         scanning: bool = False,
         people_layer: PeopleLayer | None = None,
+        timing: PlannerTimingParams | None = None,
     ) -> None:
         self.params = params
+        self.inbox = PlanInbox(PlannerTimingParams() if timing is None else timing)
+        """The plan on its way, if one is (``timing``)."""
         self.planner = planner
         self.controller = controller
         self.goal_cell = goal_cell
@@ -153,7 +117,7 @@ class Navigator:
         self.people_layer = people_layer
         self._layered_version = -1
         self._recoveries_used = 0
-        self._crowded_since_s: float | None = None
+        self._yield_watch = YieldWatch(params, people_layer) if people_layer is not None else None
         self._last_linear_mps = 0.0
         self.plans: list[PlanRecord] = []
         self.recoveries: list[RecoveryRecord] = []
@@ -169,12 +133,29 @@ class Navigator:
         self._given_up = GivenUpSpots()
 
     def start(self, time_s: float, pose: Pose2D, path: GlobalPath) -> None:
-        """Begin an episode along its first plan."""
-        self.plans.append(plan_record(time_s, "initial", path))
-        self._follow(time_s, path.path_m)
+        """Begin an episode along its first plan (once it arrives: ``timing``)."""
         self._anchor = (time_s, pose.x_m, pose.y_m)
+        self._last_plan_s = time_s
         if self.costmap is not None:
             self._checked_version = self._planned_version = self.costmap.version
+        record = plan_record(time_s, "initial", path)
+        if not self.inbox.hold(time_s, "initial", record, path.path_m):
+            self._take(time_s, "initial", record, path.path_m)
+
+    def _take(self, time_s: float, reason: str, record: PlanRecord, path_m: np.ndarray | None) -> bool:
+        """Record a plan that has arrived and follow its path (a periodic one keeps the path
+        followed where it goes back to a spot given up as blocked); whether it found one."""
+        if path_m is None:
+            self.plans.append(record)
+            return False
+        if reason == "periodic" and self._returns_to_abandoned(path_m):
+            self.plans.append(replace(record, detail=KEPT))
+            return True
+        if reason == "recovery":  # the recovery cleared or waited: start afresh
+            self._given_up.forget()
+        self.plans.append(record)
+        self._follow(path_m)
+        return True
 
     def command(
         self,
@@ -188,6 +169,11 @@ class Navigator:
         """The command for the next tick, or the end of the episode; ``scan`` is the
         scan taken at this tick, if one was, and ``sighting`` what it saw of the people
         (static mode ignores both)."""
+        arrived = self.inbox.arrived(time_s)
+        if arrived is not None and not self._take(time_s, arrived.reason, arrived.record, arrived.path_m):
+            return self._recover(time_s, pose, NO_PATH) or STOP
+        if not len(self.path_m):
+            return STOP  # the first plan has not arrived
         if not self.params.replanning or self.costmap is None:
             return self.controller.command(pose, measured, dt_s)
         self._progress.advance(pose, self.params.max_robot_pose_search_dist_m)
@@ -206,7 +192,7 @@ class Navigator:
             self._anchor = (time_s, pose.x_m, pose.y_m)
             if not self._replan(time_s, pose, "recovery"):
                 return self._recover(time_s, pose, NO_PATH) or STOP
-        elif self.costmap.version != self._checked_version:
+        elif self.inbox.pending is None and self.costmap.version != self._checked_version:
             self._checked_version = self.costmap.version
             blocking_m = self._blocking_points()
             if len(blocking_m):
@@ -215,15 +201,15 @@ class Navigator:
                     return self._recover(time_s, pose, NO_PATH) or STOP
         if (
             self._recovery is None
+            and self.inbox.pending is None
             and (self.costmap.version != self._planned_version or self._people_in_view())
             and time_s + 1e-9 >= self._last_plan_s + 1.0 / self.params.replan_rate_hz
             and not self._replan(time_s, pose, "periodic")
         ):
             return self._recover(time_s, pose, NO_PATH) or STOP
-        if self._recovery is None and self.people_layer is not None:
-            step = self._yield_to_people(time_s, pose)
-            if step is not None:
-                return step
+        watch = self._yield_watch
+        if self._recovery is None and watch is not None and watch.due(time_s, pose, self._last_linear_mps):
+            return self._yield_to_people(time_s, pose)
         if self._no_progress(time_s, pose):
             step = self._recover(time_s, pose, NO_PROGRESS)
             if step is not None:
@@ -240,27 +226,11 @@ class Navigator:
         again at the periodic rate while they are in view)."""
         return self.people_layer is not None and self.people_layer.last_seen.count > 0
 
-    def _yield_to_people(self, time_s: float, pose: Pose2D) -> VelocityCommand | None:
-        """Back off to let people by when the robot has stood still for ``yield_wait``
-        with one of them within ``yield_distance`` of its footprint (see
-        :class:`~robot_nav.navigation.params.NavigationParams`); the first command of the
-        yield, or None."""
+    def _yield_to_people(self, time_s: float, pose: Pose2D) -> VelocityCommand:
+        """Start backing off to let people by (:mod:`robot_nav.navigation.yielding`);
+        its first command."""
         assert self.people_layer is not None
-        seen = self.people_layer.last_seen
         params = self.params
-        close = False
-        if seen.count and abs(self._last_linear_mps) < 0.02:
-            footprint_m = self.people_layer.costmap.params.inscribed_radius_m
-            gaps_m = np.hypot(seen.positions_m[:, 0] - pose.x_m, seen.positions_m[:, 1] - pose.y_m)
-            close = bool((gaps_m - seen.radii_m - footprint_m <= params.yield_distance_m).any())
-        if not close:
-            self._crowded_since_s = None
-            return None
-        if self._crowded_since_s is None:
-            self._crowded_since_s = time_s
-        if time_s - self._crowded_since_s + 1e-9 < params.yield_wait_s:
-            return None
-        self._crowded_since_s = None
         self._recovery = BackUp(
             time_s,
             pose,
@@ -279,17 +249,17 @@ class Navigator:
         footprint = getattr(self.controller, "footprint", None)
         return footprint if isinstance(footprint, Footprint) else None
 
-    def _follow(self, time_s: float, path_m: np.ndarray) -> None:
+    def _follow(self, path_m: np.ndarray) -> None:
         self.path_m = path_m
         self.controller.set_path(path_m)
-        self._last_plan_s = time_s
         # static mode checks nothing along the path
         sample_step_m = None if self.costmap is None else self.costmap.grid.spec.resolution_m / 2.0
         self._progress.follow(path_m, sample_step_m)
 
     def _replan(self, time_s: float, pose: Pose2D, reason: str) -> bool:
         """Plan from the robot to the goal on the live costmap; follow the new path when
-        one is found. Returns whether one was."""
+        one is found (once it arrives: ``timing``). Returns False when none was found and
+        the plan took no time, True otherwise."""
         assert self.costmap is not None
         begin = work_clock()
         grid, costmap = self.costmap.snapshot()
@@ -305,18 +275,10 @@ class Navigator:
         except (NoPathFound, StartOccupied, GoalOccupied, OutOfBounds) as exc:
             nodes = getattr(exc, "nodes_expanded", None) or 0
             record = PlanRecord(time_s, reason, False, nodes, work_clock() - begin, 0.0, str(exc))
-            self.plans.append(record)
-            return False
+            return self.inbox.hold(time_s, reason, record, None) or self._take(time_s, reason, record, None)
         path_m = np.vstack([[pose.x_m, pose.y_m], path.path_m])
         record = plan_record(time_s, reason, GlobalPath(path.route, path_m, work_clock() - begin))
-        if reason == "periodic" and self._returns_to_abandoned(path_m):
-            self.plans.append(PlanRecord(**{**record.to_dict(), "detail": KEPT}))
-            return True
-        if reason == "recovery":  # the recovery cleared or waited: start afresh
-            self._given_up.forget()
-        self.plans.append(record)
-        self._follow(time_s, path_m)
-        return True
+        return self.inbox.hold(time_s, reason, record, path_m) or self._take(time_s, reason, record, path_m)
 
     def _returns_to_abandoned(self, path_m: np.ndarray) -> bool:
         """Whether ``path_m`` passes within the robot's inscribed radius of where a path

@@ -17,8 +17,10 @@ from robot_nav.control.base import Controller, VelocityCommand
 from robot_nav.control.registry import make_controller
 from robot_nav.control.regulated_pure_pursuit import RegulatedPurePursuitController
 from robot_nav.geometry import Pose2D
+from robot_nav.kernel_clock import work_clock
 from robot_nav.navigation.global_planner import GlobalPath
 from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord, RecoveryRecord
+from robot_nav.navigation.timing import CommandDelay
 from robot_nav.sensors.lidar import LidarScan
 from robot_nav.sensors.people_tracker import sight_people
 from robot_nav.sim.first_plan import EpisodePlan, global_planner
@@ -53,7 +55,10 @@ class ReferenceAgent:
             world.live_costmap if replanning else None,
             scanning=scanning,
             people_layer=people_layer,
+            timing=settings.timing.planner,
         )
+        self.timing = settings.timing
+        self._delay = CommandDelay(settings.timing.controller)
         self._people = people
         self._person_of_geom = world.people.bodies.person_of_geom if world.people is not None else None
         self._tick_s = world.tick_s
@@ -72,9 +77,25 @@ class ReferenceAgent:
         sighting = None
         if scan is not None and self._people is not None and self._person_of_geom is not None:
             sighting = sight_people(scan, self._person_of_geom, self._people.state)
-        return self.navigator.command(
+        begin = work_clock()
+        step = self.navigator.command(
             observation.time_s, observation.pose, observation.velocity, self._tick_s, scan, sighting
         )
+        if isinstance(step, NavigationEnd):
+            return step
+        return self._delay.apply(observation.time_s, step, work_clock() - begin)
+
+    def timing_summary(self) -> dict[str, object] | None:
+        """The result's ``navigation.timing``: the modes, whether the run is reproducible,
+        the planner's latencies added up and the controller's mean latency per command (s;
+        None in instant mode)."""
+        if self.timing.instant:
+            return None
+        return {
+            **self.timing.to_dict(),
+            "planner_latency_total_s": sum(plan.latency_s or 0.0 for plan in self.navigator.plans),
+            "controller_latency_mean_s": self._delay.mean_latency_s,
+        }
 
     @property
     def stop_reason(self) -> str | None:

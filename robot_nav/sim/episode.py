@@ -147,6 +147,7 @@ class EpisodeRun:
             plans=tuple(plans),
             recoveries=tuple(agent.recoveries) if agent is not None else (),
             wall_time_s=wall_end - self.wall_start,
+            timing=agent.timing_summary() if agent is not None else None,
         )
 
 

@@ -35,6 +35,8 @@ class EpisodeEnd:
     plans: tuple[PlanRecord, ...]
     recoveries: tuple[RecoveryRecord, ...]
     wall_time_s: float
+    timing: dict[str, object] | None = None
+    """The agent's timing summary (None: instant, or no agent)."""
 
 
 class EpisodeLog:
@@ -110,6 +112,7 @@ class EpisodeLog:
                 plans=end.plans,
                 recoveries=end.recoveries,
                 end_reason=end.end_reason,
+                timing=end.timing,
             ),
             scans=tuple(self.scans),
             overrides=scenario.overrides,

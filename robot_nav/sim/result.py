@@ -76,6 +76,9 @@ class NavigationSummary:
     plans: tuple[PlanRecord, ...] = ()
     recoveries: tuple[RecoveryRecord, ...] = ()
     end_reason: str | None = None
+    timing: dict[str, object] | None = None
+    """With ``timing`` other than instant: its modes, whether the run is reproducible,
+    and the planner's and the controller's latencies added up (s); None otherwise."""
 
     @property
     def replans(self) -> int:
@@ -91,6 +94,7 @@ class NavigationSummary:
             "end_reason": self.end_reason,
             "plans": [plan.to_dict() for plan in self.plans],
             "recoveries": [recovery.to_dict() for recovery in self.recoveries],
+            **({} if self.timing is None else {"timing": dict(self.timing)}),
         }
 
 

@@ -132,11 +132,20 @@ def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> Navigation
     navigations = [row.navigation for row in sweep_rows(rows) if row.navigation is not None]
     if not navigations:
         return NavigationFigures()
+    timings = [n.extra["timing"] for n in navigations if isinstance(n.extra.get("timing"), dict)]
     return NavigationFigures(
         replans_mean=sum(n.replans for n in navigations) / len(navigations),
         recoveries=sum(n.recovery_count for n in navigations),
         tasks_with_recoveries=sum(1 for n in navigations if n.recovery_count > 0),
+        planner_latency_mean_s=_mean_of(timings, "planner_latency_total_s"),
+        controller_latency_mean_s=_mean_of(timings, "controller_latency_mean_s"),
     )
+
+
+def _mean_of(timings: Sequence[Mapping[str, Any]], key: str) -> float | None:
+    """The mean of ``key`` over the rows' ``navigation.timing`` objects (None: none)."""
+    values = [float(timing[key]) for timing in timings if key in timing]
+    return sum(values) / len(values) if values else None
 
 
 def summarise(

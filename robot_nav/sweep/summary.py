@@ -141,10 +141,20 @@ class NavigationFigures:
     replans_mean: float | None = None
     recoveries: int = 0
     tasks_with_recoveries: int = 0
+    planner_latency_mean_s: float | None = None
+    """With ``timing``: the mean over tasks of the planner's latencies added up (None, and
+    left out of summary.json, without)."""
+    controller_latency_mean_s: float | None = None
+    """With ``timing``: the mean over tasks of the controller's mean latency."""
 
     def to_dict(self) -> Json:
-        """summary.json's ``navigation``."""
-        return {f.name: _finite(getattr(self, f.name)) for f in fields(self)}
+        """summary.json's ``navigation`` (the latencies only where the rows have them)."""
+        latencies = ("planner_latency_mean_s", "controller_latency_mean_s")
+        return {
+            f.name: _finite(getattr(self, f.name))
+            for f in fields(self)
+            if f.name not in latencies or getattr(self, f.name) is not None
+        }
 
     @classmethod
     def from_dict(cls, document: Mapping[str, Any]) -> NavigationFigures:
