@@ -10,6 +10,15 @@ geoms, alpha 0). A reading is the hit distance plus Gaussian noise from a genera
 seeded with ``seed`` at every reset (same seed, same scans); ``inf`` means no return
 within ``range_max``, ``nan`` no valid reading (closer than ``range_min``, or on the
 robot or the floor).
+
+Faults, all off by default and all seeded (from ``seed``, on a stream of their own, so
+the noise draws are those of a scanner without faults): ``ray_dropout``, the probability
+that a ray gets no return (it reads ``inf``, as a dark or glancing surface gives a real
+scanner; the live costmap clears along it as along any ray without a return);
+``scan_dropout``, the probability that a whole scan is lost (the navigator gets none that
+period); ``mount_error``, how far the scanner really sits from its site (x, y in metres
+and yaw in radians, in the site's frame): the rays are cast from there while the scan
+reports the site's pose, as a robot with a mis-measured mounting believes.
 """
 
 from __future__ import annotations
@@ -58,7 +67,15 @@ class LidarParams:
     range_max_m: float = param(12.0, yaml="range_max", unit="m", gt=0, doc="farther returns read inf")
     rate_hz: float = param(10.0, yaml="rate", unit="Hz", gt=0, doc="scans per sim second")
     noise_std_m: float = param(0.01, yaml="noise_std", unit="m", min=0, doc="Gaussian range noise")
-    seed: int = param(0, min=0, doc="seed of the noise")
+    seed: int = param(0, min=0, doc="seed of the noise and the faults")
+    ray_dropout: float = param(0.0, min=0, max=1, doc="probability that a ray gets no return (reads inf)")
+    scan_dropout: float = param(0.0, min=0, max=1, doc="probability that a whole scan is lost")
+    mount_error: tuple[float, float, float] = param(
+        (0.0, 0.0, 0.0),
+        unit="m, m, rad",
+        meaning="x, y in metres and yaw in radians",
+        doc="where the scanner really sits, in its site's frame (the scan reports the site's pose)",
+    )
 
     def __post_init__(self) -> None:
         check(self)
@@ -126,27 +143,36 @@ class Lidar:
             dtype=np.bool_,
         )
         self._rng = np.random.default_rng(params.seed)
+        self._fault_rng = _fault_generator(params.seed)
         self.next_time_s = 0.0
 
     def reset(self) -> None:
-        """Start a new episode: the noise generator is reseeded and the next scan is due at once."""
+        """Start a new episode: the noise and fault generators are reseeded and the next
+        scan is due at once."""
         self._rng = np.random.default_rng(self.params.seed)
+        self._fault_rng = _fault_generator(self.params.seed)
         self.next_time_s = 0.0
 
     def due(self, time_s: float) -> bool:
         """Whether a scan is due at sim time ``time_s``."""
         return time_s + 1e-9 >= self.next_time_s
 
-    def scan(self, data: mujoco.MjData) -> LidarScan:
-        """Cast the rays from the site's current pose (one ``mj_multiRay`` call) and
-        schedule the next scan one period later."""
+    def scan(self, data: mujoco.MjData) -> LidarScan | None:
+        """Cast the rays from the scanner's current pose (one ``mj_multiRay`` call) and
+        schedule the next scan one period later; None when the scan is lost
+        (``scan_dropout``)."""
         params = self.params
-        origin = data.site_xpos[self.site_id]
+        time_s = float(data.time)
+        self._schedule(time_s)
+        if params.scan_dropout > 0.0 and self._fault_rng.random() < params.scan_dropout:
+            return None
+        site = data.site_xpos[self.site_id]
         frame = data.site_xmat[self.site_id]
         yaw_rad = math.atan2(frame[3], frame[0])
+        origin, cast_yaw_rad = self._mounted(site, yaw_rad)
         angles = yaw_rad + self._offsets
-        np.cos(angles, out=self._directions[:, 0])
-        np.sin(angles, out=self._directions[:, 1])
+        np.cos(cast_yaw_rad + self._offsets, out=self._directions[:, 0])
+        np.sin(cast_yaw_rad + self._offsets, out=self._directions[:, 1])
         geom_ids = np.empty(params.rays, dtype=np.int32)
         mujoco.mj_multiRay(
             self.model,
@@ -176,11 +202,30 @@ class Lidar:
             self._dropped,
             ranges,
         )
-        time_s = float(data.time)
-        self.next_time_s += 1.0 / params.rate_hz
-        if self.next_time_s <= time_s + 1e-9:  # a scan was missed: the control rate is slower
-            self.next_time_s = time_s + 1.0 / params.rate_hz
-        return LidarScan(time_s, float(origin[0]), float(origin[1]), yaw_rad, angles, ranges, geom_ids)
+        if params.ray_dropout > 0.0:
+            lost = self._fault_rng.random(params.rays) < params.ray_dropout
+            ranges[lost] = math.inf
+            geom_ids[lost] = -1
+        return LidarScan(time_s, float(site[0]), float(site[1]), yaw_rad, angles, ranges, geom_ids)
+
+    def _schedule(self, time_s: float) -> None:
+        """The next scan one period after the one due now (or after ``time_s`` when the
+        control rate is slower than the scanner's and one was missed)."""
+        self.next_time_s += 1.0 / self.params.rate_hz
+        if self.next_time_s <= time_s + 1e-9:
+            self.next_time_s = time_s + 1.0 / self.params.rate_hz
+
+    def _mounted(self, site_xyz: np.ndarray, site_yaw_rad: float) -> tuple[np.ndarray, float]:
+        """Where the rays really start and which way the scanner really faces, given the
+        site's position and heading (``mount_error``)."""
+        dx_m, dy_m, dyaw_rad = self.params.mount_error
+        if dx_m == 0.0 and dy_m == 0.0 and dyaw_rad == 0.0:
+            return site_xyz, site_yaw_rad
+        cos_yaw, sin_yaw = math.cos(site_yaw_rad), math.sin(site_yaw_rad)
+        origin = np.array(site_xyz, dtype=np.float64)
+        origin[0] += dx_m * cos_yaw - dy_m * sin_yaw
+        origin[1] += dx_m * sin_yaw + dy_m * cos_yaw
+        return origin, site_yaw_rad + dyaw_rad
 
 
 @numba.njit(cache=True)
@@ -201,6 +246,11 @@ def finish_ranges(  # type: ignore[no-untyped-def]
         if geom >= 0 and dropped[geom]:
             reading = math.nan
         ranges[i] = reading
+
+
+def _fault_generator(seed: int) -> np.random.Generator:
+    """The faults' generator: a stream of ``seed``'s own, apart from the noise's."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(1,)))
 
 
 def _is_floor(model: mujoco.MjModel, geom: int) -> bool:

@@ -127,6 +127,8 @@ class EpisodeRun:
         if not self.scanning or lidar is None or not lidar.due(float(self.world.data.time)):
             return None
         scan = lidar.scan(self.world.data)
+        if scan is None:  # lost (the scanner's scan_dropout)
+            return None
         self.log_book.scan(scan)
         self.state.scan = scan
         return scan
