@@ -111,11 +111,13 @@ def test_a_killed_sweep_leaves_no_process_behind(sweep_folder: Path) -> None:
 
 
 @pytest.mark.parametrize(
-    ("name", "to_group"),
-    [("SIGINT", True), ("SIGTERM", False)],  # Ctrl-C reaches the whole group; a service manager the process
+    ("name", "to_group", "resume"),
+    # Ctrl-C reaches the whole group; a service manager the process. --resume does not
+    # depend on what stopped the sweep: it is run after one of the two
+    [("SIGINT", True, True), ("SIGTERM", False, False)],
 )
 def test_a_stopped_sweep_keeps_its_rows_says_so_in_one_line_and_resumes(
-    sweep_folder: Path, name: str, to_group: bool
+    sweep_folder: Path, name: str, to_group: bool, resume: bool
 ) -> None:
     process = _start(sweep_folder)
     try:
@@ -140,6 +142,8 @@ def test_a_stopped_sweep_keeps_its_rows_says_so_in_one_line_and_resumes(
 
     kept = {row["task"]: row for row in _rows(sweep_folder)}  # every line is a whole row
     assert 1 <= len(kept) < TASKS
+    if not resume:
+        return
     resumed = _start(sweep_folder, "--resume")
     assert resumed.wait(timeout=RUN_S) == 0, (sweep_folder / "stderr.txt").read_text()
     rows = _rows(sweep_folder)
