@@ -113,6 +113,8 @@ class RunRecord:
     """With people: the social metrics and every contact (None without people)."""
     barn_score: float | None = None
     """The BARN score, where the scenario names ``barn_score`` (None: not written)."""
+    localization: Json | None = None
+    """The estimate's errors, where the robot did not know its true pose (None: not written)."""
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "collisions", collision_records(self.collisions))
@@ -157,6 +159,8 @@ class RunRecord:
             document["people"] = self.people
         if self.barn_score is not None:
             document["barn_score"] = self.barn_score
+        if self.localization is not None:
+            document["localization"] = self.localization
         return document
 
     @classmethod
@@ -217,7 +221,8 @@ ROW_KEYS = (
     "trajectory_xy",
 )
 """The keys every sweep row holds, in the order the runner writes them; after them, where
-they apply: ``world`` (a sweep over many worlds), ``people``, then ``difficulty``,
+they apply: ``world`` (a sweep over many worlds), ``people``, ``localization`` (a robot
+that saw an estimate), then ``difficulty``,
 ``barn_score`` and, in a generated world, ``rooms_crossed`` and ``doors_crossed``."""
 
 ROW_PLAN_KEYS = ("nodes", "search_wall_time_s", "length_m")
@@ -256,6 +261,7 @@ class SweepRow:
     trajectory_xy: tuple[tuple[float, ...], ...] = ()
     world: int | None = None
     people: Json | None = None
+    localization: Json | None = None
     difficulty: Json | None = None
     barn_score: float | None = None
     rooms_crossed: tuple[str, ...] | None = None

@@ -25,6 +25,7 @@ The format (every key but ``scene``, ``start`` and ``goal`` is optional)::
     barn_score: {reference_speed: 2.0, min_factor: 2.0, max_factor: 8.0}  # the result's barn_score
     timing: {planner: {mode: model, fixed: 0.5, per_node: 0.0},  # instant | model | measured
              controller: {mode: model, fixed: 0.05}}  # robot_nav.navigation.timing
+    localization: {mode: odometry, encoder_ticks: 4096, gyro: true}  # or ground_truth (default)
     crowd_seed: [2, 0, 17]                # the crowd's seed (default people.crowd.seed)
     expect: reached                       # reached | collision | timeout | no_path
 
@@ -67,6 +68,7 @@ from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
 from robot_nav.errors import PluginError, ScenarioError, UnknownName, field_error, mention
 from robot_nav.geometry import Pose2D
+from robot_nav.localization.params import LocalizationParams
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.timing import ControllerTimingParams, PlannerTimingParams, TimingSettings
@@ -118,6 +120,7 @@ _TOP_KEYS = (
     "expect",
     "barn_score",
     "timing",
+    "localization",
 )
 SHARED_KEYS = set(_TOP_KEYS) - {"name", "start", "goal", "crowd_seed", "expect"}
 """The keys a scenario and a sweep file share (every key but the task and its verdict)."""
@@ -254,6 +257,11 @@ def read_settings(
         ),
         "barn_score": _barn_score(reader, doc),
         "timing": _timing(reader, doc.get("timing")),
+        "localization": reader.params(
+            reader.mapping(doc.get("localization"), "localization", yaml_keys(LocalizationParams)),
+            "localization",
+            LocalizationParams,
+        ),
         **reader.dotted(doc, EpisodeSettings),
     }
     return reader.build(WorldSettings, "", **world), reader.build(EpisodeSettings, "", **episode)

@@ -27,6 +27,7 @@ from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
 from robot_nav.errors import ParameterError, field_error
 from robot_nav.geometry import Pose2D
+from robot_nav.localization.params import LocalizationParams
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.timing import TimingSettings
@@ -175,6 +176,8 @@ class EpisodeSettings:
     navigation: NavigationParams = field(default_factory=NavigationParams)
     timing: TimingSettings = field(default_factory=TimingSettings)
     """How long a plan and a command take to arrive (``timing``; default: no time)."""
+    localization: LocalizationParams = field(default_factory=LocalizationParams)
+    """What the robot's stack believes its pose is (``localization``; default: the truth)."""
     barn_score: BarnScoreParams | None = None
     """The BARN score's parameters, where the document names ``barn_score`` (a scenario's
     run result then carries its BARN score; a sweep's rows carry one either way, with

@@ -18,6 +18,7 @@ from robot_nav.config.reference import Row, rows, table
 from robot_nav.control.registry import DEFAULT_CONTROLLER, controller_entry, controller_registry
 from robot_nav.costmap.layers import ObstacleLayerParams
 from robot_nav.costmap.people_layer import PeopleLayerParams
+from robot_nav.localization.params import LocalizationParams
 from robot_nav.metrics.barn_score import BarnScoreParams
 from robot_nav.navigation.params import NavigationParams
 from robot_nav.navigation.timing import ControllerTimingParams, PlannerTimingParams
@@ -136,6 +137,14 @@ def scenario_reference() -> str:
             "deterministic latency (rows stay reproducible), `measured` the wall time times `scale` "
             "(not reproducible; results say so).",
             [*rows(PlannerTimingParams), *rows(ControllerTimingParams)],
+        ),
+        _section(
+            "localization",
+            "What the robot's stack believes its pose is: `ground_truth` (the default) or `odometry` "
+            "(dead reckoning from the wheels' encoders, with an optional gyro for the heading). The "
+            "navigator, costmap, controller and recoveries see the estimate; collisions, the goal and "
+            "the metrics are judged on the true pose.",
+            rows(LocalizationParams),
         ),
         _section("sensors.lidar", "The scanner; `enabled: false` runs without one.", rows(LidarParams)),
         _section(

@@ -311,6 +311,8 @@ def bind_robot(model: mujoco.MjModel, spec: RobotSpec, path: Path, prefix: str) 
         qpos_address=int(model.jnt_qposadr[free_joint]),
         dof_address=int(model.jnt_dofadr[free_joint]),
         geometry=_measure(model, data, base, colliding, wheels.radius_m, wheels.track_m, spec),
+        wheel_qpos_addresses=tuple(int(model.jnt_qposadr[joints[side]]) for side in ("left", "right")),
+        wheel_forward_signs=(wheels.forward_sign["left"], wheels.forward_sign["right"]),
     )
 
 

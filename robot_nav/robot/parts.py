@@ -86,6 +86,10 @@ class Robot:
     dof_address: int
     """Address of the base's free joint in ``qvel`` (linear, then angular velocity)."""
     geometry: RobotGeometry
+    wheel_qpos_addresses: tuple[int, int] = (-1, -1)
+    """Addresses of the left and right wheel hinges in ``qpos`` (what encoders read)."""
+    wheel_forward_signs: tuple[float, float] = (1.0, 1.0)
+    """+1 where a wheel hinge's positive turn rolls the robot forward, -1 where backward."""
     _reader: list[RobotReader] = field(default_factory=list, init=False, repr=False, compare=False)
     """The reader of the data last asked about (none yet, or one)."""
 
@@ -129,6 +133,11 @@ class Robot:
         """The base's speed over the floor, whatever its direction."""
         velocity = data.qvel[self.dof_address : self.dof_address + 2]
         return math.hypot(velocity[0], velocity[1])
+
+    def wheel_angles_rad(self, data: mujoco.MjData) -> tuple[float, float]:
+        """How far the left and right wheels have turned (rad, rolling forward positive)."""
+        (left, right), (left_sign, right_sign) = self.wheel_qpos_addresses, self.wheel_forward_signs
+        return left_sign * float(data.qpos[left]), right_sign * float(data.qpos[right])
 
     def yaw_rate_radps(self, data: mujoco.MjData) -> float:
         """The base's turn rate about the vertical."""

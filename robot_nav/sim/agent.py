@@ -18,6 +18,7 @@ from robot_nav.control.registry import make_controller
 from robot_nav.control.regulated_pure_pursuit import RegulatedPurePursuitController
 from robot_nav.geometry import Pose2D
 from robot_nav.kernel_clock import work_clock
+from robot_nav.localization.frames import into_belief
 from robot_nav.navigation.global_planner import GlobalPath
 from robot_nav.navigation.navigator import NavigationEnd, Navigator, PlanRecord, RecoveryRecord
 from robot_nav.navigation.timing import CommandDelay
@@ -77,10 +78,12 @@ class ReferenceAgent:
         sighting = None
         if scan is not None and self._people is not None and self._person_of_geom is not None:
             sighting = sight_people(scan, self._person_of_geom, self._people.state)
+        pose, velocity = observation.pose, observation.velocity
+        if observation.estimated_pose is not None:  # the stack sees its estimate, and senses from there
+            scan, sighting = into_belief(scan, sighting, pose, observation.estimated_pose)
+            pose, velocity = observation.estimated_pose, observation.estimated_velocity or velocity
         begin = work_clock()
-        step = self.navigator.command(
-            observation.time_s, observation.pose, observation.velocity, self._tick_s, scan, sighting
-        )
+        step = self.navigator.command(observation.time_s, pose, velocity, self._tick_s, scan, sighting)
         if isinstance(step, NavigationEnd):
             return step
         return self._delay.apply(observation.time_s, step, work_clock() - begin)

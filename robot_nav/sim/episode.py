@@ -35,6 +35,8 @@ from robot_nav.control.base import STOP, VelocityCommand
 from robot_nav.errors import EpisodeNotRunning, ParameterError
 from robot_nav.geometry import Pose2D
 from robot_nav.kernel_clock import work_clock
+from robot_nav.localization.belief import Belief
+from robot_nav.localization.params import LocalizationParams
 from robot_nav.navigation.navigator import NavigationEnd
 from robot_nav.outcomes import Outcome
 from robot_nav.robot.parts import Robot
@@ -81,6 +83,8 @@ class EpisodeRun:
     reference: VelocityCommand | None = None
     wall_end: float | None = None
     capturing: bool = False
+    belief: Belief | None = None
+    """The robot's estimate of its pose (None: it knows the true one)."""
 
     def notify(self) -> None:
         """Show the observers the current physics step."""
@@ -96,13 +100,22 @@ class EpisodeRun:
         self.measured = measured = reader.velocity(pose.yaw_rad)
         time_s = float(data.time)
         self.log_book.record(time_s, pose, measured)
+        if self.belief is not None:
+            self.belief.observe(time_s, pose, data)
         if self.people is not None:
             self.people.record(time_s, data, pose.yaw_rad)
 
     def observation(self) -> Observation:
         """The observation of the current state."""
+        belief = self.belief
         return Observation(
-            float(self.world.data.time), self.pose, self.measured, self.state.scan, self.reference
+            float(self.world.data.time),
+            self.pose,
+            self.measured,
+            self.state.scan,
+            self.reference,
+            None if belief is None else belief.pose,
+            None if belief is None else belief.velocity,
         )
 
     def sense_and_consult(self) -> Outcome | None:
@@ -150,6 +163,7 @@ class EpisodeRun:
             recoveries=tuple(agent.recoveries) if agent is not None else (),
             wall_time_s=wall_end - self.wall_start,
             timing=agent.timing_summary() if agent is not None else None,
+            localization=self.belief.log.summary() if self.belief is not None else None,
         )
 
 
@@ -256,6 +270,7 @@ class Episode:
             scanning=scanning,
             wall_start=wall_start,
             pose=scenario.start,
+            belief=_belief(scenario.episode.localization, world.robot),
         )
 
     def step(self, command: VelocityCommand | None = None) -> StepResult:
@@ -386,3 +401,8 @@ def run_episode(
     while episode.outcome is None:
         observation = episode.step(observation.reference).observation
     return episode.result()
+
+
+def _belief(params: LocalizationParams, robot: Robot) -> Belief | None:
+    """The episode's belief of its pose (None: ``ground_truth``, the robot knows it)."""
+    return Belief(params, robot) if params.estimated else None

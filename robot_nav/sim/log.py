@@ -37,6 +37,8 @@ class EpisodeEnd:
     wall_time_s: float
     timing: dict[str, object] | None = None
     """The agent's timing summary (None: instant, or no agent)."""
+    localization: dict[str, object] | None = None
+    """How far the robot's estimate was from the truth (None: it knew the truth)."""
 
 
 class EpisodeLog:
@@ -117,6 +119,7 @@ class EpisodeLog:
             scans=tuple(self.scans),
             overrides=scenario.overrides,
             people=_people_section(people, scenario.goal_xy_m, end.recoveries),
+            localization=end.localization,
         )
 
 

@@ -60,6 +60,11 @@ class Observation:
     velocity: VelocityCommand
     scan: LidarScan | None
     reference: VelocityCommand | None
+    estimated_pose: Pose2D | None = None
+    """Where the robot's localisation believes it is (None: it knows ``pose``, the
+    ``ground_truth`` mode)."""
+    estimated_velocity: VelocityCommand | None = None
+    """The body velocity its localisation believes (None with ``ground_truth``)."""
 
 
 @dataclass(frozen=True, slots=True)

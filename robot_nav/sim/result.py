@@ -139,6 +139,9 @@ class RunResult:
     barn_score: float | None = None
     """The run's BARN score, where its scenario names ``barn_score``
     (:mod:`robot_nav.sim.barn_score`; None otherwise)."""
+    localization: dict[str, object] | None = None
+    """With a ``localization`` mode other than ground truth: how far the estimate was from
+    the truth (:class:`~robot_nav.localization.errors.LocalizationLog`; None otherwise)."""
 
     @property
     def passed(self) -> bool:
@@ -174,6 +177,7 @@ class RunResult:
             overrides=tuple(self.overrides),
             people=self.people,
             barn_score=self.barn_score,
+            localization=self.localization,
         )
 
     def to_dict(self) -> dict[str, object]:

@@ -142,9 +142,27 @@ def navigation_stats(rows: Sequence[SweepRow | Mapping[str, Any]]) -> Navigation
     )
 
 
-def _mean_of(timings: Sequence[Mapping[str, Any]], key: str) -> float | None:
-    """The mean of ``key`` over the rows' ``navigation.timing`` objects (None: none)."""
-    values = [float(timing[key]) for timing in timings if key in timing]
+def localization_figures(rows: Sequence[SweepRow]) -> dict[str, object] | None:
+    """summary.json's ``localization``: over the rows whose robot saw an estimate, the
+    mode(s), the mean RMS and largest errors, the largest error of all and the mean drift
+    per metre (None: no such row)."""
+    sections = [row.localization for row in rows if isinstance(row.localization, dict)]
+    if not sections:
+        return None
+    drifts = [float(section["drift_per_m"]) for section in sections if section.get("drift_per_m") is not None]
+    return {
+        "modes": sorted({str(section["mode"]) for section in sections}),
+        "tasks": len(sections),
+        "rmse_mean_m": _mean_of(sections, "rmse_m"),
+        "max_error_mean_m": _mean_of(sections, "max_error_m"),
+        "max_error_m": max(float(section["max_error_m"]) for section in sections),
+        "drift_per_m_mean": sum(drifts) / len(drifts) if drifts else None,
+    }
+
+
+def _mean_of(sections: Sequence[Mapping[str, Any]], key: str) -> float | None:
+    """The mean of ``key`` over the rows' sections that have it (None: none)."""
+    values = [float(section[key]) for section in sections if section.get(key) is not None]
     return sum(values) / len(values) if values else None
 
 
@@ -191,6 +209,7 @@ def summarise(
         barn_score_mean=barn_score_mean(rows),
         by_difficulty=by_difficulty(rows),
         people=summarize_social(social) if social else None,
+        localization=localization_figures(rows),
         world_count=len(per_world) if per_world is not None else None,
         worlds=per_world,
         worst_worlds=worst_worlds(per_world) if per_world is not None else None,

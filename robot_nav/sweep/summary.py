@@ -184,6 +184,7 @@ SUMMARY_KEYS = (
     "barn_score_mean",
     "by_difficulty",
     "people",
+    "localization",
     "world_count",
     "worlds",
     "worst_worlds",
@@ -198,7 +199,7 @@ SUMMARY_KEYS = (
 )
 """The keys of summary.json, in the order it holds them."""
 
-OPTIONAL_KEYS = ("people", "world_count", "worlds", "worst_worlds")
+OPTIONAL_KEYS = ("people", "localization", "world_count", "worlds", "worst_worlds")
 """The keys summary.json holds only when they apply (their attribute not None)."""
 
 
@@ -214,7 +215,8 @@ class SweepSummary:
     ``collision_rate``, ``spl_mean``, ``arrival_time_s``, ``path_ratio_median``,
     ``min_clearance_m``; ``barn_score_mean``; ``by_difficulty`` (figures per difficulty
     tercile, None without difficulty metrics); ``people`` (the social figures of a sweep
-    among people); over many worlds ``world_count``, ``worlds`` and ``worst_worlds``;
+    among people); ``localization`` (a sweep whose robot sees an estimate); over many
+    worlds ``world_count``, ``worlds`` and ``worst_worlds``;
     ``navigation``; how it ran (``wall_time_s``, ``episodes_run``, ``episodes_per_s``,
     ``workers``, ``backend``) and its verdict (``expect``, ``expect_met``).
 
@@ -248,6 +250,9 @@ class SweepSummary:
     # BARN score aggregates over the sweep: add fields here, with their keys in SUMMARY_KEYS
     by_difficulty: dict[str, GroupFigures] | None = None
     people: SocialSummary | None = None
+    localization: Json | None = None
+    """Over tasks whose robot did not know its true pose: the mean of their RMS and
+    largest position errors, the largest of those, and the mean drift per metre."""
     world_count: int | None = None
     worlds: tuple[WorldFigures, ...] | None = None
     worst_worlds: tuple[int, ...] | None = None
@@ -346,6 +351,7 @@ _READERS: dict[str, Callable[[Any], Any]] = {
     "arrival_time_s": ArrivalTimes.from_dict,
     "by_difficulty": lambda groups: {name: GroupFigures.from_dict(g) for name, g in groups.items()},
     "people": _social,
+    "localization": dict,
     "worlds": lambda worlds: tuple(WorldFigures.from_dict(world) for world in worlds),
     "worst_worlds": lambda worst: tuple(int(index) for index in worst),
     "navigation": NavigationFigures.from_dict,

@@ -229,4 +229,6 @@ def task_row(sweep: Sweep, task: Task, result: RunResult, shortest_m: float | No
         extra["world"] = task.world
     if record.people is not None:
         extra["people"] = record.people
+    if record.localization is not None:
+        extra["localization"] = record.localization
     return row.with_keys(**extra)
