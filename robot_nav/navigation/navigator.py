@@ -93,7 +93,7 @@ class Navigator:
     controller's costmap; the planner plans on the live costmap with the people priced in
     but never blocking (a person in a doorway makes it dear, not closed), again at the
     periodic rate while people are in view. ``timing``: how long a plan takes to arrive
-    (:mod:`robot_nav.navigation.timing`: what the robot does meanwhile)."""
+    (``inbox`` holds the one on its way; :mod:`robot_nav.navigation.timing`)."""
 
     def __init__(
         self,
@@ -108,7 +108,6 @@ class Navigator:
     ) -> None:
         self.params = params
         self.inbox = PlanInbox(PlannerTimingParams() if timing is None else timing)
-        """The plan on its way, if one is (``timing``)."""
         self.planner = planner
         self.controller = controller
         self.goal_cell = goal_cell
@@ -172,11 +171,11 @@ class Navigator:
         arrived = self.inbox.arrived(time_s)
         if arrived is not None and not self._take(time_s, arrived.reason, arrived.record, arrived.path_m):
             return self._recover(time_s, pose, NO_PATH) or STOP
-        if not len(self.path_m):
-            return STOP  # the first plan has not arrived
+        waiting = not len(self.path_m)  # for the first plan: hold still, sensing meanwhile
         if not self.params.replanning or self.costmap is None:
-            return self.controller.command(pose, measured, dt_s)
-        self._progress.advance(pose, self.params.max_robot_pose_search_dist_m)
+            return STOP if waiting else self.controller.command(pose, measured, dt_s)
+        if not waiting:
+            self._progress.advance(pose, self.params.max_robot_pose_search_dist_m)
         if scan is not None:
             self.scans_taken += 1
             people_rays = None if sighting is None or self.people_layer is None else ~sighting.rays
@@ -184,6 +183,8 @@ class Navigator:
             if self.people_layer is not None and sighting is not None:
                 self.people_layer.update(sighting.people)
                 self._layered_version = self.costmap.version
+        if waiting:
+            return STOP
         if self._recovery is not None:
             step = self._recovery.command(time_s, pose, self.scans_taken)
             if step is not None:

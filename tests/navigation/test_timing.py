@@ -204,3 +204,15 @@ def test_a_sweep_summary_gives_the_mean_latencies_where_rows_have_them(tmp_path:
     assert navigation["planner_latency_mean_s"] == pytest.approx(sum(totals) / len(totals))
     assert min(totals) >= 0.4 and navigation["controller_latency_mean_s"] == pytest.approx(0.05)
     assert "planner_latency_mean_s" not in summaries["instant"][0]
+
+
+def test_while_the_first_plan_is_on_its_way_the_robot_stands_and_senses(warm_up_room: World) -> None:
+    timing = TimingSettings(planner=PlannerTimingParams(mode="model", fixed_s=0.5))
+    episode = Episode(warm_up_room)
+    episode.reset(_scenario(warm_up_room, timing))
+    navigator = _navigator(episode)
+    while float(episode.world.data.time) < 0.45:
+        step = episode.step()
+        assert step.command == VelocityCommand(0.0, 0.0) and navigator.inbox.pending is not None
+    assert navigator.scans_taken >= 4  # a 10 Hz lidar's scans went into the costmap meanwhile
+    assert not len(navigator.path_m)
